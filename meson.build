@@ -28,7 +28,8 @@ interactions_src = custom_target('interactions',
   output : 'interactions.F90',
   command : [py, '@INPUT@', '@OUTPUT@'],
   depend_files : files('fortran/interact_main.inc', 'fortran/pair_rates.inc', 'fortran/kernel_shapes.inc',
-                       'fortran/shepard.inc', 'fortran/kgc.inc', 'fortran/boundary_continuity.inc'))
+                       'fortran/shepard.inc', 'fortran/kgc.inc', 'fortran/boundary_continuity.inc',
+                       'fortran/body_force.inc'))
 
 core_sources = files(
   'fortran/kinds.f90',
@@ -38,6 +39,7 @@ core_sources = files(
   'fortran/cells.f90',
   'fortran/walls.f90',
   'fortran/paddle.f90',
+  'fortran/bodies.f90',
   'fortran/stepper.f90',
 )
 core_lib = static_library('sphcore', core_sources, interactions_src,

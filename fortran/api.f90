@@ -4,14 +4,16 @@
 !> Array sizes are taken from the arrays (f2py infers them) and checked here.
 
 !> Advance the simulation until t_end or max_steps steps, whichever first.
-subroutine sph_advance(nf, fs, fid, nb, bs, bid, nrp, rp, nip, ip, t, dt, step, t_end, max_steps, &
+!> ys holds one row per floating body (nbody may be 0).
+subroutine sph_advance(nf, fs, fid, nb, bs, bid, nbody, ys, nrp, rp, nip, ip, t, dt, step, t_end, max_steps, &
                        dtlog, nsteps, status, ninfo, info)
   use kinds, only: dp
   use params, only: NRP_ => NRP, NIP_ => NIP
   use stepper, only: advance, NF_COLS, NB_COLS, NINFO_ => NINFO
+  use bodies, only: NBODY_COLS
   implicit none
-  integer, intent(in) :: nf, nb, nrp, nip, max_steps, ninfo
-  real(dp), intent(inout) :: fs(nf, 5), bs(nb, 15)
+  integer, intent(in) :: nf, nb, nbody, nrp, nip, max_steps, ninfo
+  real(dp), intent(inout) :: fs(nf, 5), bs(nb, 15), ys(nbody, 14)
   integer, intent(inout) :: fid(nf), bid(nb)
   real(dp), intent(in) :: rp(nrp)
   integer, intent(in) :: ip(nip)
@@ -20,18 +22,20 @@ subroutine sph_advance(nf, fs, fid, nb, bs, bid, nrp, rp, nip, ip, t, dt, step, 
   real(dp), intent(in) :: t_end
   real(dp), intent(out) :: dtlog(max_steps), info(ninfo)
   integer, intent(out) :: nsteps, status
-  if (nrp /= NRP_ .or. nip /= NIP_ .or. ninfo /= NINFO_ .or. NF_COLS /= 5 .or. NB_COLS /= 15) &
-    error stop 'sph_advance: parameter layout differs between Python and Fortran'
-  call advance(nf, fs, fid, nb, bs, bid, rp, ip, t, dt, step, t_end, max_steps, dtlog, nsteps, &
+  if (nrp /= NRP_ .or. nip /= NIP_ .or. ninfo /= NINFO_ .or. NF_COLS /= 5 .or. NB_COLS /= 15 &
+      .or. NBODY_COLS /= 14) error stop 'sph_advance: parameter layout differs between Python and Fortran'
+  call advance(nf, fs, fid, nb, bs, bid, nbody, ys, rp, ip, t, dt, step, t_end, max_steps, dtlog, nsteps, &
                status, info)
 end subroutine sph_advance
 
 !> Sizes of the calling convention, so Python can check its mirror of it.
-subroutine sph_layout(n_real, n_int, n_info, n_fluid_cols, n_boundary_cols)
+subroutine sph_layout(n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols)
   use params, only: NRP, NIP
   use stepper, only: NINFO, NF_COLS, NB_COLS
+  use bodies, only: NBODY_COLS
   implicit none
-  integer, intent(out) :: n_real, n_int, n_info, n_fluid_cols, n_boundary_cols
+  integer, intent(out) :: n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols
+  n_body_cols = NBODY_COLS
   n_real = NRP
   n_int = NIP
   n_info = NINFO
@@ -115,16 +119,17 @@ subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, counts
   end do
 end subroutine sph_neighbours
 
-!> All rates at one state, without stepping (tests and diagnostics).
-subroutine sph_rates(nf, fs, nb, bs, nrp, rp, nip, ip, ax, az, drho, xsx, xsz, drhob)
+!> All rates at one state, without stepping (tests and diagnostics); bforce gets
+!> the fluid force (fx, fz, moment about the centre of mass) on each body.
+subroutine sph_rates(nf, fs, nb, bs, nbody, ys, nrp, rp, nip, ip, ax, az, drho, xsx, xsz, drhob, bforce)
   use kinds, only: dp
   use params, only: NRP_ => NRP, NIP_ => NIP
   use stepper, only: evaluate_rates
   implicit none
-  integer, intent(in) :: nf, nb, nrp, nip
-  real(dp), intent(in) :: fs(nf, 5), bs(nb, 15), rp(nrp)
+  integer, intent(in) :: nf, nb, nbody, nrp, nip
+  real(dp), intent(in) :: fs(nf, 5), bs(nb, 15), ys(nbody, 14), rp(nrp)
   integer, intent(in) :: ip(nip)
-  real(dp), intent(out) :: ax(nf), az(nf), drho(nf), xsx(nf), xsz(nf), drhob(nb)
+  real(dp), intent(out) :: ax(nf), az(nf), drho(nf), xsx(nf), xsz(nf), drhob(nb), bforce(nbody, 3)
   if (nrp /= NRP_ .or. nip /= NIP_) error stop 'sph_rates: parameter layout differs between Python and Fortran'
-  call evaluate_rates(nf, fs, nb, bs, rp, ip, ax, az, drho, xsx, xsz, drhob)
+  call evaluate_rates(nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, bforce)
 end subroutine sph_rates

@@ -29,12 +29,13 @@ module interactions
   use walls, only: repulsive_magnitude
   implicit none
   private
-  public :: compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc
+  public :: compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, compute_body_forces
 
 #define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, nf, nb, l11, l12, l22, ax, az, drho, mumax, xsx, xsz
 #define KGC_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, l11, l12, l22
 #define SHEPARD_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, rho_new
 #define BCONT_ARGS g, prm, nb, xb, zb, ub, wb, cellb, xf, zf, uf, wf, cstf, nf, drhob
+#define BFORCE_ARGS g, prm, nlist, list, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cellb, xf, zf, uf, wf, rhof, pof, csf, tnf, cstf, nf, nb, fbx, fbz
 
 contains
 
@@ -130,6 +131,26 @@ def main() -> None:
       error stop 'interactions: unknown kernel'
     end select
   end subroutine compute_boundary_continuity
+
+  !> Fluid force on the boundary particles list(:) (floating-body particles).
+  subroutine compute_body_forces(BFORCE_ARGS)
+    type(grid_t), intent(in) :: g
+    type(sim_params), intent(in) :: prm
+    integer, intent(in) :: nlist, nf, nb
+    integer, intent(in) :: list(nlist), cellb(nb), cstf(0:g%ncell + 1)
+    real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
+    real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
+    real(dp), intent(out) :: fbx(nlist), fbz(nlist)
+    select case (prm%kernel * 100 + prm%viscosity * 10 + prm%boundary)""")
+    for name, kid, _ in KERNELS:
+        for vi, vname in VISC:
+            for bi, bname in BCS:
+                out.append(f"    case ({kid} * 100 + {vi} * 10 + {bi})")
+                out.append(f"      call body_force_{name}_{vname}_{bname}(BFORCE_ARGS)")
+    out.append("""    case default
+      error stop 'interactions: unknown kernel/viscosity/boundary combination'
+    end select
+  end subroutine compute_body_forces
 """)
     for name, _, tensile in KERNELS:
         out.append(f"! ---- {name}")
@@ -152,6 +173,12 @@ def main() -> None:
             out += [f"#define BC_{bc.upper()}", f"#define SHEPARD_NAME shepard_{name}_{bc}",
                     '#include "shepard.inc"', f"#define KGC_NAME kgc_{name}_{bc}", '#include "kgc.inc"',
                     f"#undef BC_{bc.upper()}", "#undef SHEPARD_NAME", "#undef KGC_NAME"]
+        for _, v in VISC:
+            for _, bc in BCS:
+                flags = [f"VISC_{v.upper()}", f"BC_{bc.upper()}"]
+                out += [f"#define {fl}" for fl in flags]
+                out += [f"#define BFORCE_NAME body_force_{name}_{v}_{bc}", '#include "body_force.inc"']
+                out += [f"#undef {fl}" for fl in flags + ["BFORCE_NAME"]]
         out += [f"#define BCONT_NAME boundary_continuity_{name}", '#include "boundary_continuity.inc"',
                 "#undef BCONT_NAME", "#undef KF", "#undef KW"]
         if tensile:

@@ -26,7 +26,10 @@ module stepper
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density
   use paddle, only: PADDLE_NONE, paddle_state
-  use interactions, only: compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc
+  use interactions, only: compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, &
+                          compute_body_forces
+  use bodies, only: NBODY_COLS, YX, YTH, YU, YOM, YSURGE, YPITCH, YFX, rigid_particle, sum_body_forces, &
+                    body_accelerations
   implicit none
   private
   public :: advance, sort_boundary, evaluate_rates
@@ -35,8 +38,10 @@ module stepper
 
   integer, parameter :: NF_COLS = 5, NB_COLS = 15, NINFO = 12
   integer, parameter :: FX = 1, FZ = 2, FU = 3, FW = 4, FRHO = 5
-  ! boundary columns; X0..NZ0 are the rest position and normal of a moving particle,
-  ! MOVE is 1 for paddle particles and 0 for fixed walls
+  ! boundary columns; X0..NZ0 are the rest position and normal of a paddle particle
+  ! (for a body particle: its body-frame offset from the centre of mass and its
+  ! body-frame normal); MOVE is 0 for fixed walls, 1 for paddle particles and
+  ! 1 + j for a particle of body j
   integer, parameter :: BX = 1, BZ = 2, BU = 3, BW = 4, BRHO = 5, BNX = 6, BNZ = 7, BTX = 8, &
                         BTZ = 9, BDB = 10, BX0 = 11, BZ0 = 12, BNX0 = 13, BNZ0 = 14, BMOVE = 15
   integer, parameter :: STATUS_DONE = 0, STATUS_MAX_STEPS = 1, STATUS_NONFINITE = 2, &
@@ -66,10 +71,10 @@ contains
     call permute_int(nb, order, bid)
   end subroutine sort_boundary
 
-  subroutine advance(nf, fs, fid, nb, bs, bid, rp, ip, t, dt, step, t_end, max_steps, &
+  subroutine advance(nf, fs, fid, nb, bs, bid, nbody, ys, rp, ip, t, dt, step, t_end, max_steps, &
                      dtlog, nsteps, status, info)
-    integer, intent(in) :: nf, nb, max_steps
-    real(dp), intent(inout) :: fs(nf, NF_COLS), bs(nb, NB_COLS)
+    integer, intent(in) :: nf, nb, nbody, max_steps
+    real(dp), intent(inout) :: fs(nf, NF_COLS), bs(nb, NB_COLS), ys(nbody, NBODY_COLS)
     integer, intent(inout) :: fid(nf), bid(nb)
     real(dp), intent(in) :: rp(NRP)
     integer, intent(in) :: ip(NIP)
@@ -83,10 +88,11 @@ contains
     type(grid_t) :: g
     real(dp), allocatable, dimension(:) :: xh, zh, uh, wh, rhoh, drho, xsx, xsz, ax, az, mumax, pof, csf, tnf
     real(dp), allocatable, dimension(:) :: scratch, rhobh, drhob, pob, csb, tnb, l11, l12, l22
-    integer, allocatable :: cellf(:), cellb(:), cstf(:), cstb(:), order(:)
-    integer :: a, k, nact, nout
+    integer, allocatable :: cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
+    real(dp), allocatable :: fbx(:), fbz(:), yn(:, :), yacc(:, :)
+    integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
-    logical :: dbc, clipped, moving
+    logical :: dbc, clipped, moving, paddles, floating
     real(dp) :: vpaddle
 
     prm = params_from_arrays(rp, ip)
@@ -101,9 +107,20 @@ contains
     dtlog = 0
     nsteps = 0
     status = STATUS_DONE
-    moving = prm%paddle /= PADDLE_NONE .and. any(bs(:, BMOVE) > 0.5_dp)
-    if (moving) call move_boundary(prm, nb, bs, t, vpaddle)
+    paddles = prm%paddle /= PADDLE_NONE .and. any(abs(bs(:, BMOVE) - 1.0_dp) < 0.5_dp)
+    floating = nbody > 0
+    moving = paddles .or. floating
+    allocate (blist(nb), bowner(nb), fbx(nb), fbz(nb), yn(max(nbody, 1), YOM - YX + 1), yacc(max(nbody, 1), 3))
+    nbl = 0
+    if (floating) then
+      ! a degree of freedom that is off starts (and stays) at rest
+      ys(:, YU) = ys(:, YU) * ys(:, YSURGE)
+      ys(:, YU + 1) = ys(:, YU + 1) * ys(:, YSURGE + 1)
+      ys(:, YOM) = ys(:, YOM) * ys(:, YPITCH)
+    end if
+    if (moving) call place_moving(t)
     call sort_boundary(g, nb, bs, bid, cellb, cstb)
+    if (floating) call list_body_particles
     drhob = 0
     l11 = 1; l12 = 0; l22 = 1
     vpaddle = 0
@@ -116,8 +133,9 @@ contains
 
       ! 1. cells at r^n (moving boundaries placed at t and re-binned)
       if (moving) then
-        call move_boundary(prm, nb, bs, t, vpaddle)
+        call place_moving(t)
         call sort_boundary(g, nb, bs, bid, cellb, cstb)
+        if (floating) call list_body_particles
       end if
       call sort_by_cell(g, nf, fs(:, FX), fs(:, FZ), cellf, cstf, order)
       do k = 1, NF_COLS
@@ -157,6 +175,7 @@ contains
         call report_nonfinite(first_nonfinite(nact, ax, az, drho))
         exit
       end if
+      if (floating) call body_forces(fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), fs(:, FRHO), bs(:, BRHO))
 
       ! dt from the rates at n, the skin limit, the cap, and the end of this call
       dt_f = huge(1.0_dp)
@@ -197,8 +216,13 @@ contains
         rhoh(a) = fs(a, FRHO) + half * drho(a)
       end do
       call particle_terms(prm, nact, rhoh, pof, csf, tnf)
-      ! the boundary cells of step 1 stay valid: the skin limit covers the paddle speed
-      if (moving) call move_boundary(prm, nb, bs, t + half, vpaddle)
+      ! the boundary cells of step 1 stay valid: the skin limit covers the paddle and body speeds
+      if (floating) then
+        yn = ys(:, YX:YOM)
+        ys(:, YX:YTH) = ys(:, YX:YTH) + half * ys(:, YU:YOM)
+        ys(:, YU:YOM) = ys(:, YU:YOM) + half * yacc(1:nbody, :)
+      end if
+      if (moving) call place_moving(t + half)
       if (dbc) then
         do k = 1, nb
           rhobh(k) = dbc_clamp_density(bs(k, BRHO) + half * drhob(k), prm%rho0)
@@ -218,9 +242,11 @@ contains
       if (dbc) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
                                                 cellb, xh, zh, uh, wh, cstf, nf, drhob)
       if (first_nonfinite(nact, ax, az, drho) > 0) then
+        if (floating) ys(:, YX:YOM) = yn
         call report_nonfinite(first_nonfinite(nact, ax, az, drho))
         exit
       end if
+      if (floating) call body_forces(xh, zh, uh, wh, rhoh, rhobh)
 
       ! 5. complete the step
       !$omp parallel do schedule(static) private(e)
@@ -241,6 +267,10 @@ contains
       end if
 
       if (prm%damp_rate > 0.0_dp) call damp_velocities(prm, nact, fs, dt_step)
+      if (floating) then
+        ys(:, YU:YOM) = yn(:, YU - YX + 1:) + dt_step * yacc(1:nbody, :)
+        ys(:, YX:YTH) = ys(:, YX:YTH) + half * ys(:, YU:YOM)
+      end if
 
       t = merge(t_end, t + dt_step, clipped)
       step = step + 1
@@ -248,9 +278,59 @@ contains
       dtlog(nsteps) = dt_step
     end do
     ! leave moving boundaries where they are at the returned time
-    if (moving) call move_boundary(prm, nb, bs, t, vpaddle)
+    if (moving) call place_moving(t)
 
   contains
+
+    !> Paddle particles at t_place, body particles at the current body state;
+    !> vpaddle gets the largest boundary speed.
+    subroutine place_moving(t_place)
+      real(dp), intent(in) :: t_place
+      real(dp) :: vbody
+      integer :: kk, j
+      vpaddle = 0
+      if (paddles) call move_boundary(prm, nb, bs, t_place, vpaddle)
+      if (.not. floating) return
+      vbody = 0
+      do kk = 1, nb
+        if (bs(kk, BMOVE) > 1.5_dp) then
+          j = nint(bs(kk, BMOVE)) - 1
+          call rigid_particle(ys(j, YX), ys(j, YX + 1), ys(j, YTH), ys(j, YU), ys(j, YU + 1), ys(j, YOM), &
+                              bs(kk, BX0), bs(kk, BZ0), bs(kk, BNX0), bs(kk, BNZ0), &
+                              bs(kk, BX), bs(kk, BZ), bs(kk, BU), bs(kk, BW), bs(kk, BNX), bs(kk, BNZ))
+          bs(kk, BTX) = bs(kk, BNZ)
+          bs(kk, BTZ) = -bs(kk, BNX)
+          vbody = max(vbody, hypot(bs(kk, BU), bs(kk, BW)))
+        end if
+      end do
+      vpaddle = max(vpaddle, vbody)
+    end subroutine place_moving
+
+    !> The body particles (in the current boundary order) and their bodies.
+    subroutine list_body_particles
+      integer :: kk
+      nbl = 0
+      do kk = 1, nb
+        if (bs(kk, BMOVE) > 1.5_dp) then
+          nbl = nbl + 1
+          blist(nbl) = kk
+          bowner(nbl) = nint(bs(kk, BMOVE)) - 1
+        end if
+      end do
+    end subroutine list_body_particles
+
+    !> Fluid force on every body at the fluid state given (boundary state as
+    !> placed), then the body accelerations into yacc.
+    subroutine body_forces(xq, zq, uq, wq, rhoq, rhobq)
+      real(dp), intent(in) :: xq(nf), zq(nf), uq(nf), wq(nf), rhoq(nf), rhobq(nb)
+      call compute_body_forces(g, prm, nbl, blist(1:nbl), bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
+                               rhobq, pob, csb, tnb, bs(:, BNX), bs(:, BNZ), &
+                               bs(:, BTX), bs(:, BTZ), bs(:, BDB), cellb, xq, zq, uq, wq, rhoq, pof, csf, tnf, &
+                               cstf, nf, nb, fbx(1:nbl), fbz(1:nbl))
+      call sum_body_forces(nbody, ys, nbl, bowner(1:nbl), bs(blist(1:nbl), BX), bs(blist(1:nbl), BZ), &
+                           fbx(1:nbl), fbz(1:nbl))
+      call body_accelerations(nbody, ys, prm%gx, prm%gz, yacc(1:nbody, :))
+    end subroutine body_forces
 
     subroutine report_nonfinite(bad)
       integer, intent(in) :: bad
@@ -266,18 +346,19 @@ contains
   !> One evaluation of every rate at the given state, without stepping, returned
   !> in the callers' particle order: acceleration, density rate, XSPH correction,
   !> and the boundary density rate (DBC). For tests and diagnostics.
-  subroutine evaluate_rates(nf, fs, nb, bs, rp, ip, ax, az, drho, xsx, xsz, drhob)
-    integer, intent(in) :: nf, nb
-    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP)
+  subroutine evaluate_rates(nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, yforce)
+    integer, intent(in) :: nf, nb, nbody
+    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP), ys(nbody, NBODY_COLS)
     integer, intent(in) :: ip(NIP)
     real(dp), intent(out), dimension(nf) :: ax, az, drho, xsx, xsz
-    real(dp), intent(out) :: drhob(nb)
+    real(dp), intent(out) :: drhob(nb), yforce(nbody, 3)
     type(sim_params) :: prm
     type(grid_t) :: g
     real(dp), allocatable :: f(:, :), b(:, :), scratch(:), w(:, :), pof(:), csf(:), tnf(:), pob(:), &
                              csb(:), tnb(:), mumax(:), dummy(:), l11(:), l12(:), l22(:)
-    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:)
-    integer :: k, nact, i
+    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
+    real(dp), allocatable :: y(:, :), fbx(:), fbz(:)
+    integer :: k, nact, i, nbl
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
     allocate (f, source=fs)
@@ -310,6 +391,19 @@ contains
       call compute_boundary_continuity(g, prm, nb, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), cellb, &
                                        f(:, FX), f(:, FZ), f(:, FU), f(:, FW), cstf, nf, dummy)
     if (prm%boundary == BC_DBC) drhob(bid) = dummy
+    ! fluid force on each body (fx, fz, moment about its centre of mass)
+    allocate (y, source=ys)
+    blist = pack([(k, k = 1, nb)], b(:, BMOVE) > 1.5_dp)
+    nbl = size(blist)
+    allocate (fbx(nbl), fbz(nbl))
+    bowner = nint(b(blist, BMOVE)) - 1
+    call compute_body_forces(g, prm, nbl, blist, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), pob, csb, &
+                             tnb, b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB), cellb, f(:, FX), f(:, FZ), &
+                             f(:, FU), f(:, FW), f(:, FRHO), pof, csf, tnf, cstf, nf, nb, fbx, fbz)
+    if (nbody > 0) call sum_body_forces(nbody, y, nbl, bowner, b(blist, BX), b(blist, BZ), fbx, fbz)
+    yforce(:, 1) = y(:, YFX)
+    yforce(:, 2) = y(:, YFX + 1)
+    yforce(:, 3) = y(:, YFX + 2)
     ax = 0; az = 0; drho = 0; xsx = 0; xsz = 0
     ax(fid(1:nact)) = w(1:nact, 1)
     az(fid(1:nact)) = w(1:nact, 2)

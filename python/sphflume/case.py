@@ -154,6 +154,7 @@ class Output:
     sample_every: float = _spec(0.005, float, "interval between energy / diagnostic samples [s]", gt=0.0)
     progress: bool = _spec(True, bool, "show a progress bar")
     gauge_every: float = _spec(0.02, float, "interval between wave-gauge samples [s]", gt=0.0)
+    body_every: float = _spec(0.01, float, "interval between floating-body samples [s]", gt=0.0)
 
 
 @dataclass(kw_only=True)
@@ -190,6 +191,39 @@ class Gauge:
     x: float = _spec(dataclasses.MISSING, float, "position along the flume [m]")
 
 
+@dataclass(kw_only=True)
+class Body:
+    name: str = _spec(dataclasses.MISSING, str, "body name (HDF5 group /bodies/<name>)")
+    x: float = _spec(dataclasses.MISSING, float, "x of the centre of the box [m]")
+    z: float | None = _spec(None, float, "z of the centre at the start [m]; default: from draft", optional=True)
+    draft: float | None = _spec(None, float, "depth of the bottom below still water at the start [m]; "
+                                "default: the Archimedes draft of the body's mass", gt=0.0, optional=True)
+    lift: float = _spec(0.0, float, "start this far above the position given by z or draft [m] "
+                        "(free-decay tests)")
+    width: float = _spec(dataclasses.MISSING, float, "box width [m]", gt=0.0)
+    height: float = _spec(dataclasses.MISSING, float, "box height [m]", gt=0.0)
+    corner_radius: float = _spec(0.0, float, "radius of the rounded corners [m] (0 = sharp)", ge=0.0)
+    density: float | None = _spec(None, float, "body density [kg/m^3]; give this or mass", gt=0.0,
+                                  optional=True)
+    mass: float | None = _spec(None, float, "body mass per metre of span [kg/m]; give this or density",
+                               gt=0.0, optional=True)
+    dof: str = _spec("heave", str, "free degrees of freedom: any of surge, heave, pitch, separated by "
+                     "spaces or commas ('heave' = the pile-supported breakwater; 'none' = fixed)")
+
+    @property
+    def dofs(self) -> tuple[str, ...]:
+        words = tuple(w for w in re.split(r"[\s,]+", self.dof.strip().lower()) if w)
+        return () if words == ("none",) else words
+
+    @property
+    def area(self) -> float:
+        r = self.corner_radius
+        return self.width * self.height - (4.0 - math.pi) * r * r
+
+    def body_mass(self, rho0: float) -> float:
+        return self.mass if self.mass is not None else self.density * self.area
+
+
 SECTIONS: dict[str, type] = {
     "case": CaseInfo, "tank": Tank, "resolution": Resolution, "physics": Physics,
     "boundary": Boundary, "time": Time, "output": Output, "wavemaker": Wavemaker, "absorber": Absorber,
@@ -210,6 +244,7 @@ class Case:
     wavemaker: Wavemaker = dataclasses.field(default_factory=Wavemaker)
     absorber: Absorber = dataclasses.field(default_factory=Absorber)
     gauges: list[Gauge] = dataclasses.field(default_factory=list)
+    bodies: list[Body] = dataclasses.field(default_factory=list)
     warnings: list[str] = dataclasses.field(default_factory=list)
     source: str = ""
 
@@ -268,6 +303,7 @@ class Case:
             if names.count(name) > 1:
                 raise CaseError(f"gauge.name: {name!r} is used twice")
         self._check_waves()
+        self._check_bodies()
         if self.absorber.type == "beach":
             top = self.absorber.slope * (L - self.beach_toe)
             if top < self.still_water_level:
@@ -276,6 +312,71 @@ class Case:
             if top > self.tank.height:
                 raise CaseError(f"absorber.toe: the beach rises to z = {top:.4g} m, above the tank walls "
                                 f"(tank.height = {self.tank.height:g} m)")
+
+    def body_centre_z(self, b: Body) -> float:
+        """Initial z of a body's centre (z, else draft, else the Archimedes draft; plus lift)."""
+        from .scene import archimedes_draft
+        if b.z is not None:
+            z = b.z
+        else:
+            d = b.draft if b.draft is not None else archimedes_draft(b, self.physics.rho0)
+            z = self.still_water_level - d + 0.5 * b.height
+        return z + b.lift
+
+    def _check_bodies(self) -> None:
+        L, H, dx = self.tank.length, self.tank.height, self.resolution.dx
+        names = [b.name for b in self.bodies]
+        boxes = []
+        for i, b in enumerate(self.bodies):
+            where = f"body[{i}]"
+            if names.count(b.name) > 1:
+                raise CaseError(f"body.name: {b.name!r} is used twice")
+            if (b.density is None) == (b.mass is None):
+                raise CaseError(f"{where}.density: give exactly one of {where}.density and {where}.mass")
+            bad = [w for w in b.dofs if w not in ("surge", "heave", "pitch")]
+            if bad or (not b.dofs and b.dof.strip().lower() != "none"):
+                raise CaseError(f"{where}.dof: {b.dof!r} is not a list of surge, heave, pitch (or 'none')")
+            if b.corner_radius > 0.5 * min(b.width, b.height):
+                raise CaseError(f"{where}.corner_radius: {b.corner_radius:g} m is more than half the box "
+                                f"({b.width:g} m x {b.height:g} m)")
+            if min(b.width, b.height) < 2 * dx:
+                raise CaseError(f"resolution.dx: {dx:g} m is too coarse for {where} ({b.width:g} m x "
+                                f"{b.height:g} m); the box needs at least 2 particle spacings each way")
+            if b.z is not None and b.draft is not None:
+                raise CaseError(f"{where}.draft: give {where}.z or {where}.draft, not both")
+            if b.draft is not None and b.draft >= b.height:
+                raise CaseError(f"{where}.draft: {b.draft:g} m is not less than the box height {b.height:g} m")
+            if b.density is None and b.mass is not None and b.mass <= 0:
+                raise CaseError(f"{where}.mass: must be > 0, got {b.mass!r}")
+            zc = self.body_centre_z(b)
+            x0, x1 = b.x - 0.5 * b.width, b.x + 0.5 * b.width
+            z0, z1 = zc - 0.5 * b.height, zc + 0.5 * b.height
+            left = 0.5 * self.paddle_stroke if self.wavemaker.type != "none" else 0.0
+            if x0 < left + 2 * dx or x1 > L - 2 * dx:
+                raise CaseError(f"{where}.x: the box spans x = {x0:.4g}..{x1:.4g} m, which overlaps the walls "
+                                f"or the paddle (the tank is 0..{L:g} m; keep 2 dx clear)")
+            if z0 < 2 * dx or z1 > H:
+                raise CaseError(f"{where}.z: the box spans z = {z0:.4g}..{z1:.4g} m, outside the tank "
+                                f"(bed at 0, walls {H:g} m high; keep 2 dx above the bed)")
+            if self.absorber.type != "none" and self.absorber_start < x1:
+                raise CaseError(f"{where}.x: the box reaches x = {x1:.4g} m, into the absorber that starts "
+                                f"at x = {self.absorber_start:.4g} m")
+            for j, (a0, a1, c0, c1) in enumerate(boxes):
+                if x0 < a1 + 2 * dx and a0 < x1 + 2 * dx and z0 < c1 + 2 * dx and c0 < z1 + 2 * dx:
+                    raise CaseError(f"{where}.x: body {b.name!r} overlaps body {self.bodies[j].name!r} "
+                                    "(keep 2 dx between bodies)")
+            boxes.append((x0, x1, z0, z1))
+
+    @property
+    def absorber_start(self) -> float:
+        ab = self.absorber
+        if ab.type == "beach":
+            return self.beach_toe
+        if ab.type == "damping":
+            length = ab.length if ab.length is not None else (
+                self.wavelength if self.wavemaker.type != "none" else 0.25 * self.tank.length)
+            return self.tank.length - length
+        return self.tank.length
 
     @property
     def beach_toe(self) -> float:
@@ -346,6 +447,10 @@ class Case:
             lines.append("[[gauge]]")
             lines += _toml_fields(g)
             lines.append("")
+        for b in self.bodies:
+            lines.append("[[body]]")
+            lines += _toml_fields(b)
+            lines.append("")
         return "\n".join(lines)
 
 
@@ -376,7 +481,7 @@ def _load_array(cls, raw: dict, name: str) -> list:
 def case_from_dict(raw: dict, source: str = "") -> Case:
     if not isinstance(raw, dict):
         raise CaseError(f"case: expected a table, got {raw!r}")
-    known = set(SECTIONS) | {"water", "gauge"}
+    known = set(SECTIONS) | {"water", "gauge", "body"}
     for key in raw:
         if key not in known:
             raise CaseError(f"{key}: unknown section (known sections: {', '.join(sorted(known))})")
@@ -386,7 +491,8 @@ def case_from_dict(raw: dict, source: str = "") -> Case:
     parts = {name: _load_section(cls, raw.get(name, {}), name) for name, cls in SECTIONS.items()}
     water = _load_array(WaterBlock, raw, "water")
     gauges = _load_array(Gauge, raw, "gauge")
-    case = Case(water=water, gauges=gauges, source=source, **parts)
+    bodies = _load_array(Body, raw, "body")
+    case = Case(water=water, gauges=gauges, bodies=bodies, source=source, **parts)
     case.check()
     return case
 
@@ -453,7 +559,8 @@ def load_case(path: str | Path, overrides: list[str] | None = None) -> Case:
 def field_reference() -> str:
     """Markdown table of every field (for the README)."""
     rows = ["| field | default | meaning |", "|---|---|---|"]
-    for sec, cls in list(SECTIONS.items()) + [("water", WaterBlock), ("gauge", Gauge)]:
+    for sec, cls in list(SECTIONS.items()) + [("water", WaterBlock), ("gauge", Gauge),
+                                                  ("body", Body)]:
         for f in dataclasses.fields(cls):
             d = "required" if f.default is dataclasses.MISSING else _toml_value(f.default) if f.default is not None else "auto"
             rows.append(f"| `{sec}.{f.name}` | {d} | {f.metadata['doc']} |")

@@ -20,7 +20,7 @@ STATUS_TEXT = {
 
 def _check_layout() -> None:
     got = tuple(_core.sph_layout())
-    want = (L.N_REAL, L.N_INT, L.N_INFO, L.N_FLUID_COLS, L.N_BOUNDARY_COLS)
+    want = (L.N_REAL, L.N_INT, L.N_INFO, L.N_FLUID_COLS, L.N_BOUNDARY_COLS, L.N_BODY_COLS)
     if got != want:
         raise RuntimeError(f"sphflume: compiled core layout {got} differs from layout.py {want}; rebuild")
 
@@ -47,6 +47,8 @@ class Simulation:
         self.fluid_id = np.arange(1, self.fluid.shape[0] + 1, dtype=np.int32)
         self.boundary_id = np.arange(1, self.boundary.shape[0] + 1, dtype=np.int32)
         self.boundary_kind = scene.boundary_kind.copy()
+        self.bodies = np.asfortranarray(scene.bodies.copy())
+        self.body_names = tuple(scene.body_names)
         self.rp = np.ascontiguousarray(scene.rp, dtype=np.float64)
         self.ip = np.ascontiguousarray(scene.ip, dtype=np.int32)
         self._t = np.array(0.0)
@@ -85,7 +87,7 @@ class Simulation:
     # stepping ---------------------------------------------------------------
     def advance(self, t_end: float, max_steps: int = 200_000) -> StepReport:
         dtlog, nsteps, status, info = _core.sph_advance(
-            self.fluid, self.fluid_id, self.boundary, self.boundary_id, self.rp, self.ip,
+            self.fluid, self.fluid_id, self.boundary, self.boundary_id, self.bodies, self.rp, self.ip,
             self._t, self._dt, self._step, float(t_end), int(max_steps), L.N_INFO)
         self.last_info = info
         return StepReport(int(status), int(nsteps), dtlog[:nsteps].copy(), info)
@@ -114,9 +116,9 @@ class Simulation:
 
     def rates(self) -> dict[str, np.ndarray]:
         """Every rate at the current state, in the original particle order."""
-        ax, az, drho, xsx, xsz, drhob = _core.sph_rates(self.fluid_state(), self.boundary_state(),
-                                                        self.rp, self.ip)
-        return dict(ax=ax, az=az, drho=drho, xsph_x=xsx, xsph_z=xsz, drho_boundary=drhob)
+        ax, az, drho, xsx, xsz, drhob, bforce = _core.sph_rates(
+            self.fluid_state(), self.boundary_state(), self.bodies, self.rp, self.ip)
+        return dict(ax=ax, az=az, drho=drho, xsph_x=xsx, xsph_z=xsz, drho_boundary=drhob, body_force=bforce)
 
     def failure_message(self, report: StepReport) -> str:
         info = report.info

@@ -24,6 +24,13 @@ N_FLUID_COLS = 5
 BX, BZ, BU, BW, BRHO, BNX, BNZ, BTX, BTZ, BDB, BX0, BZ0, BNX0, BNZ0, BMOVE = range(15)
 N_BOUNDARY_COLS = 15
 
+# floating-body state columns (fortran/bodies.f90): position of the centre of mass,
+# angle, velocities, mass [kg/m], moment of inertia [kg m], degree-of-freedom flags
+# (1 on, 0 off) and the fluid force and moment at the last rate evaluation
+(YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM) = range(14)
+N_BODY_COLS = 14
+DOFS = ("surge", "heave", "pitch")
+
 # advance() status codes
 STATUS_DONE, STATUS_MAX_STEPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST = range(5)
 
@@ -33,4 +40,4 @@ STATUS_DONE, STATUS_MAX_STEPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
 N_INFO = 12
 
 # particle kinds in output files
-KIND_FLUID, KIND_WALL, KIND_PADDLE = 0, 1, 2
+KIND_FLUID, KIND_WALL, KIND_PADDLE, KIND_BODY = 0, 1, 2, 3

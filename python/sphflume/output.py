@@ -12,6 +12,10 @@ opens directly. This module is the one place that knows the layout
     /series/step_time, /series/dt             [steps]  every time step
     /series/time, kinetic, potential, elastic, total, front_x, top_z   [samples]
     /gauges/<name>/time, eta  [samples]  attrs: x   (free-surface elevation above still water)
+    /bodies/<name>/time, x, z, theta, u, w, omega, fx, fz, moment   [samples]
+                            attrs: mass, inertia, width, height, corner_radius, dof, x0, z0
+                            (centre of mass, angle, velocities; fluid force and moment about
+                            the centre of mass, per metre of span, at the last half step)
 Every append is flushed, so a killed run leaves a readable file."""
 from __future__ import annotations
 
@@ -27,6 +31,8 @@ from .core import Simulation
 
 SNAPSHOT_FIELDS = ("x", "z", "u", "w", "rho", "p")
 SERIES_FIELDS = ("time", "kinetic", "potential", "elastic", "total", "front_x", "top_z")
+BODY_FIELDS = dict(x=L.YX, z=L.YZ, theta=L.YTH, u=L.YU, w=L.YW, omega=L.YOM, fx=L.YFX, fz=L.YFZ,
+                   moment=L.YMOM)
 
 
 def _appendable(group: h5py.Group, name: str, shape_tail: tuple = (), dtype="f8", chunk_rows: int = 1024):
@@ -58,7 +64,7 @@ class RunWriter:
             boundary_model=case.boundary.model, status="running", message=""))
         parts = f.create_group("particles")
         parts["kind"] = np.concatenate([np.full(nf, L.KIND_FLUID, np.int8), sim.boundary_kind])
-        parts["kind"].attrs["legend"] = "0 fluid, 1 wall, 2 paddle"
+        parts["kind"].attrs["legend"] = "0 fluid, 1 wall, 2 paddle, 3 floating body"
         parts["zero"] = np.zeros(self.n, np.float32)
         snaps = f.create_group("snapshots")
         _appendable(snaps, "time")
@@ -73,6 +79,14 @@ class RunWriter:
             grp.attrs["x"] = g.x
             _appendable(grp, "time")
             _appendable(grp, "eta")
+        bodies = f.create_group("bodies")
+        for j, b in enumerate(case.bodies):
+            grp = bodies.create_group(b.name)
+            grp.attrs.update(dict(mass=sim.bodies[j, L.YMASS], inertia=sim.bodies[j, L.YINERTIA], width=b.width,
+                                  height=b.height, corner_radius=b.corner_radius, dof=" ".join(b.dofs),
+                                  x0=sim.bodies[j, L.YX], z0=sim.bodies[j, L.YZ]))
+            for name in ("time",) + tuple(BODY_FIELDS):
+                _appendable(grp, name)
         if case.wavemaker.type != "none":
             f.attrs.update(dict(wave_height=case.wave_height, wave_period=case.wavemaker.period,
                                 wavelength=case.wavelength, paddle_stroke=case.paddle_stroke,
@@ -126,6 +140,16 @@ class RunWriter:
             grp = self.file["gauges"][g.name]
             _append(grp["time"], [sim.t])
             _append(grp["eta"], [eta])
+        self.file.flush()
+
+    def bodies(self, sim: Simulation) -> None:
+        if not self.case.bodies:
+            return
+        for j, b in enumerate(self.case.bodies):
+            grp = self.file["bodies"][b.name]
+            _append(grp["time"], [sim.t])
+            for name, col in BODY_FIELDS.items():
+                _append(grp[name], [sim.bodies[j, col]])
         self.file.flush()
 
     def finish(self, status: str, message: str = "", **attrs) -> None:

@@ -69,15 +69,18 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None) -> RunRe
     show = case.output.progress if progress is None else progress
     bar = Progress(t_end, show)
     snap_dt, sample_dt, gauge_dt = case.output.snapshot_every, case.output.sample_every, case.output.gauge_every
-    next_snap, next_sample, next_gauge = snap_dt, sample_dt, gauge_dt
-    has_gauges = bool(case.gauges)
+    body_dt = case.output.body_every
+    next_snap, next_sample, next_gauge, next_body = snap_dt, sample_dt, gauge_dt, body_dt
+    has_gauges, has_bodies = bool(case.gauges), bool(case.bodies)
     writer.snapshot(sim)
     writer.sample(sim)
     writer.gauges(sim)
+    writer.bodies(sim)
     start = wallclock.perf_counter()
     try:
         while sim.t < t_end:
-            target = min(next_snap, next_sample, next_gauge if has_gauges else t_end, t_end)
+            target = min(next_snap, next_sample, next_gauge if has_gauges else t_end,
+                         next_body if has_bodies else t_end, t_end)
             t0 = sim.t
             report = sim.advance(target)
             writer.steps(t0, report.dts)
@@ -94,6 +97,9 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None) -> RunRe
             if has_gauges and sim.t >= next_gauge - eps:
                 writer.gauges(sim)
                 next_gauge += gauge_dt
+            if has_bodies and sim.t >= next_body - eps:
+                writer.bodies(sim)
+                next_body += body_dt
             if sim.t >= next_snap - eps or sim.t >= t_end:
                 writer.snapshot(sim)
                 next_snap += snap_dt

@@ -19,7 +19,7 @@ import numpy as np
 
 from . import layout as L
 from ._core import sph_density_for_pressure
-from .case import Case
+from .case import Body, Case
 
 
 @dataclass
@@ -29,6 +29,12 @@ class Scene:
     boundary_kind: np.ndarray  # (nb,) int8, KIND_* of each boundary particle
     rp: np.ndarray             # real parameters
     ip: np.ndarray             # integer parameters
+    bodies: np.ndarray = None  # (nbody, N_BODY_COLS) Fortran order, one row per floating body
+    body_names: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        if self.bodies is None:
+            self.bodies = np.zeros((0, L.N_BODY_COLS), order="F")
 
     @property
     def n_fluid(self) -> int:
@@ -139,6 +145,9 @@ def build_scene(case: Case) -> Scene:
     if case.absorber.type == "beach":  # no water inside the beach (half a spacing of clearance)
         keep = zf > beach_height(case, xf) + 0.5 * dx
         xf, zf, df = xf[keep], zf[keep], df[keep]
+    for b in case.bodies:  # no water inside a body (its particles sit dx/2 inside the outline)
+        keep = box_distance(xf - b.x, zf - case.body_centre_z(b), b) > 0.45 * dx
+        xf, zf, df = xf[keep], zf[keep], df[keep]
     fluid = np.zeros((xf.size, L.N_FLUID_COLS), order="F")
     fluid[:, L.FX], fluid[:, L.FZ] = xf, zf
     fluid[:, L.FRHO] = hydrostatic_density(case, df)
@@ -170,8 +179,134 @@ def build_scene(case: Case) -> Scene:
         boundary[left, L.BMOVE] = 1.0
         kind[left] = L.KIND_PADDLE
 
+    body_rows = []
+    for j, b in enumerate(case.bodies):
+        parts = body_particles(case, b, j + 1)
+        boundary = np.vstack([boundary, parts])
+        kind = np.r_[kind, np.full(len(parts), L.KIND_BODY, np.int8)]
+        body_rows.append(body_state_row(case, b))
+    boundary = np.asfortranarray(boundary)
+    bodies = np.asfortranarray(np.array(body_rows).reshape(-1, L.N_BODY_COLS))
+
     rp, ip = parameter_arrays(case, fluid, boundary)
-    return Scene(fluid=fluid, boundary=boundary, boundary_kind=kind, rp=rp, ip=ip)
+    return Scene(fluid=fluid, boundary=boundary, boundary_kind=kind, rp=rp, ip=ip, bodies=bodies,
+                 body_names=tuple(b.name for b in case.bodies))
+
+
+# ---------------------------------------------------------------- floating bodies
+def box_distance(x: np.ndarray, z: np.ndarray, b: Body, inset: float = 0.0) -> np.ndarray:
+    """Signed distance (positive outside) from points (x, z), relative to the box
+    centre in the body frame, to the rounded rectangle of the body shrunk by inset."""
+    a, c = 0.5 * b.width - inset, 0.5 * b.height - inset
+    r = max(b.corner_radius - inset, 0.0)
+    qx, qz = np.abs(x) - (a - r), np.abs(z) - (c - r)
+    outside = np.hypot(np.maximum(qx, 0.0), np.maximum(qz, 0.0))
+    return outside + np.minimum(np.maximum(qx, qz), 0.0) - r
+
+
+def _box_samples(b: Body, n: int = 600) -> tuple[np.ndarray, np.ndarray, float]:
+    """Midpoint samples of the body's area (body frame), for its area moments."""
+    xs = (np.arange(n) + 0.5) / n * b.width - 0.5 * b.width
+    zs = (np.arange(n) + 0.5) / n * b.height - 0.5 * b.height
+    X, Z = np.meshgrid(xs, zs)
+    inside = box_distance(X, Z, b) <= 0.0
+    return X[inside], Z[inside], b.width * b.height / n ** 2
+
+
+def archimedes_draft(b: Body, rho0: float) -> float:
+    """Draft at which the displaced water weighs what the body does (upright)."""
+    X, Z, dA = _box_samples(b)
+    depth = np.sort(Z + 0.5 * b.height)          # height of each area sample above the bottom
+    need = b.body_mass(rho0) / rho0 / dA            # samples to submerge
+    if need >= depth.size:
+        return b.height                              # it sinks; the validator reports it
+    return float(depth[int(need)])
+
+
+def body_state_row(case: Case, b: Body) -> np.ndarray:
+    row = np.zeros(L.N_BODY_COLS)
+    mass = b.body_mass(case.physics.rho0)
+    X, Z, dA = _box_samples(b)
+    row[L.YX], row[L.YZ] = b.x, case.body_centre_z(b)
+    row[L.YMASS] = mass
+    # uniform density: I = rho * integral of r^2 dA (the box is symmetric, so the centroid is the centre)
+    row[L.YINERTIA] = mass / (X.size * dA) * float(np.sum(X ** 2 + Z ** 2)) * dA
+    for col, name in ((L.YSURGE, "surge"), (L.YHEAVE, "heave"), (L.YPITCH, "pitch")):
+        row[col] = 1.0 if name in b.dofs else 0.0
+    return row
+
+
+def body_particles(case: Case, b: Body, index: int) -> np.ndarray:
+    """Boundary particles of body `index` (1-based), with BX0/BZ0 their body-frame
+    offsets from the centre and BNX0/BNZ0 their body-frame normals. DBC: the body's
+    own square lattice, `layers` rows deep from the outline; repulsive: one chain
+    dx/2 inside the outline, normals outward. Like the tank walls, the particle
+    lines are dx/2 inside the solid, so the first fluid row sits dx/2 outside it."""
+    dx = case.resolution.dx
+    if case.boundary.model == "dbc":
+        nx, nz = max(1, int(round(b.width / dx))), max(1, int(round(b.height / dx)))
+        sx, sz = b.width / nx, b.height / nz
+        X, Z = np.meshgrid((np.arange(nx) + 0.5) * sx - 0.5 * b.width, (np.arange(nz) + 0.5) * sz - 0.5 * b.height)
+        X, Z = X.ravel(), Z.ravel()
+        d = box_distance(X, Z, b)
+        sel = (d <= -0.45 * min(sx, sz)) & (d >= -case.boundary.layers * dx)
+        ox, oz = X[sel], Z[sel]
+        onx, onz = np.ones_like(ox), np.zeros_like(ox)   # DBC does not use normals
+        db = np.full_like(ox, dx)
+    else:
+        ox, oz, onx, onz, db = _repulsive_outline(b, 0.5 * dx, case.boundary.spacing * dx)
+    zc = case.body_centre_z(b)
+    rows = np.zeros((ox.size, L.N_BOUNDARY_COLS))
+    rows[:, L.BX], rows[:, L.BZ] = b.x + ox, zc + oz
+    rows[:, L.BX0], rows[:, L.BZ0] = ox, oz
+    rows[:, L.BNX], rows[:, L.BNZ] = onx, onz
+    rows[:, L.BNX0], rows[:, L.BNZ0] = onx, onz
+    rows[:, L.BTX], rows[:, L.BTZ] = onz, -onx
+    rows[:, L.BDB] = db
+    rows[:, L.BMOVE] = 1.0 + index
+    depth = np.maximum(case.still_water_level - rows[:, L.BZ], 0.0)
+    rows[:, L.BRHO] = hydrostatic_density(case, depth) if case.boundary.model == "dbc" else case.physics.rho0
+    return rows
+
+
+def _repulsive_outline(b: Body, inset: float, spacing: float):
+    """Points on the body outline shrunk by inset, about `spacing` apart, walked
+    clockwise (the water on the left), with outward normals and the local spacing.
+    A sharp corner gets one particle with the bisector normal."""
+    a, c = 0.5 * b.width - inset, 0.5 * b.height - inset
+    r = max(b.corner_radius - inset, 0.0)
+    pts, nrm, dbs = [], [], []
+    # corners clockwise from top-right; each side runs from one corner's arc end to the next
+    centres = [(a - r, c - r), (a - r, -(c - r)), (-(a - r), -(c - r)), (-(a - r), c - r)]
+    start_angle = [np.pi / 2, 0.0, -np.pi / 2, -np.pi]   # arc from this angle, clockwise by pi/2
+    for i, (cx, cz) in enumerate(centres):
+        th0 = start_angle[i]
+        if r > 0:
+            m = max(1, int(round(0.5 * np.pi * r / spacing)))
+            th = th0 - (np.arange(m) + 0.5) * (0.5 * np.pi / m)
+            pts += list(zip(cx + r * np.cos(th), cz + r * np.sin(th)))
+            nrm += list(zip(np.cos(th), np.sin(th)))
+            dbs += [0.5 * np.pi * r / m] * m
+        else:
+            th = th0 - 0.25 * np.pi
+            pts.append((cx, cz))
+            nrm.append((np.cos(th), np.sin(th)))
+            dbs.append(spacing)
+        # the side from the end of this arc to the start of the next one
+        th_end = th0 - 0.5 * np.pi
+        p0 = np.array([cx + r * np.cos(th_end), cz + r * np.sin(th_end)])
+        nx_, nz_ = np.cos(th_end), np.sin(th_end)
+        ncx, ncz = centres[(i + 1) % 4]
+        p1 = np.array([ncx + r * np.cos(th_end), ncz + r * np.sin(th_end)])
+        length = float(np.linalg.norm(p1 - p0))
+        m = max(1, int(round(length / spacing)))
+        s = (np.arange(1, m) if r == 0 else np.arange(m) + 0.5) / m
+        for f in s:
+            pts.append(tuple(p0 + f * (p1 - p0)))
+            nrm.append((nx_, nz_))
+            dbs.append(length / m)
+    pts, nrm = np.array(pts), np.array(nrm)
+    return pts[:, 0], pts[:, 1], nrm[:, 0], nrm[:, 1], np.array(dbs)
 
 
 def beach_height(case: Case, x: np.ndarray) -> np.ndarray:

@@ -1,0 +1,79 @@
+! Force of the fluid on each body particle: minus the sum, over its fluid
+! neighbours a, of m_a times the acceleration that particle k contributes to a in
+! the fluid pair loop (same pair expression, same operand order), so that the
+! fluid and the body exchange equal and opposite forces (action and reaction).
+! Instantiated with BFORCE_NAME, KF, KW, VISC_ART|VISC_LAM, BC_DBC|BC_REP, TENSILE.
+  subroutine BFORCE_NAME(g, prm, nlist, list, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, &
+                         cellb, xf, zf, uf, wf, rhof, pof, csf, tnf, cstf, nf, nb, fbx, fbz)
+    type(grid_t), intent(in) :: g
+    type(sim_params), intent(in) :: prm
+    integer, intent(in) :: nlist, nf, nb
+    integer, intent(in) :: list(nlist), cellb(nb), cstf(0:g%ncell + 1)
+    real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
+    real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
+    real(dp), intent(out) :: fbx(nlist), fbz(nlist)
+    integer :: i, k, a, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
+    real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, wq, sx, sz, h, hinv
+    real(dp) :: winv, scale, wscale, psi, xi, uperp, fm
+    h = prm%h
+    hinv = 1.0_dp / h
+    winv = 1.0_dp / KW(prm%dx / h)
+    scale = prm%mass * kernel_alpha(prm%kernel, h) / (h * h)
+    wscale = prm%wall_visc * prm%dx * kernel_alpha(prm%kernel, h) / (h * h)
+    visc = 0.0_dp; wq = winv; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp; fm = 0.0_dp; mu = 0.0_dp
+    !$omp parallel do schedule(static) default(shared) &
+    !$omp private(i, k, a, row, first, last, dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, &
+    !$omp         wq, sx, sz, psi, xi, uperp, fm)
+    do i = 1, nlist
+      k = list(i)
+      sx = 0; sz = 0
+      if (cellb(k) < g%ncell) then
+        call cell_ranges(g, cstf, cellb(k), first, last)
+        do row = 1, STENCIL_ROWS
+          do a = first(row), last(row)
+            dxab = xf(a) - xb(k)
+            dzab = zf(a) - zb(k)
+            r2 = dxab * dxab + dzab * dzab
+#ifdef BC_DBC
+            q = sqrt(r2) * hinv
+            fk = KF(q)
+            gx = fk * dxab
+            gz = fk * dzab
+            duab = uf(a) - ub(k)
+            dwab = wf(a) - wb(k)
+            vdr = duab * dxab + dwab * dzab
+            mu = h * vdr / (r2 + prm%eta2)
+#ifdef VISC_ART
+            press = pof(a) + pob(k) + merge(-prm%alpha * (csf(a) + csb(k)) * mu / (rhof(a) + rhob(k)), &
+                                            0.0_dp, vdr < 0.0_dp)
+#else
+            press = pof(a) + pob(k)
+            visc = 4.0_dp * prm%nu0 * (dxab * gx + dzab * gz) / ((rhof(a) + rhob(k)) * (r2 + prm%eta2))
+            sx = sx + scale * visc * duab
+            sz = sz + scale * visc * dwab
+#endif
+#ifdef TENSILE
+            wq = KW(q) * winv
+            wq = wq * wq
+            press = press + (tnf(a) + tnb(k)) * wq * wq
+#endif
+            sx = sx - scale * press * gx
+            sz = sz - scale * press * gz
+#else
+            psi = dxab * nxb(k) + dzab * nzb(k)
+            xi = dxab * txb(k) + dzab * tzb(k)
+            uperp = (uf(a) - ub(k)) * nxb(k) + (wf(a) - wb(k)) * nzb(k)
+            fm = repulsive_magnitude(psi, xi, dbb(k), zf(a) - prm%swl_z, uperp, csf(a), h, prm%swl_depth, &
+                                     prm%c0, prm%kperp, prm%mk_coef)
+            fk = KF(sqrt(r2) * hinv) * dbb(k) * r2 / (r2 + prm%eta2)
+            sx = sx + fm * nxb(k) + wscale * fk * (uf(a) - ub(k))
+            sz = sz + fm * nzb(k) + wscale * fk * (wf(a) - wb(k))
+#endif
+          end do
+        end do
+      end if
+      fbx(i) = -prm%mass * sx
+      fbz(i) = -prm%mass * sz
+    end do
+    !$omp end parallel do
+  end subroutine BFORCE_NAME

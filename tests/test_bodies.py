@@ -1,0 +1,174 @@
+"""Floating rigid bodies: mass properties against closed forms, rigid motion,
+action and reaction between fluid and body, buoyancy against Archimedes, and
+the degree-of-freedom constraints."""
+import math
+
+import numpy as np
+import pytest
+
+from sphflume import _core
+from sphflume import layout as L
+from sphflume.case import Body, load_case
+from sphflume.core import Simulation
+from sphflume.gauges import surface_elevation
+from sphflume.scene import archimedes_draft, body_particles, body_state_row, build_scene
+
+from conftest import ROOT
+
+BOX_CASE = ROOT / "cases" / "floating_box.toml"
+
+
+def box_case(*overrides):
+    return load_case(BOX_CASE, ["output.progress=false", *overrides])
+
+
+# ---------------------------------------------------------------- geometry
+def test_mass_properties_of_a_rectangle():
+    # closed forms: m = rho w h, I = m (w^2 + h^2) / 12; the sampled integral is
+    # good to O(1/n^2) with n = 600 samples a side, so 1e-5 relative is ample
+    case = box_case()
+    b = case.bodies[0]
+    row = body_state_row(case, b)
+    m = 500.0 * 0.2 * 0.1
+    assert row[L.YMASS] == pytest.approx(m, rel=1e-12)
+    assert row[L.YINERTIA] == pytest.approx(m * (0.2 ** 2 + 0.1 ** 2) / 12, rel=1e-5)
+    assert (row[L.YSURGE], row[L.YHEAVE], row[L.YPITCH]) == (0.0, 1.0, 0.0)
+
+
+def test_archimedes_draft_of_rounded_box():
+    # a box of half the water's density floats at half its height (sharp corners,
+    # by symmetry also with rounded ones); 300 kg/m^3 and sharp corners: 0.3 h.
+    # Resolution of the sampled draft: height / 600.
+    b = Body(name="b", x=0.5, width=0.2, height=0.1, density=500.0)
+    assert archimedes_draft(b, 1000.0) == pytest.approx(0.05, abs=0.1 / 600)
+    b = Body(name="b", x=0.5, width=0.2, height=0.1, density=500.0, corner_radius=0.03)
+    assert archimedes_draft(b, 1000.0) == pytest.approx(0.05, abs=0.1 / 600)
+    b = Body(name="b", x=0.5, width=0.2, height=0.1, density=300.0)
+    assert archimedes_draft(b, 1000.0) == pytest.approx(0.03, abs=0.1 / 600)
+
+
+@pytest.mark.parametrize("model", ["dbc", "repulsive"])
+@pytest.mark.parametrize("radius", [0.0, 0.03])
+def test_body_particles_lie_inside_the_outline(model, radius):
+    # every body particle sits dx/2 (repulsive: exactly; DBC: at least) inside the outline,
+    # and repulsive normals are unit vectors pointing out of the body
+    case = box_case(f'boundary.model="{model}"', f"body[0].corner_radius={radius}")
+    b, dx = case.bodies[0], case.resolution.dx
+    from sphflume.scene import box_distance
+    rows = body_particles(case, b, 1)
+    d = box_distance(rows[:, L.BX0], rows[:, L.BZ0], b)
+    if model == "repulsive":
+        assert np.allclose(d, -0.5 * dx, atol=1e-12)
+        n = rows[:, [L.BNX0, L.BNZ0]]
+        assert np.allclose(np.hypot(n[:, 0], n[:, 1]), 1.0)
+        # outward: moving along the normal increases the distance to the outline
+        d2 = box_distance(rows[:, L.BX0] + 1e-4 * n[:, 0], rows[:, L.BZ0] + 1e-4 * n[:, 1], b)
+        assert np.all(d2 > d)
+    else:
+        assert np.all(d <= -0.45 * dx) and np.all(d >= -case.boundary.layers * dx - 1e-12)
+    assert np.all(rows[:, L.BMOVE] == 2.0)
+
+
+# ---------------------------------------------------------------- action and reaction
+@pytest.mark.parametrize("model", ["dbc", "repulsive"])
+@pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
+@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
+def test_action_equals_reaction(kernel, viscosity, model):
+    # The force the fluid applies to the body (summed over body particles in the
+    # body loop) must equal minus the force the body applies to the fluid: the
+    # change in sum(m a) over the fluid when the body particles are removed.
+    # Compared at several states of a moving run; the two sums differ only in
+    # the order of additions, so the tolerance is round-off: 1e-9 of the body's weight.
+    case = box_case("resolution.dx=0.02", f'physics.kernel="{kernel}"', f'physics.viscosity="{viscosity}"',
+                    f'boundary.model="{model}"', "physics.nu=1e-3", "body[0].dof=\"surge heave pitch\"",
+                    "body[0].draft=0.02")
+    sim = Simulation(build_scene(case))
+    weight = sim.bodies[0, L.YMASS] * 9.81
+    not_body = sim.boundary_kind != L.KIND_BODY
+    for t in (0.02, 0.05, 0.1):
+        rep = sim.advance(t)
+        assert not rep.failed, sim.failure_message(rep)
+        r = sim.rates()
+        f_body = r["body_force"][0]
+        walls_only = np.asfortranarray(sim.boundary_state()[not_body])
+        ax0, az0, *_ = _core.sph_rates(sim.fluid_state(), walls_only, np.zeros((0, L.N_BODY_COLS), order="F"),
+                                       sim.rp, sim.ip)
+        m = sim.mass
+        fx_on_fluid = m * float(np.sum(r["ax"] - ax0))
+        fz_on_fluid = m * float(np.sum(r["az"] - az0))
+        assert abs(f_body[1]) > 0.1 * weight    # the body is loaded
+        assert f_body[0] == pytest.approx(-fx_on_fluid, abs=1e-9 * weight)
+        assert f_body[1] == pytest.approx(-fz_on_fluid, abs=1e-9 * weight)
+
+
+# ---------------------------------------------------------------- buoyancy
+def settle(density: float, start_draft: float, t_end: float = 3.0):
+    """Release the box at rest at start_draft (on a lattice line, so the first fluid
+    row sits dx/2 below it), run t_end, return the draft over the last second,
+    measured from the free surface at two gauges away from the box."""
+    case = box_case("water[0].height=0.3", f"body[0].density={density}", f"body[0].draft={start_draft}",
+                    f"time.t_end={t_end}")
+    b, dx = case.bodies[0], case.resolution.dx
+    sim = Simulation(build_scene(case))
+    x0, th0 = sim.bodies[0, L.YX], sim.bodies[0, L.YTH]
+    drafts, xs, ths = [], [], []
+    while sim.t < t_end - 1e-12:
+        rep = sim.advance(min(sim.t + 0.02, t_end))
+        assert not rep.failed, sim.failure_message(rep)
+        xs.append(sim.bodies[0, L.YX])
+        ths.append(sim.bodies[0, L.YTH])
+        if sim.t > t_end - 1.0:
+            f = sim.fluid
+            act = sim.active_mask()
+            level = case.still_water_level + np.mean([
+                surface_elevation(f[act, L.FX], f[act, L.FZ], sim.mass / f[act, L.FRHO], xg, case.h,
+                                  L.KERNELS[case.physics.kernel], case.still_water_level, dx / 5)
+                for xg in (0.15, 0.85)])
+            drafts.append(level - (sim.bodies[0, L.YZ] - 0.5 * b.height))
+    return dict(draft=float(np.mean(drafts)), archimedes=archimedes_draft(b, case.physics.rho0),
+                x=np.array(xs), theta=np.array(ths), x0=x0, theta0=th0)
+
+
+@pytest.fixture(scope="module", params=[(500.0, 0.04), (300.0, 0.02)], ids=["rho500", "rho300"])
+def settled(request):
+    density, start = request.param
+    return density, settle(density, start)
+
+
+@pytest.mark.slow
+def test_buoyancy_draft_matches_archimedes(settled):
+    # the issue's criterion: the settled draft within 3% of Archimedes' (DBC walls and body)
+    density, r = settled
+    assert r["draft"] == pytest.approx(r["archimedes"], rel=0.03), (density, r["draft"], r["archimedes"])
+
+
+@pytest.mark.slow
+def test_heave_only_keeps_x_and_theta_exactly(settled):
+    # with heave alone, surge and pitch never change: bit-for-bit equal to the start
+    _, r = settled
+    assert np.all(r["x"] == r["x0"]) and np.all(r["theta"] == r["theta0"])
+
+
+def test_pitch_keeps_the_body_rigid():
+    # a body free in all three modes, released tilted-off: distances between its
+    # particles stay what they were (rigid placement), to round-off
+    case = box_case("resolution.dx=0.02", 'body[0].dof="surge heave pitch"', "body[0].draft=0.02",
+                    "body[0].corner_radius=0.02")
+    sim = Simulation(build_scene(case))
+    sim.bodies[0, L.YOM] = 0.5
+    body = sim.boundary_kind == L.KIND_BODY
+
+    def pair_distances():
+        b = sim.boundary_state()[body]
+        return np.hypot(b[:, None, L.BX] - b[None, :, L.BX], b[:, None, L.BZ] - b[None, :, L.BZ])
+
+    d0 = pair_distances()
+    rep = sim.advance(0.2)
+    assert not rep.failed, sim.failure_message(rep)
+    assert abs(sim.bodies[0, L.YTH]) > 1e-3   # it did turn
+    assert np.allclose(pair_distances(), d0, atol=1e-12)
+    b = sim.boundary_state()[body]
+    c, s = math.cos(sim.bodies[0, L.YTH]), math.sin(sim.bodies[0, L.YTH])
+    ox, oz = b[:, L.BX0], b[:, L.BZ0]
+    assert np.allclose(b[:, L.BX], sim.bodies[0, L.YX] + c * ox - s * oz, atol=1e-12)
+    assert np.allclose(b[:, L.BZ], sim.bodies[0, L.YZ] + s * ox + c * oz, atol=1e-12)
