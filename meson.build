@@ -86,5 +86,6 @@ py.install_sources(
     'python/sphflume/gauges.py',
     'python/sphflume/wave_analysis.py',
     'python/sphflume/cli.py',
+    'python/sphflume/body_analysis.py',
   ),
   subdir : 'sphflume')

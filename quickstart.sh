@@ -39,6 +39,6 @@ case "$mode" in
     exec $VPY -m pytest -q ;;
   run)
     mkdir -p runs
-    # The main job. Until the floating-breakwater case lands, the dam break runs here.
-    exec .venv/bin/sphflume run cases/dam_break.toml -o runs/dam_break.h5 --overwrite --plot ;;
+    # The main job: the paper's pile-supported floating breakwater at the coarse default resolution
+    exec .venv/bin/sphflume run cases/floating_breakwater.toml -o runs/floating_breakwater.h5 --overwrite --plot ;;
 esac

@@ -2,6 +2,7 @@
 
     sphflume run CASE.toml [-o OUT.h5] [--dx DX] [--kernel K] [--t-end T] [--set SECTION.FIELD=VALUE ...]
     sphflume plot OUT.h5 [--field p|speed]
+    sphflume kernels CASE.toml [-o DIR] [--dx DX] [...]   the case with each kernel, records overlaid
     sphflume check CASE.toml [overrides]
 
 Exit status: 0 success, 2 invalid input (the message names the field and the
@@ -55,6 +56,13 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--plot", action="store_true", help="draw the standard plots after the run")
     c = sub.add_parser("check", help="validate a case file without running it")
     _add_case_args(c)
+    k = sub.add_parser("kernels", help="run a case with the Gaussian, cubic and Wendland kernels and overlay "
+                                      "the wave and heave records (the paper's figures 5-7)")
+    _add_case_args(k)
+    k.add_argument("-o", "--output-dir", default="runs/kernels", help="directory for the three runs and plots")
+    k.add_argument("--kernels", default="gaussian,cubic,wendland", help="comma-separated kernels to run")
+    k.add_argument("--overwrite", action="store_true", help="replace existing runs (default: reuse them)")
+    k.add_argument("--no-progress", action="store_true", help="no progress bar")
     pl = sub.add_parser("plot", help="draw snapshots and energy history of a run file as PNG")
     pl.add_argument("run_file", help="an OUT.h5 written by 'sphflume run'")
     pl.add_argument("--field", choices=("p", "speed"), default="p", help="colour particles by this")
@@ -63,12 +71,61 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _plot(run_file: Path, field: str, count: int) -> list[Path]:
-    from .plots import plot_energy, plot_gauges, plot_snapshots
+    from .plots import plot_body_fields, plot_energy, plot_gauges, plot_heave, plot_snapshots, plot_wave_at_body
     stem = run_file.with_suffix("")
     out = [plot_snapshots(run_file, f"{stem}_snapshots_{field}.png", field=field, count=count),
-           plot_energy(run_file, f"{stem}_energy.png")]
-    gauges = plot_gauges(run_file, f"{stem}_gauges.png")
-    return out + ([gauges] if gauges else [])
+           plot_energy(run_file, f"{stem}_energy.png"),
+           plot_gauges(run_file, f"{stem}_gauges.png"),
+           plot_wave_at_body([run_file], ["sphflume"], f"{stem}_wave_at_body.png"),
+           plot_heave([run_file], ["sphflume"], f"{stem}_heave.png"),
+           plot_body_fields(run_file, f"{stem}_body_fields.png")]
+    return [p for p in out if p is not None]
+
+
+def _print_body_summary(run_file: Path) -> None:
+    import h5py
+    with h5py.File(run_file, "r") as f:
+        if "bodies" not in f or not len(f["bodies"]) or "wave_height" not in f.attrs:
+            return
+    from .body_analysis import body_response, peak_water_speed
+    r = body_response(run_file)
+    p = peak_water_speed(run_file)
+    print(f"body '{r.name}', steady window {r.window[0]:.2f}-{r.window[1]:.2f} s: heave peak-to-trough "
+          f"{r.heave_height * 100:.2f} cm (wave H = {r.wave_height * 100:.2f} cm, ratio {r.heave_height / r.wave_height:.2f}), "
+          f"heave period {r.heave_period:.3f} s, peak heave speed {r.peak_heave_speed:.3f} m/s; "
+          f"peak water speed near the body {p.speed:.3f} m/s at t = {p.time:.2f} s, "
+          f"({p.x:.3f}, {p.z:.3f}) m, {p.where}")
+
+
+def _run_kernels(args: argparse.Namespace) -> int:
+    from .case import load_case
+    from .errors import CaseError
+    from .plots import plot_heave, plot_wave_at_body
+    from .run import run_case
+    kernels = [k.strip() for k in args.kernels.split(",") if k.strip()]
+    outdir = Path(args.output_dir)
+    runs = []
+    for kern in kernels:
+        case = load_case(args.case, _overrides(args) + [f'physics.kernel="{kern}"'])
+        for w in case.warnings:
+            print(f"warning: {w}", file=sys.stderr)
+        out = outdir / f"{case.case.name}_{kern}.h5"
+        if out.exists() and not args.overwrite:
+            print(f"{out}: exists, reused (pass --overwrite to rerun)")
+        else:
+            print(f"running {case.case.name} with the {kern} kernel -> {out}")
+            res = run_case(case, out, progress=not args.no_progress and None)
+            print(f"  {res.steps} steps, {res.wall_seconds:.1f} s wall")
+        runs.append(out)
+        _print_body_summary(out)
+    if not runs:
+        raise CaseError(f"--kernels: no kernel given in {args.kernels!r}")
+    name = runs[0].stem.rsplit("_", 1)[0]
+    for p in (plot_wave_at_body(runs, kernels, outdir / f"{name}_kernels_wave.png"),
+              plot_heave(runs, kernels, outdir / f"{name}_kernels_heave.png")):
+        if p is not None:
+            print(p)
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -88,6 +145,8 @@ def main(argv: list[str] | None = None) -> int:
             for out in _plot(run_file, args.field, args.count):
                 print(out)
             return 0
+        if args.command == "kernels":
+            return _run_kernels(args)
         from .case import load_case
         case = load_case(args.case, _overrides(args))
         for w in case.warnings:
@@ -102,6 +161,7 @@ def main(argv: list[str] | None = None) -> int:
         res = run_case(case, out, progress=not args.no_progress and None)
         print(f"wrote {res.path} ({res.steps} steps, {res.n_fluid} fluid particles, {res.wall_seconds:.1f} s wall, "
               f"{res.particle_steps_per_second:.3g} particle-steps/s)")
+        _print_body_summary(out)
         if args.plot:
             for p in _plot(out, "p", 6):
                 print(p)

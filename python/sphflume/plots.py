@@ -129,3 +129,129 @@ def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
     fig.savefig(out, dpi=130)
     plt.close(fig)
     return out
+
+
+# ---------------------------------------------------------------- floating bodies
+def _theory_wave(f: h5py.File, x: float, t: np.ndarray, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Linear-theory eta at x from the arrival of the ramped wave, phase fitted to the record."""
+    import math
+    H, T, L = f.attrs["wave_height"], f.attrs["wave_period"], f.attrs["wavelength"]
+    k, w = 2 * math.pi / L, 2 * math.pi / T
+    kh = k * f.attrs["still_water_level"]
+    cg = 0.5 * (1 + 2 * kh / math.sinh(2 * kh)) * w / k
+    sel = t >= f.attrs["ramp_time"] + x / cg
+    tt = t[sel]
+    if not tt.size:
+        return tt, tt
+    phase = np.angle(np.nansum(eta[sel] * np.exp(-1j * (k * x - w * tt))))
+    return tt, 0.5 * H * np.cos(k * x - w * tt + phase)
+
+
+def plot_wave_at_body(run_files: list, labels: list[str], out: str | Path, gauge: str | None = None) -> Path | None:
+    """The paper's figure 5: the wave record at the body's gauge, each run against linear theory."""
+    fig, ax = plt.subplots(figsize=(9, 3.5), constrained_layout=True)
+    drawn = False
+    for k, (run, lab) in enumerate(zip(run_files, labels)):
+        with h5py.File(run, "r") as f:
+            if ("gauges" not in f or not len(f["gauges"]) or "wave_height" not in f.attrs
+                    or "bodies" not in f or not len(f["bodies"])):
+                continue
+            names = list(f["gauges"])
+            if gauge is None or gauge not in names:
+                # the gauge nearest the (first) body, else the last one
+                x_body = next(iter(f["bodies"].values())).attrs["x0"]
+                gauge = min(names, key=lambda n: abs(f["gauges"][n].attrs["x"] - x_body))
+            g = f["gauges"][gauge]
+            t, eta, x = g["time"][:], g["eta"][:], g.attrs["x"]
+            ax.plot(t, eta, lw=1.0, label=lab)
+            if k == 0:
+                tt, th = _theory_wave(f, x, t, eta)
+                ax.plot(tt, th, "k--", lw=0.9, label="linear theory")
+                H = f.attrs["wave_height"]
+                ax.axhline(0.5 * H, color="0.6", lw=0.6)
+                ax.axhline(-0.5 * H, color="0.6", lw=0.6)
+                ax.set_title(f"wave at gauge '{gauge}' (x = {x:g} m)")
+            drawn = True
+    if not drawn:
+        plt.close(fig)
+        return None
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("eta [m]")
+    ax.legend(fontsize=8, loc="upper left")
+    out = Path(out)
+    fig.savefig(out, dpi=130)
+    plt.close(fig)
+    return out
+
+
+def plot_heave(run_files: list, labels: list[str], out: str | Path, body: str | None = None) -> Path | None:
+    """The paper's figures 6 and 7: heave displacement and heave velocity of a body."""
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True, constrained_layout=True)
+    drawn = False
+    for run, lab in zip(run_files, labels):
+        with h5py.File(run, "r") as f:
+            if "bodies" not in f or not len(f["bodies"]):
+                continue
+            name = body if body is not None and body in f["bodies"] else next(iter(f["bodies"]))
+            g = f["bodies"][name]
+            t = g["time"][:]
+            a1.plot(t, g["z"][:] - g.attrs["z0"], lw=1.0, label=lab)
+            a2.plot(t, g["w"][:], lw=1.0, label=lab)
+            H = f.attrs.get("wave_height")
+            drawn = True
+    if not drawn:
+        plt.close(fig)
+        return None
+    if H is not None:
+        for v in (0.5 * H, -0.5 * H):
+            a1.axhline(v, color="0.6", lw=0.6)
+        a1.set_title(f"heave of '{name}' (grey: +-H/2 of the target wave, H = {H:g} m)")
+    a1.set_ylabel("heave displacement [m]")
+    a2.set_ylabel("heave velocity [m/s]")
+    a2.set_xlabel("t [s]")
+    a1.legend(fontsize=8, loc="upper left")
+    out = Path(out)
+    fig.savefig(out, dpi=130)
+    plt.close(fig)
+    return out
+
+
+def plot_body_fields(run_file: str | Path, out: str | Path, snapshot: int | None = None,
+                     reach: float = 0.5) -> Path | None:
+    """The paper's figure 8: speed, u and w of the water around the body at the
+    moment of largest heave (steady state)."""
+    from .body_analysis import largest_heave_snapshot
+    with h5py.File(run_file, "r") as f:
+        if "bodies" not in f or not len(f["bodies"]):
+            return None
+        i = largest_heave_snapshot(run_file) if snapshot is None else snapshot
+        g = next(iter(f["bodies"].values()))
+        x0, hw = g.attrs["x0"], 0.5 * g.attrs["width"]
+        kind = f["particles/kind"][:]
+        t = f["snapshots/time"][i]
+        x, z, u, w = (f["snapshots"][k][i] for k in ("x", "z", "u", "w"))
+        swl = f.attrs.get("still_water_level", float(np.max(z[kind == 0])))
+    win = (np.abs(x - x0) < hw + reach) & (z > swl - 2 * reach * 0.6) & (z < swl + 0.3 * reach)
+    fluid = win & (kind == 0)
+    solid = win & (kind != 0)
+    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True, constrained_layout=True)
+    speed = np.hypot(u, w)
+    for ax, (v, lab, cmap, sym) in zip(axes, ((speed, "|v| [m/s]", "viridis", False), (u, "u [m/s]", "RdBu_r", True),
+                                            (w, "w [m/s]", "RdBu_r", True))):
+        lim = float(np.percentile(np.abs(v[fluid]), 99.8)) if fluid.any() else 1.0
+        sc = ax.scatter(x[fluid], z[fluid], c=v[fluid], s=6, cmap=cmap, vmin=-lim if sym else 0.0, vmax=lim,
+                        linewidths=0)
+        ax.scatter(x[solid], z[solid], s=6, c="0.3", linewidths=0)
+        ax.set_aspect("equal")
+        ax.set_ylabel("z [m]")
+        fig.colorbar(sc, ax=ax, label=lab, shrink=0.9)
+        if not sym and fluid.any():
+            j = np.argmax(np.where(fluid, speed, -1.0))
+            ax.plot(x[j], z[j], "r+", ms=12, mew=2)
+            ax.set_title(f"t = {t:.3f} s (largest heave); max |v| = {speed[j]:.3f} m/s at "
+                         f"({x[j]:.3f}, {z[j]:.3f}) m", fontsize=9)
+    axes[-1].set_xlabel("x [m]")
+    out = Path(out)
+    fig.savefig(out, dpi=130)
+    plt.close(fig)
+    return out
