@@ -40,6 +40,7 @@ core_sources = files(
   'fortran/walls.f90',
   'fortran/paddle.f90',
   'fortran/bodies.f90',
+  'fortran/diagnostics.f90',
   'fortran/stepper.f90',
 )
 core_lib = static_library('sphcore', core_sources, interactions_src,
@@ -69,6 +70,20 @@ py.extension_module('_core',
   install : true,
   subdir : 'sphflume')
 
+# The standalone solver for long runs (no Python at run time). It needs HDF5's
+# Fortran library (Debian: libhdf5-dev, which ./quickstart.sh installs); without
+# it the Python package still builds and 'sphflume solve' explains what is missing.
+hdf5_dep = dependency('hdf5', language : 'fortran', required : false)
+if hdf5_dep.found()
+  executable('sphflume-solve', ['fortran/h5io.f90', 'fortran/standalone.f90'],
+    link_with : core_lib,
+    dependencies : [hdf5_dep, openmp_dep],
+    install : true,
+    install_dir : py.get_install_dir() / 'sphflume')
+else
+  message('HDF5 Fortran library not found: sphflume-solve is not built')
+endif
+
 py.install_sources(
   files(
     'python/sphflume/__init__.py',
@@ -87,5 +102,6 @@ py.install_sources(
     'python/sphflume/wave_analysis.py',
     'python/sphflume/cli.py',
     'python/sphflume/body_analysis.py',
+    'python/sphflume/standalone.py',
   ),
   subdir : 'sphflume')

@@ -14,6 +14,9 @@ PY=${PYTHON:-python3}
 missing=()
 command -v gfortran >/dev/null 2>&1 || missing+=(gfortran)
 command -v cc >/dev/null 2>&1 || missing+=(gcc)
+command -v pkg-config >/dev/null 2>&1 || missing+=(pkg-config)
+# HDF5's Fortran library and modules, for the standalone solver sphflume-solve
+ls /usr/include/hdf5/serial/hdf5.mod >/dev/null 2>&1 || missing+=(libhdf5-dev)
 "$PY" -c 'import venv, ensurepip' >/dev/null 2>&1 || missing+=(python3-venv)
 "$PY" -c 'import sysconfig, os, sys; sys.exit(not os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h")))' \
   || missing+=(python3-dev)

@@ -133,3 +133,17 @@ subroutine sph_rates(nf, fs, nb, bs, nbody, ys, nrp, rp, nip, ip, ax, az, drho, 
   if (nrp /= NRP_ .or. nip /= NIP_) error stop 'sph_rates: parameter layout differs between Python and Fortran'
   call evaluate_rates(nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, bforce)
 end subroutine sph_rates
+
+!> Free-surface elevation at x = xg from the particles (see diagnostics.f90).
+subroutine sph_surface_elevation(n, x, z, vol, xg, h, kernel, swl, dz, eta)
+  use kinds, only: dp
+  use diagnostics, only: surface_elevation
+  implicit none
+  integer, intent(in) :: n, kernel
+  real(dp), intent(in) :: x(n), z(n), vol(n), xg, h, swl, dz
+  real(dp), intent(out) :: eta
+  logical, allocatable :: active(:)
+  allocate (active(n))
+  active = .true.
+  eta = surface_elevation(n, x, z, vol, active, xg, h, kernel, swl, dz)
+end subroutine sph_surface_elevation

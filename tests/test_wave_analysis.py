@@ -41,3 +41,35 @@ def test_goda_suzuki_separates_incident_and_reflected(kr):
 def test_two_gauge_spacing_checked():
     with pytest.raises(ValueError, match="spacing"):
         reflection_two_gauges(np.arange(10.0), np.zeros(10), np.zeros(10), 0.65, 2 * math.pi / 1.3, 1.0)
+
+
+def _numpy_surface_elevation(x, z, vol, xg, h, kernel_id, swl, dz):
+    """Independent (numpy) version of the gauge: last upward crossing of phi = 1/2."""
+    from sphflume import _core
+    near = np.abs(x - xg) < 2.0 * h
+    xs, zs, vs = x[near], z[near], vol[near]
+    line = np.arange(zs.min() - 2 * h, zs.max() + 2 * h + dz, dz)
+    r = np.hypot(xs[None, :] - xg, zs[None, :] - line[:, None]).ravel()
+    w, _ = _core.sph_kernel(kernel_id, h, np.ascontiguousarray(r))
+    phi = (w.reshape(line.size, xs.size) * vs[None, :]).sum(axis=1)
+    i = np.nonzero(phi >= 0.5)[0][-1]
+    return line[i] + (phi[i] - 0.5) / (phi[i] - phi[i + 1]) * dz - swl
+
+
+@pytest.mark.parametrize("kernel_id", [1, 2, 3])
+@pytest.mark.parametrize("level", [0.3, 0.2937])
+def test_gauge_on_a_flat_lattice(kernel_id, level):
+    # Water of a square lattice up to `level`: the fluid fraction falls through 1/2
+    # at the lattice's edge (a half-plane of particles has phi = 1/2 on its edge),
+    # so eta is 0 to within a tenth of dx; and the core's gauge equals the numpy one
+    # to round-off (1e-12 m).
+    from sphflume.gauges import surface_elevation
+    dx = 0.01
+    h = 1.2 * np.sqrt(2) * dx
+    n = int(round(level / dx))
+    X, Z = np.meshgrid((np.arange(60) + 0.5) * dx, (np.arange(n) + 0.5) * dx)
+    top = n * dx
+    x, z, vol = X.ravel(), Z.ravel(), np.full(X.size, dx * dx)
+    eta = surface_elevation(x, z, vol, 0.3, h, kernel_id, top, dx / 5)
+    assert abs(eta) < 0.1 * dx
+    assert eta == pytest.approx(_numpy_surface_elevation(x, z, vol, 0.3, h, kernel_id, top, dx / 5), abs=1e-12)

@@ -2,6 +2,8 @@
 
     sphflume run CASE.toml [-o OUT.h5] [--dx DX] [--kernel K] [--t-end T] [--set SECTION.FIELD=VALUE ...]
     sphflume plot OUT.h5 [--field p|speed]
+    sphflume prepare CASE.toml -o RUN.h5                  input for the standalone solver
+    sphflume solve RUN.h5 [--resume]                      run it with sphflume-solve (no Python at run time)
     sphflume kernels CASE.toml [-o DIR] [--dx DX] [...]   the case with each kernel, records overlaid
     sphflume check CASE.toml [overrides]
 
@@ -56,6 +58,17 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--plot", action="store_true", help="draw the standard plots after the run")
     c = sub.add_parser("check", help="validate a case file without running it")
     _add_case_args(c)
+    pr = sub.add_parser("prepare", help="write RUN.h5 for the standalone solver (sphflume-solve RUN.h5)")
+    _add_case_args(pr)
+    pr.add_argument("-o", "--output", help="run file (default: runs/<case name>.h5)")
+    pr.add_argument("--overwrite", action="store_true", help="replace an existing file")
+    so = sub.add_parser("solve", help="run a prepared RUN.h5 with the standalone solver")
+    so.add_argument("run_file", help="a RUN.h5 written by 'sphflume prepare'")
+    so.add_argument("--resume", action="store_true", help="continue from RUN.h5.checkpoint after an interruption")
+    so.add_argument("--checkpoint-every", type=float, default=None, metavar="SECONDS",
+                    help="wall seconds between checkpoints (default 60; 0 = after every snapshot)")
+    so.add_argument("--threads", type=int, help="OpenMP threads")
+    so.add_argument("--plot", action="store_true", help="draw the standard plots after the run")
     k = sub.add_parser("kernels", help="run a case with the Gaussian, cubic and Wendland kernels and overlay "
                                       "the wave and heave records (the paper's figures 5-7)")
     _add_case_args(k)
@@ -147,6 +160,19 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         if args.command == "kernels":
             return _run_kernels(args)
+        if args.command == "solve":
+            from .standalone import read_status, run_solver
+            run_file = Path(args.run_file)
+            if not run_file.is_file():
+                raise CaseError(f"run_file: {str(run_file)!r} does not exist (write it with 'sphflume prepare')")
+            code = run_solver(run_file, resume=args.resume, checkpoint_every=args.checkpoint_every,
+                              threads=args.threads)
+            if code == 0:
+                _print_body_summary(run_file)
+                if args.plot:
+                    for p in _plot(run_file, "p", 6):
+                        print(p)
+            return {0: 0, 2: EXIT_INPUT, 3: EXIT_NUMERICS}.get(code, code)
         from .case import load_case
         case = load_case(args.case, _overrides(args))
         for w in case.warnings:
@@ -157,6 +183,11 @@ def main(argv: list[str] | None = None) -> int:
         out = Path(args.output) if args.output else Path("runs") / f"{case.case.name}.h5"
         if out.exists() and not args.overwrite:
             raise CaseError(f"output: {str(out)!r} exists; pass --overwrite to replace it")
+        if args.command == "prepare":
+            from .standalone import prepare_case
+            prepare_case(case, out)
+            print(f"wrote {out}; run it with: sphflume solve {out}  (or sphflume-solve {out})")
+            return 0
         from .run import run_case
         res = run_case(case, out, progress=not args.no_progress and None)
         print(f"wrote {res.path} ({res.steps} steps, {res.n_fluid} fluid particles, {res.wall_seconds:.1f} s wall, "

@@ -84,7 +84,7 @@ class RunWriter:
             grp = bodies.create_group(b.name)
             grp.attrs.update(dict(mass=sim.bodies[j, L.YMASS], inertia=sim.bodies[j, L.YINERTIA], width=b.width,
                                   height=b.height, corner_radius=b.corner_radius, dof=" ".join(b.dofs),
-                                  x0=sim.bodies[j, L.YX], z0=sim.bodies[j, L.YZ]))
+                                  x0=sim.bodies[j, L.YX], z0=sim.bodies[j, L.YZ], index=np.int32(j)))
             for name in ("time",) + tuple(BODY_FIELDS):
                 _appendable(grp, name)
         if case.wavemaker.type != "none":

@@ -1,0 +1,508 @@
+!> sphflume-solve: the standalone solver for long runs, no Python at run time.
+!>
+!>   sphflume prepare CASE.toml -o RUN.h5      (Python: scene, run-file skeleton, /solver)
+!>   sphflume-solve RUN.h5 [--resume] [--checkpoint-every SECONDS] [--quiet]
+!>
+!> It reads the initial state and output schedule from /solver, advances with the
+!> same stepper as the Python driver, in the same chunks between output times (so
+!> the records agree to round-off), and appends to the same datasets: snapshots,
+!> series, gauges, bodies. After a snapshot, when --checkpoint-every seconds of
+!> wall time have passed (default 60; 0 = every snapshot), the full state goes to
+!> RUN.h5.checkpoint (written beside it, then renamed into place). --resume
+!> restores the last checkpoint and cuts every record back to it, so a killed run
+!> continues as if it had never stopped. Exit status: 0 done, 2 bad arguments,
+!> 3 numerical failure (the last good state is the last snapshot), 4 I/O error.
+program sphflume_solve
+  use hdf5
+  use iso_fortran_env, only: real32, error_unit, output_unit
+  use kinds, only: dp
+  use params, only: NRP, NIP
+  use stepper, only: advance, NF_COLS, NB_COLS, NINFO, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
+  use bodies, only: NBODY_COLS
+  use eos, only: tait_b, tait_pressure
+  use diagnostics, only: surface_elevation, fluid_energies
+  use h5io
+  implicit none
+
+  integer, parameter :: MAX_STEPS = 200000
+  ! rp / ip indices used here (fortran/params.f90)
+  integer, parameter :: R_H = 1, R_DX = 2, R_MASS = 3, R_RHO0 = 4, R_C0 = 5, R_GAMMA = 6, R_GZ = 8, &
+                        R_SWL_Z = 13, R_XMIN = 15, R_XMAX = 16, R_ZMIN = 17, R_ZMAX = 18, R_DT_MIN = 20
+  integer, parameter :: I_KERNEL = 1
+
+  character(len=4096) :: run_path, arg, ckpt_path
+  logical :: resume, quiet
+  real(dp) :: ckpt_interval
+  integer(hid_t) :: file, solver
+  integer :: err, i, nf, nb, nbody, ngauge, status, nsteps, step, nargs
+  real(dp), allocatable :: fs(:, :), bs(:, :), ys(:, :), rp(:), gauge_x(:), dtlog(:)
+  integer, allocatable :: fid(:), bid(:), ip(:), body_row(:)
+  character(len=128), allocatable :: gauge_names(:), body_names(:)
+  real(dp) :: t, dt, t_end, snap_dt, sample_dt, gauge_dt, body_dt, next_snap, next_sample, next_gauge, next_body
+  real(dp) :: target, t0, eps, info(NINFO), wall_start, wall_ckpt, progress_next
+  integer(8) :: clock0, clock_rate, clock_now
+  logical :: has_gauges, has_bodies
+
+  call parse_arguments()
+  call h5_start()
+  call h5fopen_f(trim(run_path), H5F_ACC_RDWR_F, file, err)
+  if (err < 0) call usage_error('cannot open ' // trim(run_path) // ' (write it with: sphflume prepare CASE.toml -o RUN.h5)')
+  if (.not. has_object(file, 'solver')) &
+    call usage_error(trim(run_path) // ' has no /solver group (write it with: sphflume prepare)')
+  call h5gopen_f(file, 'solver', solver, err)
+  call read_solver_input()
+  if (resume) call restore_checkpoint()
+
+  allocate (dtlog(MAX_STEPS))
+  eps = 1.0e-12_dp * max(1.0_dp, t_end)
+  call system_clock(clock0, clock_rate)
+  wall_start = 0
+  wall_ckpt = 0
+  progress_next = 0.1_dp
+  call write_attr_string(file, 'status', 'running')
+
+  ! the same loop as python/sphflume/run.py, so both call advance() with the same targets
+  do while (t < t_end)
+    target = min(next_snap, next_sample, merge(next_gauge, t_end, has_gauges), &
+                 merge(next_body, t_end, has_bodies), t_end)
+    t0 = t
+    call advance(nf, fs, fid, nb, bs, bid, nbody, ys, rp, ip, t, dt, step, target, MAX_STEPS, dtlog, nsteps, &
+                 status, info)
+    call write_steps(t0, dtlog(1:nsteps))
+    if (status >= STATUS_NONFINITE) then
+      call write_snapshot()
+      call write_attr_string(file, 'status', 'failed')
+      call write_attr_string(file, 'message', trim(failure_message()))
+      call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
+      write (error_unit, '(a)') 'simulation failed: ' // trim(failure_message())
+      call finish_file()
+      error stop 3
+    end if
+    if (t >= next_sample - eps) then
+      call write_sample()
+      next_sample = next_sample + sample_dt
+    end if
+    if (has_gauges .and. t >= next_gauge - eps) then
+      call write_gauges()
+      next_gauge = next_gauge + gauge_dt
+    end if
+    if (has_bodies .and. t >= next_body - eps) then
+      call write_bodies()
+      next_body = next_body + body_dt
+    end if
+    if (t >= next_snap - eps .or. t >= t_end) then
+      call write_snapshot()
+      next_snap = next_snap + snap_dt
+      call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
+      if (wall_seconds() - wall_ckpt >= ckpt_interval .and. t < t_end) then
+        call write_checkpoint()
+        wall_ckpt = wall_seconds()
+      end if
+    end if
+    call report_progress()
+  end do
+
+  call write_attr_string(file, 'status', 'completed')
+  call write_attr_string(file, 'message', '')
+  call write_attr_real(file, 'wall_seconds', wall_seconds())
+  call write_attr_real(file, 'steps', real(step, dp))
+  call write_attr_string(file, 'solver', 'sphflume-solve')
+  call finish_file()
+  if (.not. quiet) write (output_unit, '(a, i0, a, f0.1, a)') 'wrote ' // trim(run_path) // ' (', step, &
+    ' steps, ', wall_seconds(), ' s wall)'
+
+contains
+
+  subroutine parse_arguments()
+    character(len=64) :: val
+    integer :: k, ios
+    resume = .false.
+    quiet = .false.
+    ckpt_interval = 60.0_dp
+    run_path = ''
+    nargs = command_argument_count()
+    k = 1
+    do while (k <= nargs)
+      call get_command_argument(k, arg)
+      select case (trim(arg))
+      case ('--resume')
+        resume = .true.
+      case ('--quiet')
+        quiet = .true.
+      case ('--checkpoint-every')
+        k = k + 1
+        call get_command_argument(k, val)
+        read (val, *, iostat=ios) ckpt_interval
+        if (ios /= 0 .or. ckpt_interval < 0) call usage_error('--checkpoint-every: expected seconds >= 0, got "' &
+                                                             // trim(val) // '"')
+      case ('-h', '--help')
+        write (output_unit, '(a)') 'usage: sphflume-solve RUN.h5 [--resume] [--checkpoint-every SECONDS] [--quiet]'
+        write (output_unit, '(a)') '  RUN.h5 is written by: sphflume prepare CASE.toml -o RUN.h5'
+        write (output_unit, '(a)') '  --resume            continue from RUN.h5.checkpoint after an interruption'
+        write (output_unit, '(a)') '  --checkpoint-every  wall seconds between checkpoints (default 60, 0 = every snapshot)'
+        stop
+      case default
+        if (arg(1:1) == '-' .or. len_trim(run_path) > 0) call usage_error('unknown argument "' // trim(arg) // '"')
+        run_path = arg
+      end select
+      k = k + 1
+    end do
+    if (len_trim(run_path) == 0) call usage_error('missing RUN.h5 (see --help)')
+    ckpt_path = trim(run_path) // '.checkpoint'
+  end subroutine parse_arguments
+
+  subroutine usage_error(msg)
+    character(*), intent(in) :: msg
+    write (error_unit, '(a)') 'error: ' // msg
+    error stop 2
+  end subroutine usage_error
+
+  real(dp) function wall_seconds()
+    call system_clock(clock_now)
+    wall_seconds = real(clock_now - clock0, dp) / real(clock_rate, dp) + wall_start
+  end function wall_seconds
+
+  subroutine read_solver_input()
+    real(dp), allocatable :: a(:, :)
+    integer(hid_t) :: grp
+    integer :: j
+    call read_real_2d(solver, 'fluid', fs)
+    call read_int_1d(solver, 'fluid_id', fid)
+    call read_real_2d(solver, 'boundary', bs)
+    call read_int_1d(solver, 'boundary_id', bid)
+    call read_real_2d(solver, 'bodies', a)
+    call read_real_1d(solver, 'rp', rp)
+    call read_int_1d(solver, 'ip', ip)
+    nf = size(fs, 1)
+    nb = size(bs, 1)
+    if (size(fs, 2) /= NF_COLS .or. size(bs, 2) /= NB_COLS .or. size(rp) /= NRP .or. size(ip) /= NIP) &
+      call usage_error('the /solver layout of ' // trim(run_path) // ' is not this build''s; prepare it again')
+    nbody = size(a, 1)
+    if (size(a, 2) /= NBODY_COLS) nbody = 0
+    allocate (ys(nbody, NBODY_COLS))
+    if (nbody > 0) ys = a
+    t = read_attr_real(solver, 't')
+    dt = read_attr_real(solver, 'dt')
+    step = read_attr_int(solver, 'step')
+    t_end = read_attr_real(solver, 't_end')
+    snap_dt = read_attr_real(solver, 'snapshot_every')
+    sample_dt = read_attr_real(solver, 'sample_every')
+    gauge_dt = read_attr_real(solver, 'gauge_every')
+    body_dt = read_attr_real(solver, 'body_every')
+    next_snap = read_attr_real(solver, 'next_snapshot')
+    next_sample = read_attr_real(solver, 'next_sample')
+    next_gauge = read_attr_real(solver, 'next_gauge')
+    next_body = read_attr_real(solver, 'next_body')
+    call group_member_names(file, 'gauges', gauge_names)
+    ngauge = size(gauge_names)
+    allocate (gauge_x(ngauge))
+    do j = 1, ngauge
+      call h5gopen_f(file, 'gauges/' // trim(gauge_names(j)), grp, err)
+      gauge_x(j) = read_attr_real(grp, 'x')
+      call h5gclose_f(grp, err)
+    end do
+    call group_member_names(file, 'bodies', body_names)
+    allocate (body_row(size(body_names)))
+    do j = 1, size(body_names)
+      call h5gopen_f(file, 'bodies/' // trim(body_names(j)), grp, err)
+      body_row(j) = read_attr_int(grp, 'index') + 1
+      call h5gclose_f(grp, err)
+    end do
+    has_gauges = ngauge > 0
+    has_bodies = nbody > 0
+  end subroutine read_solver_input
+
+  ! ------------------------------------------------------------------ output
+  subroutine write_steps(t_start, dts)
+    real(dp), intent(in) :: t_start, dts(:)
+    real(dp) :: times(size(dts)), s
+    integer :: k
+    s = 0
+    do k = 1, size(dts)
+      s = s + dts(k)
+      times(k) = t_start + s
+    end do
+    call append_real_1d(file, 'series/step_time', times)
+    call append_real_1d(file, 'series/dt', dts)
+  end subroutine write_steps
+
+  logical function active(a)
+    integer, intent(in) :: a
+    active = fs(a, 1) >= rp(R_XMIN) .and. fs(a, 1) <= rp(R_XMAX) .and. fs(a, 2) >= rp(R_ZMIN) &
+             .and. fs(a, 2) <= rp(R_ZMAX)
+  end function active
+
+  subroutine write_snapshot()
+    real(real32), allocatable :: row(:)
+    real(dp) :: b
+    integer :: col, k
+    character(len=3), parameter :: names(5) = ['x  ', 'z  ', 'u  ', 'w  ', 'rho']
+    allocate (row(nf + nb))
+    call append_real_1d(file, 'snapshots/time', [t])
+    do col = 1, 5
+      do k = 1, nf
+        row(fid(k)) = real(fs(k, col), real32)
+      end do
+      do k = 1, nb
+        row(nf + bid(k)) = real(bs(k, col), real32)
+      end do
+      call append_real32_row(file, 'snapshots/' // trim(names(col)), row)
+    end do
+    b = tait_b(rp(R_RHO0), rp(R_C0), rp(R_GAMMA))
+    do k = 1, nf
+      row(fid(k)) = real(tait_pressure(fs(k, 5), rp(R_RHO0), b, rp(R_GAMMA)), real32)
+    end do
+    do k = 1, nb
+      row(nf + bid(k)) = real(tait_pressure(bs(k, 5), rp(R_RHO0), b, rp(R_GAMMA)), real32)
+    end do
+    call append_real32_row(file, 'snapshots/p', row)
+  end subroutine write_snapshot
+
+  subroutine write_sample()
+    logical :: act(nf)
+    real(dp) :: ke, pe, el
+    integer :: k
+    do k = 1, nf
+      act(k) = active(k)
+    end do
+    call fluid_energies(nf, fs(:, 3), fs(:, 4), fs(:, 2), fs(:, 5), act, rp(R_MASS), -rp(R_GZ), rp(R_RHO0), &
+                        rp(R_C0), rp(R_GAMMA), ke, pe, el)
+    call append_real_1d(file, 'series/time', [t])
+    call append_real_1d(file, 'series/kinetic', [ke])
+    call append_real_1d(file, 'series/potential', [pe])
+    call append_real_1d(file, 'series/elastic', [el])
+    call append_real_1d(file, 'series/total', [ke + pe + el])
+    call append_real_1d(file, 'series/front_x', [maxval(fs(:, 1), mask=act)])
+    call append_real_1d(file, 'series/top_z', [maxval(fs(:, 2), mask=act)])
+  end subroutine write_sample
+
+  subroutine write_gauges()
+    logical :: act(nf)
+    real(dp) :: vol(nf), eta
+    integer :: k, j
+    do k = 1, nf
+      act(k) = active(k)
+    end do
+    vol = rp(R_MASS) / fs(:, 5)
+    do j = 1, ngauge
+      eta = surface_elevation(nf, fs(:, 1), fs(:, 2), vol, act, gauge_x(j), rp(R_H), ip(I_KERNEL), &
+                              rp(R_SWL_Z), rp(R_DX) / 5.0_dp)
+      call append_real_1d(file, 'gauges/' // trim(gauge_names(j)) // '/time', [t])
+      call append_real_1d(file, 'gauges/' // trim(gauge_names(j)) // '/eta', [eta])
+    end do
+  end subroutine write_gauges
+
+  subroutine write_bodies()
+    ! columns of fortran/bodies.f90 in the order of python/sphflume/output.py BODY_FIELDS
+    character(len=6), parameter :: names(9) = ['x     ', 'z     ', 'theta ', 'u     ', 'w     ', 'omega ', &
+                                               'fx    ', 'fz    ', 'moment']
+    integer, parameter :: cols(9) = [1, 2, 3, 4, 5, 6, 12, 13, 14]
+    integer :: j, c
+    character(len=:), allocatable :: base
+    do j = 1, size(body_names)
+      base = 'bodies/' // trim(body_names(j)) // '/'
+      call append_real_1d(file, base // 'time', [t])
+      do c = 1, 9
+        call append_real_1d(file, base // trim(names(c)), [ys(body_row(j), cols(c))])
+      end do
+    end do
+  end subroutine write_bodies
+
+  function failure_message() result(msg)
+    character(len=512) :: msg
+    select case (status)
+    case (STATUS_NONFINITE)
+      write (msg, '(a, i0, a, es12.5, a, es12.5, a, es13.6, a)') 'a non-finite (NaN or Inf) rate appeared: particle ', &
+        nint(info(5)), ' at x = ', info(6), ' m, z = ', info(7), ' m, t = ', info(8), &
+        ' s. Try: lower time.cfl or raise physics.coef_sound / physics.alpha.'
+    case (STATUS_DT_COLLAPSE)
+      write (msg, '(a, es13.6, a, es10.3, a, es10.3, a)') 'the time step collapsed: t = ', info(8), ' s, dt = ', &
+        min(info(9), info(12)), ' s below the limit ', rp(R_DT_MIN), &
+        ' s. Try: lower time.cfl, raise physics.alpha, or relax time.dt_min_fraction.'
+    case (STATUS_LOST)
+      write (msg, '(a, i0, a, es13.6, a)') 'too many particles left the domain: ', nint(info(3)), &
+        ' fluid particles are outside at t = ', info(8), &
+        ' s. Try: check the walls (boundary.model) and time.cfl, or raise time.max_out_fraction.'
+    case default
+      write (msg, '(a, i0)') 'status ', status
+    end select
+  end function failure_message
+
+  subroutine report_progress()
+    real(dp) :: el, eta
+    if (quiet) return
+    if (t / t_end + 1.0e-12_dp < progress_next .and. t < t_end) return
+    el = wall_seconds()
+    eta = merge(el * (t_end - t) / max(t, 1.0e-30_dp), 0.0_dp, t > 0)
+    write (output_unit, '(f6.1, a, es11.4, a, es11.4, a, i0, a, es9.2, a, f0.0, a)') 100 * t / t_end, &
+      '%  t = ', t, ' / ', t_end, ' s  steps ', step, '  dt ', dt, '  ETA ', eta, ' s'
+    flush (output_unit)
+    do while (progress_next <= t / t_end + 1.0e-12_dp)
+      progress_next = progress_next + 0.1_dp
+    end do
+  end subroutine report_progress
+
+  subroutine finish_file()
+    call write_xdmf()
+    call h5gclose_f(solver, err)
+    call h5fclose_f(file, err)
+    call h5_stop()
+  end subroutine finish_file
+
+  !> The same XDMF sidecar as python/sphflume/output.py writes.
+  subroutine write_xdmf()
+    real(dp), allocatable :: times(:)
+    character(len=4096) :: xpath, name
+    character(len=32) :: si, sn, ss
+    integer :: u, k, n, slash, dot
+    character(len=4), parameter :: attrs(4) = ['u   ', 'w   ', 'rho ', 'p   ']
+    integer :: a
+    call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
+    call read_real_1d(file, 'snapshots/time', times)
+    n = nf + nb
+    slash = index(run_path, '/', back=.true.)
+    name = run_path(slash + 1:)
+    dot = index(run_path, '.', back=.true.)
+    if (dot > slash) then
+      xpath = run_path(:dot - 1) // '.xdmf'
+    else
+      xpath = trim(run_path) // '.xdmf'
+    end if
+    write (sn, '(i0)') n
+    write (ss, '(i0)') size(times)
+    open (newunit=u, file=trim(xpath), status='replace', action='write')
+    write (u, '(a)') '<?xml version="1.0" ?>'
+    write (u, '(a)', advance='no') '<Xdmf Version="2.0"><Domain><Grid Name="particles" GridType="Collection" ' // &
+      'CollectionType="Temporal">'
+    write (u, '(a)') ''
+    do k = 1, size(times)
+      write (si, '(i0)') k - 1
+      write (u, '(a, es16.9, a)', advance='no') '<Grid Name="t' // trim(si) // '" GridType="Uniform"><Time Value="', &
+        times(k), '"/>'
+      write (u, '(a)', advance='no') '<Topology TopologyType="Polyvertex" NumberOfElements="' // trim(sn) // '"/>'
+      write (u, '(a)', advance='no') '<Geometry GeometryType="X_Y_Z">' // slab('x', si, sn, ss, name) // '<DataItem Dimensions="' // &
+        trim(sn) // '" NumberType="Float" Precision="4" Format="HDF">' // trim(name) // ':/particles/zero' // &
+        '</DataItem>' // slab('z', si, sn, ss, name) // '</Geometry>'
+      do a = 1, 4
+        write (u, '(a)', advance='no') '<Attribute Name="' // trim(attrs(a)) // &
+          '" AttributeType="Scalar" Center="Node">' // slab(trim(attrs(a)), si, sn, ss, name) // '</Attribute>'
+      end do
+      write (u, '(a)') '<Attribute Name="kind" AttributeType="Scalar" Center="Node"><DataItem Dimensions="' // &
+        trim(sn) // '" NumberType="Int" Precision="1" Format="HDF">' // trim(name) // &
+        ':/particles/kind</DataItem></Attribute></Grid>'
+    end do
+    write (u, '(a)') '</Grid></Domain></Xdmf>'
+    close (u)
+  end subroutine write_xdmf
+
+  !> One row of a snapshot dataset as an XDMF hyperslab.
+  function slab(field, si, sn, ss, name) result(s)
+    character(*), intent(in) :: field, si, sn, ss, name
+    character(len=:), allocatable :: s
+    s = '<DataItem ItemType="HyperSlab" Dimensions="1 ' // trim(sn) // '" Type="HyperSlab">' // &
+        '<DataItem Dimensions="3 2" Format="XML">' // trim(si) // ' 0 1 1 1 ' // trim(sn) // '</DataItem>' // &
+        '<DataItem Dimensions="' // trim(ss) // ' ' // trim(sn) // '" NumberType="Float" Precision="4" ' // &
+        'Format="HDF">' // trim(name) // ':/snapshots/' // field // '</DataItem></DataItem>'
+  end function slab
+
+  ! ------------------------------------------------------------------ checkpoints
+  !> Row counts of every record, so that a resume cuts them back to this moment.
+  subroutine record_counts(counts)
+    integer, intent(out) :: counts(5)
+    counts(1) = dataset_rows(file, 'snapshots/time')
+    counts(2) = dataset_rows(file, 'series/step_time')
+    counts(3) = dataset_rows(file, 'series/time')
+    counts(4) = 0
+    if (ngauge > 0) counts(4) = dataset_rows(file, 'gauges/' // trim(gauge_names(1)) // '/time')
+    counts(5) = 0
+    if (size(body_names) > 0) counts(5) = dataset_rows(file, 'bodies/' // trim(body_names(1)) // '/time')
+  end subroutine record_counts
+
+  subroutine write_checkpoint()
+    integer(hid_t) :: ck
+    integer :: counts(5), ios
+    character(len=4200) :: tmp
+    tmp = trim(ckpt_path) // '.tmp'
+    call record_counts(counts)
+    call h5fcreate_f(trim(tmp), H5F_ACC_TRUNC_F, ck, err)
+    call check(err, 'creating ' // trim(tmp))
+    call write_real_2d(ck, 'fluid', fs)
+    call write_int_1d(ck, 'fluid_id', fid)
+    call write_real_2d(ck, 'boundary', bs)
+    call write_int_1d(ck, 'boundary_id', bid)
+    call write_real_2d(ck, 'bodies', ys)
+    call write_int_1d(ck, 'counts', counts)
+    call write_int_1d(ck, 'step', [step])
+    call write_real_1d(ck, 'clock', [t, dt, next_snap, next_sample, next_gauge, next_body, wall_seconds()])
+    call h5fclose_f(ck, err)
+    call check(err, 'closing ' // trim(tmp))
+    ! rename into place (POSIX rename is atomic): a kill mid-write leaves the old checkpoint
+    call rename(trim(tmp), trim(ckpt_path), ios)
+    if (ios /= 0) then
+      write (error_unit, '(a)') 'sphflume-solve: cannot rename ' // trim(tmp) // ' to ' // trim(ckpt_path)
+      error stop 4
+    end if
+  end subroutine write_checkpoint
+
+  subroutine restore_checkpoint()
+    integer(hid_t) :: ck
+    integer, allocatable :: counts(:), st(:)
+    real(dp), allocatable :: clock(:), a(:, :)
+    logical :: exists
+    inquire (file=trim(ckpt_path), exist=exists)
+    if (.not. exists) then
+      write (output_unit, '(a)') 'no checkpoint ' // trim(ckpt_path) // '; starting from the beginning'
+      call truncate_all([1, 0, 1, merge(1, 0, ngauge > 0), merge(1, 0, size(body_names) > 0)])
+      return
+    end if
+    call h5fopen_f(trim(ckpt_path), H5F_ACC_RDONLY_F, ck, err)
+    call check(err, 'opening ' // trim(ckpt_path))
+    call read_real_2d(ck, 'fluid', fs)
+    call read_int_1d(ck, 'fluid_id', fid)
+    call read_real_2d(ck, 'boundary', bs)
+    call read_int_1d(ck, 'boundary_id', bid)
+    call read_real_2d(ck, 'bodies', a)
+    if (nbody > 0) ys = a
+    call read_int_1d(ck, 'counts', counts)
+    call read_int_1d(ck, 'step', st)
+    call read_real_1d(ck, 'clock', clock)
+    call h5fclose_f(ck, err)
+    step = st(1)
+    t = clock(1); dt = clock(2); next_snap = clock(3); next_sample = clock(4); next_gauge = clock(5)
+    next_body = clock(6); wall_start = clock(7)
+    call truncate_all(counts)
+    if (.not. quiet) write (output_unit, '(a, es13.6, a, i0)') 'resumed from ' // trim(ckpt_path) // ' at t = ', &
+      t, ' s, step ', step
+  end subroutine restore_checkpoint
+
+  !> Cut every record back to the row counts c (snapshots, steps, samples, gauges, bodies).
+  subroutine truncate_all(c)
+    integer, intent(in) :: c(5)
+    integer :: k, j
+    character(len=*), parameter :: series(9) = [character(len=9) :: 'step_time', 'dt', 'time', 'kinetic', &
+                                                'potential', 'elastic', 'total', 'front_x', 'top_z']
+    character(len=6), parameter :: body_fields(10) = ['time  ', 'x     ', 'z     ', 'theta ', 'u     ', &
+                                                      'w     ', 'omega ', 'fx    ', 'fz    ', 'moment']
+    character(len=3), parameter :: snaps(7) = ['tim', 'x  ', 'z  ', 'u  ', 'w  ', 'rho', 'p  ']
+    call truncate_rows(file, 'snapshots/time', c(1))
+    do k = 2, 7
+      call truncate_rows(file, 'snapshots/' // trim(snaps(k)), c(1))
+    end do
+    do k = 1, 2
+      call truncate_rows(file, 'series/' // trim(series(k)), c(2))
+    end do
+    do k = 3, 9
+      call truncate_rows(file, 'series/' // trim(series(k)), c(3))
+    end do
+    do j = 1, ngauge
+      call truncate_rows(file, 'gauges/' // trim(gauge_names(j)) // '/time', c(4))
+      call truncate_rows(file, 'gauges/' // trim(gauge_names(j)) // '/eta', c(4))
+    end do
+    do j = 1, size(body_names)
+      do k = 1, 10
+        call truncate_rows(file, 'bodies/' // trim(body_names(j)) // '/' // trim(body_fields(k)), c(5))
+      end do
+    end do
+  end subroutine truncate_all
+
+end program sphflume_solve

@@ -1,0 +1,111 @@
+"""The standalone solver (sphflume-solve) against the Python driver, and a run
+killed with SIGKILL then resumed against an uninterrupted one. Both compare the
+records bit for bit: the two drivers call the same stepper with the same
+chunks, and a checkpoint holds the full state in double precision in the
+stepper's own particle order, so any difference is a bug, not round-off."""
+import os
+import signal
+import subprocess
+import time
+
+import h5py
+import numpy as np
+import pytest
+
+from sphflume.case import load_case
+from sphflume.errors import CaseError
+from sphflume.run import run_case
+from sphflume.standalone import prepare_case, read_status, solver_path
+
+from conftest import ROOT
+
+try:
+    SOLVER = solver_path()
+except CaseError as exc:  # built without HDF5's Fortran library
+    SOLVER = None
+    REASON = str(exc)
+needs_solver = pytest.mark.skipif(SOLVER is None, reason="sphflume-solve not built")
+
+# the floating breakwater, coarse and short: paddle, damping zone, gauges and a body all take part
+OVERRIDES = ["resolution.dx=0.05", "output.progress=false", "output.snapshot_every=0.1"]
+
+
+def small_case(t_end: float):
+    return load_case(ROOT / "cases" / "floating_breakwater.toml", OVERRIDES + [f"time.t_end={t_end}"])
+
+
+def records(path):
+    """Every appendable record of a run file (snapshots, series, gauges, bodies)."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset) and name.split("/")[0] in ("snapshots", "series", "gauges", "bodies"):
+                out[name] = obj[()]
+        f.visititems(visit)
+    return out
+
+
+def solve(path, *extra, **popen):
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
+    return subprocess.Popen([str(SOLVER), str(path), "--quiet", *extra], env=env, **popen)
+
+
+@needs_solver
+def test_solver_matches_python_driver(tmp_path):
+    case = small_case(0.6)
+    py = run_case(case, tmp_path / "python.h5", progress=False).path
+    prepared = prepare_case(case, tmp_path / "solver.h5")
+    assert solve(prepared).wait() == 0
+    assert read_status(prepared) == "completed"
+    a, b = records(py), records(prepared)
+    assert set(a) == set(b)
+    assert any(k.startswith("bodies/") for k in a) and any(k.startswith("gauges/") for k in a)
+    for name in a:
+        if name.startswith("series/") and name.split("/")[1] in ("kinetic", "potential", "elastic", "total"):
+            # energies are sums in a different order (numpy's pairwise vs a loop): round-off
+            np.testing.assert_allclose(b[name], a[name], rtol=1e-12, err_msg=name)
+        else:
+            np.testing.assert_array_equal(b[name], a[name], err_msg=name)
+
+
+@needs_solver
+def test_killed_run_resumes_to_the_same_state(tmp_path):
+    case = small_case(1.2)
+    whole = prepare_case(case, tmp_path / "whole.h5")
+    assert solve(whole).wait() == 0
+    killed = prepare_case(case, tmp_path / "killed.h5")
+    proc = solve(killed, "--checkpoint-every", "0")
+    ckpt = killed.with_name(killed.name + ".checkpoint")
+    deadline = time.time() + 120
+    # kill once at least two checkpoints have been written, i.e. mid-run
+    first = None
+    while time.time() < deadline and proc.poll() is None:
+        if ckpt.exists():
+            first = first or ckpt.stat().st_mtime_ns
+            if ckpt.stat().st_mtime_ns != first:
+                break
+        time.sleep(0.02)
+    assert proc.poll() is None, "the run ended before it could be killed; lengthen the case"
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    # what was written before the kill is readable
+    with h5py.File(killed, "r") as f:
+        n_before = f["snapshots/time"].shape[0]
+    assert n_before >= 2
+    assert solve(killed, "--resume").wait() == 0
+    assert read_status(killed) == "completed"
+    a, b = records(whole), records(killed)
+    for name in a:
+        np.testing.assert_array_equal(b[name], a[name], err_msg=name)
+
+
+@needs_solver
+def test_solver_rejects_bad_arguments(tmp_path):
+    # a missing file and a run file that was not prepared: exit status 2 and a message
+    p = solve(tmp_path / "missing.h5", stderr=subprocess.PIPE, text=True)
+    _, err = p.communicate()
+    assert p.returncode == 2 and "cannot open" in err
+    plain = run_case(small_case(0.05), tmp_path / "plain.h5", progress=False).path
+    p = solve(plain, stderr=subprocess.PIPE, text=True)
+    _, err = p.communicate()
+    assert p.returncode == 2 and "sphflume prepare" in err
