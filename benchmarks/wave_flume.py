@@ -4,6 +4,7 @@ gauge pair (Goda & Suzuki), and wall time.
 
     python -m benchmarks.wave_flume [--case cases/piston_flume.toml] [--dx 0.00625] [--set K=V ...]
     python -m benchmarks.wave_flume --analyse benchmarks/out/piston_flume_H6.h5
+    python -m benchmarks.wave_flume --case cases/beach_flume.toml --window-start 17
 
 The analysis window starts one period after the fully ramped wave reaches the
 gauge (travelling at the linear group speed) and ends at the end of the run.
@@ -27,7 +28,7 @@ def group_speed(period: float, depth: float) -> float:
     return 0.5 * (1 + 2 * kh / math.sinh(2 * kh)) * (2 * math.pi / period) / k
 
 
-def analyse(path: Path) -> list[str]:
+def analyse(path: Path, window_start: float | None = None) -> list[str]:
     from sphflume.wave_analysis import reflection_two_gauges, zero_crossing_stats
     from sphflume.waves import wavenumber
 
@@ -46,7 +47,7 @@ def analyse(path: Path) -> list[str]:
     rows.append("|---|---|---|---|---|---|---|---|")
     stats = {}
     for name, (x, t, eta) in sorted(gauges.items(), key=lambda kv: kv[1][0]):
-        t0 = ramp + x / cg + T
+        t0 = ramp + x / cg + T if window_start is None else window_start
         sel = t >= t0
         s = zero_crossing_stats(t[sel], eta[sel])
         stats[name] = (x, t[sel], eta[sel], s)
@@ -72,9 +73,11 @@ def main() -> None:
     ap.add_argument("--dx", type=float)
     ap.add_argument("--set", action="append", default=[])
     ap.add_argument("--analyse", help="only analyse an existing run file")
+    ap.add_argument("--window-start", type=float, help="start the analysis window here [s] (default: one "
+                    "period after the ramped wave reaches each gauge); for a beach, after the reflection is back")
     args = ap.parse_args()
     if args.analyse:
-        print("\n".join(analyse(Path(args.analyse))))
+        print("\n".join(analyse(Path(args.analyse), args.window_start)))
         return
     from sphflume.case import load_case
     from sphflume.run import run_case
@@ -84,7 +87,7 @@ def main() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     res = run_case(case, out)
     print(f"{res.n_fluid} fluid particles, {res.steps} steps")
-    print("\n".join(analyse(out)))
+    print("\n".join(analyse(out, args.window_start)))
 
 
 if __name__ == "__main__":

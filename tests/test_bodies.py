@@ -172,3 +172,47 @@ def test_pitch_keeps_the_body_rigid():
     ox, oz = b[:, L.BX0], b[:, L.BZ0]
     assert np.allclose(b[:, L.BX], sim.bodies[0, L.YX] + c * ox - s * oz, atol=1e-12)
     assert np.allclose(b[:, L.BZ], sim.bodies[0, L.YZ] + s * ox + c * oz, atol=1e-12)
+
+
+# ---------------------------------------------------------------- validation
+@pytest.mark.parametrize("change, fragment", [
+    (["body[0].x=0.05"], "body[0].x"),                       # through the left wall
+    (["body[0].x=0.97"], "body[0].x"),                       # through the right wall
+    (["body[0].draft=0.39", "body[0].height=0.5"], "body[0].z"),   # bottom on the bed
+    (["body[0].mass=10.0"], "body[0].density"),              # both density and mass
+    (['body[0].dof="heave roll"'], "body[0].dof"),
+    (["body[0].corner_radius=0.06"], "body[0].corner_radius"),
+    (["body[0].z=0.4"], "body[0].draft"),                    # z and draft both
+    (["body[0].draft=0.2"], "body[0].draft"),                # draft >= height
+    (["resolution.dx=0.06"], "resolution.dx"),               # box under 2 dx
+    (["body[0].width=-0.2"], "body[0].width"),
+])
+def test_body_input_errors(change, fragment):
+    from sphflume.errors import CaseError
+    with pytest.raises(CaseError) as err:
+        box_case(*change)
+    assert fragment in str(err.value), str(err.value)
+
+
+def test_two_bodies_must_not_overlap(tmp_path):
+    from sphflume.errors import CaseError
+    text = BOX_CASE.read_text() + '\n[[body]]\nname = "second"\nx = 0.6\nwidth = 0.2\nheight = 0.1\ndensity = 500.0\n'
+    p = tmp_path / "two.toml"
+    p.write_text(text)
+    with pytest.raises(CaseError) as err:
+        load_case(p)
+    assert "overlaps body 'box'" in str(err.value)
+    p.write_text(text.replace("x = 0.6", "x = 0.8").replace("width = 0.2\nheight = 0.1\ndensity = 500.0\n",
+                                                            "width = 0.1\nheight = 0.1\ndensity = 500.0\n"))
+    case = load_case(p, ["body[0].x=0.3"])
+    scene = build_scene(case)
+    assert scene.bodies.shape == (2, L.N_BODY_COLS)
+    moves = set(scene.boundary[scene.boundary_kind == L.KIND_BODY, L.BMOVE])
+    assert moves == {2.0, 3.0}
+
+
+def test_scene_without_bodies_has_no_body_rows():
+    case = load_case(ROOT / "cases" / "still_water.toml")
+    scene = build_scene(case)
+    assert scene.bodies.shape == (0, L.N_BODY_COLS)
+    assert not np.any(scene.boundary_kind == L.KIND_BODY) and not np.any(scene.boundary[:, L.BMOVE] > 1.5)

@@ -60,15 +60,21 @@ def body_response(run_file: str | Path, name: str | None = None) -> BodyResponse
 
 
 def _classify(dxb: float, dzb: float, half_w: float, half_h: float) -> str:
-    """Where a point (relative to the body centre) lies: near a corner or an edge."""
-    near_x = abs(abs(dxb) - half_w) < 0.3 * half_w or abs(dxb) > half_w
-    near_z = abs(abs(dzb) - half_h) < 0.5 * half_h or abs(dzb) > half_h
+    """The body feature nearest a point given relative to the body centre (waves
+    travel in +x, so x < 0 is the upstream side): a corner, or the middle of a face,
+    with the distance to it."""
+    side = "upstream" if dxb < 0 else "downstream"
     vert = "bottom" if dzb < 0 else "top"
-    if near_x and near_z:
-        return f"{vert} corner"
-    if near_z:
-        return vert
-    return "side"
+    cx, cz = math.copysign(half_w, dxb), math.copysign(half_h, dzb)
+    d_corner = math.hypot(dxb - cx, dzb - cz)
+    # distance to the nearest face, measured from that face's mid-segment
+    d_side = abs(abs(dxb) - half_w) if abs(dzb) <= half_h else float("inf")
+    d_flat = abs(abs(dzb) - half_h) if abs(dxb) <= half_w else float("inf")
+    if d_corner <= min(d_side, d_flat) + 0.25 * min(half_w, half_h):
+        return f"{side} {vert} corner, {100 * d_corner:.1f} cm from it"
+    if d_side < d_flat:
+        return f"{side} face, {100 * d_side:.1f} cm from it"
+    return f"{vert} face, {100 * d_flat:.1f} cm from it"
 
 
 def peak_water_speed(run_file: str | Path, name: str | None = None, reach: float = 0.1) -> PeakWaterSpeed:

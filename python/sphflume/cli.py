@@ -102,12 +102,17 @@ def _print_body_summary(run_file: Path) -> None:
             return
     from .body_analysis import body_response, peak_water_speed
     r = body_response(run_file)
-    p = peak_water_speed(run_file)
+    with h5py.File(run_file, "r") as f:
+        dx = float(f.attrs["dx"])
+    near = peak_water_speed(run_file, reach=3 * dx)
+    wide = peak_water_speed(run_file, reach=0.1)
     print(f"body '{r.name}', steady window {r.window[0]:.2f}-{r.window[1]:.2f} s: heave peak-to-trough "
           f"{r.heave_height * 100:.2f} cm (wave H = {r.wave_height * 100:.2f} cm, ratio {r.heave_height / r.wave_height:.2f}), "
-          f"heave period {r.heave_period:.3f} s, peak heave speed {r.peak_heave_speed:.3f} m/s; "
-          f"peak water speed near the body {p.speed:.3f} m/s at t = {p.time:.2f} s, "
-          f"({p.x:.3f}, {p.z:.3f}) m, {p.where}")
+          f"heave period {r.heave_period:.3f} s, peak heave speed {r.peak_heave_speed:.3f} m/s")
+    for label, p in ((f"within 3 dx ({3 * dx:.3g} m)", near), ("within 0.1 m", wide)):
+        print(f"  peak water speed {label} of the box: {p.speed:.3f} m/s "
+              f"({p.speed / r.peak_heave_speed:.2f} x peak heave speed) at t = {p.time:.2f} s, "
+              f"({p.x:.3f}, {p.z:.3f}) m: {p.where}")
 
 
 def _run_kernels(args: argparse.Namespace) -> int:
