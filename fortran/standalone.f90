@@ -71,6 +71,7 @@ program sphflume_solve
     call write_steps(t0, dtlog(1:nsteps))
     if (status >= STATUS_NONFINITE) then
       call write_snapshot()
+      call write_checkpoint()   ! the last good state, for a resume with changed settings
       call write_attr_string(file, 'status', 'failed')
       call write_attr_string(file, 'message', trim(failure_message()))
       call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)

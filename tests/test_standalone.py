@@ -109,3 +109,66 @@ def test_solver_rejects_bad_arguments(tmp_path):
     p = solve(plain, stderr=subprocess.PIPE, text=True)
     _, err = p.communicate()
     assert p.returncode == 2 and "sphflume prepare" in err
+
+
+def test_python_run_killed_and_resumed(tmp_path):
+    # the Python driver: SIGKILL mid-run (after its second checkpoint), then
+    # `sphflume run --resume`; every record equals an uninterrupted run's
+    import sys
+    case_args = [str(ROOT / "cases" / "floating_breakwater.toml"), "--no-progress"] + \
+        [a for o in OVERRIDES + ["time.t_end=1.2"] for a in ("--set", o)]
+    whole = tmp_path / "whole.h5"
+    run_case(small_case(1.2), whole, progress=False)
+    killed = tmp_path / "killed.h5"
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
+    cmd = [sys.executable, "-m", "sphflume", "run", *case_args, "-o", str(killed), "--checkpoint-every", "0"]
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    ckpt = killed.with_name(killed.name + ".checkpoint")
+    first, deadline = None, time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if ckpt.exists():
+            first = first or ckpt.stat().st_mtime_ns
+            if ckpt.stat().st_mtime_ns != first:
+                break
+        time.sleep(0.02)
+    assert proc.poll() is None, "the run ended before it could be killed; lengthen the case"
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    with h5py.File(killed, "r") as f:
+        assert f["snapshots/time"].shape[0] >= 2
+    res = subprocess.run(cmd[:-2] + ["--resume"], env=env, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    a, b = records(whole), records(killed)
+    for name in a:
+        np.testing.assert_array_equal(b[name], a[name], err_msg=name)
+
+
+@needs_solver
+def test_solver_resumes_a_python_checkpoint(tmp_path):
+    # the checkpoint format is shared: the Python driver stops (here: a short first run
+    # whose checkpoint is kept), the solver continues it and matches an uninterrupted run
+    case = small_case(1.2)
+    whole = run_case(case, tmp_path / "whole.h5", progress=False).path
+    prepared = prepare_case(case, tmp_path / "mixed.h5")
+    # the python driver runs the same file from t = 0 with a checkpoint after every snapshot,
+    # then we roll the file back to its fourth snapshot's checkpoint by stopping early
+    half = small_case(0.4)
+    run_case(half, tmp_path / "first.h5", progress=False, checkpoint_every=0.0)
+    ck = tmp_path / "first.h5.checkpoint"
+    assert ck.exists()
+    import shutil
+    shutil.copy(ck, prepared.with_name(prepared.name + ".checkpoint"))
+    # the checkpoint's record counts refer to first.h5, whose records equal the first rows of mixed.h5's
+    # would-be records; give mixed.h5 those rows by copying first.h5's records in
+    with h5py.File(tmp_path / "first.h5", "r") as src, h5py.File(prepared, "r+") as dst:
+        for name, data in records(tmp_path / "first.h5").items():
+            ds = dst[name]
+            ds.resize(data.shape[0], axis=0)
+            ds[...] = data
+    assert solve(prepared, "--resume").wait() == 0
+    a, b = records(whole), records(prepared)
+    for name in a:
+        if name.startswith("series/") and name.split("/")[1] in ("kinetic", "potential", "elastic", "total"):
+            np.testing.assert_allclose(b[name], a[name], rtol=1e-12, err_msg=name)
+        else:
+            np.testing.assert_array_equal(b[name], a[name], err_msg=name)

@@ -53,6 +53,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_case_args(r)
     r.add_argument("-o", "--output", help="output file (default: runs/<case name>.h5)")
     r.add_argument("--overwrite", action="store_true", help="replace an existing output file")
+    r.add_argument("--resume", action="store_true",
+                   help="continue an interrupted run of this case from OUT.h5.checkpoint")
+    r.add_argument("--checkpoint-every", type=float, default=60.0, metavar="SECONDS",
+                   help="wall seconds between checkpoints (default 60; 0 = after every snapshot)")
     r.add_argument("--threads", type=int, help="OpenMP threads (default: OMP_NUM_THREADS or all cores)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.add_argument("--plot", action="store_true", help="draw the standard plots after the run")
@@ -186,15 +190,23 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{args.case}: valid ({case.case.name}; h = {case.h:.4g} m, c0 = {case.c0:.4g} m/s)")
             return 0
         out = Path(args.output) if args.output else Path("runs") / f"{case.case.name}.h5"
-        if out.exists() and not args.overwrite:
-            raise CaseError(f"output: {str(out)!r} exists; pass --overwrite to replace it")
+        resume = getattr(args, "resume", False)
+        if resume and args.overwrite:
+            raise CaseError("--resume and --overwrite: choose one (continue the run, or start it again)")
+        if resume and not out.exists():
+            raise CaseError(f"--resume: {str(out)!r} does not exist; there is nothing to resume")
+        if out.exists() and not args.overwrite and not resume:
+            raise CaseError(f"output: {str(out)!r} exists; pass --overwrite to replace it or --resume to continue it")
         if args.command == "prepare":
             from .standalone import prepare_case
             prepare_case(case, out)
             print(f"wrote {out}; run it with: sphflume solve {out}  (or sphflume-solve {out})")
             return 0
         from .run import run_case
-        res = run_case(case, out, progress=not args.no_progress and None)
+        if args.checkpoint_every < 0:
+            raise CaseError(f"--checkpoint-every: must be >= 0 seconds, got {args.checkpoint_every:g}")
+        res = run_case(case, out, progress=not args.no_progress and None, resume=resume,
+                       checkpoint_every=args.checkpoint_every)
         print(f"wrote {res.path} ({res.steps} steps, {res.n_fluid} fluid particles, {res.wall_seconds:.1f} s wall, "
               f"{res.particle_steps_per_second:.3g} particle-steps/s)")
         _print_body_summary(out)

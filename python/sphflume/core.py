@@ -84,6 +84,17 @@ class Simulation:
         out[self.boundary_id - 1] = self.boundary
         return out
 
+    def restore(self, state: dict) -> None:
+        """Take the state of a checkpoint (arrays in the stepper's order, t, dt, step)."""
+        self.fluid = np.asfortranarray(state["fluid"], dtype=np.float64)
+        self.fluid_id = np.ascontiguousarray(state["fluid_id"], dtype=np.int32)
+        self.boundary = np.asfortranarray(state["boundary"], dtype=np.float64)
+        self.boundary_id = np.ascontiguousarray(state["boundary_id"], dtype=np.int32)
+        self.bodies = np.asfortranarray(state["bodies"].reshape(self.bodies.shape), dtype=np.float64)
+        self._t = np.array(float(state["t"]))
+        self._dt = np.array(float(state["dt"]))
+        self._step = np.array(int(state["step"]), dtype=np.int32)
+
     # stepping ---------------------------------------------------------------
     def advance(self, t_end: float, max_steps: int = 200_000) -> StepReport:
         dtlog, nsteps, status, info = _core.sph_advance(

@@ -50,8 +50,18 @@ def _append(ds: h5py.Dataset, rows: np.ndarray) -> None:
 
 
 class RunWriter:
-    def __init__(self, path: str | Path, case: Case, sim: Simulation):
+    def __init__(self, path: str | Path, case: Case, sim: Simulation, resume_counts: list[int] | None = None):
+        """A new run file; or, with resume_counts, the existing one with every record cut
+        back to those row counts (snapshots, steps, samples, gauge samples, body samples)."""
         self.path = Path(path)
+        self.case = case
+        if resume_counts is not None:
+            self.file = h5py.File(self.path, "r+")
+            truncate_records(self.file, resume_counts)
+            self.n = self.file["particles/kind"].shape[0]
+            self.file.attrs["status"] = "running"
+            self.file.flush()
+            return
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.file = h5py.File(self.path, "w")
         f = self.file
@@ -159,6 +169,66 @@ class RunWriter:
         self.file.flush()
         self.file.close()
         write_xdmf(self.path)
+
+
+# ---------------------------------------------------------------- checkpoints
+# The same file as the standalone solver's (fortran/standalone.f90): arrays in the
+# stepper's own particle order, 2D arrays stored transposed (C order), so either
+# driver can resume the other's run.
+def record_counts(f: h5py.File) -> list[int]:
+    first = lambda grp: next(iter(grp.values()))["time"].shape[0] if len(grp) else 0  # noqa: E731
+    return [f["snapshots/time"].shape[0], f["series/step_time"].shape[0], f["series/time"].shape[0],
+            first(f["gauges"]), first(f["bodies"])]
+
+
+def truncate_records(f: h5py.File, counts: list[int]) -> None:
+    n_snap, n_steps, n_samples, n_gauge, n_body = counts
+    for name in ("time",) + SNAPSHOT_FIELDS:
+        f["snapshots"][name].resize(n_snap, axis=0)
+    for name in ("step_time", "dt"):
+        f["series"][name].resize(n_steps, axis=0)
+    for name in SERIES_FIELDS:
+        f["series"][name].resize(n_samples, axis=0)
+    for grp in f["gauges"].values():
+        for ds in grp.values():
+            ds.resize(n_gauge, axis=0)
+    for grp in f["bodies"].values():
+        for ds in grp.values():
+            ds.resize(n_body, axis=0)
+
+
+def checkpoint_path(run_file: str | Path) -> Path:
+    run_file = Path(run_file)
+    return run_file.with_name(run_file.name + ".checkpoint")
+
+
+def write_checkpoint(writer: "RunWriter", sim: Simulation, next_times: tuple[float, float, float, float],
+                     wall_seconds: float) -> Path:
+    path = checkpoint_path(writer.path)
+    tmp = path.with_name(path.name + ".tmp")
+    counts = record_counts(writer.file)
+    with h5py.File(tmp, "w") as ck:
+        ck["fluid"] = np.ascontiguousarray(sim.fluid.T)
+        ck["fluid_id"] = sim.fluid_id
+        ck["boundary"] = np.ascontiguousarray(sim.boundary.T)
+        ck["boundary_id"] = sim.boundary_id
+        ck["bodies"] = np.ascontiguousarray(sim.bodies.T)
+        ck["counts"] = np.asarray(counts, np.int32)
+        ck["step"] = np.asarray([sim.step], np.int32)
+        ck["clock"] = np.asarray([sim.t, sim.dt, *next_times, wall_seconds])
+    tmp.replace(path)  # atomic: a kill mid-write leaves the previous checkpoint
+    return path
+
+
+def read_checkpoint(run_file: str | Path) -> dict:
+    with h5py.File(checkpoint_path(run_file), "r") as ck:
+        clock = ck["clock"][:]
+        return dict(fluid=np.asfortranarray(ck["fluid"][:].T), fluid_id=ck["fluid_id"][:].astype(np.int32),
+                    boundary=np.asfortranarray(ck["boundary"][:].T),
+                    boundary_id=ck["boundary_id"][:].astype(np.int32),
+                    bodies=np.asfortranarray(ck["bodies"][:].T), counts=[int(c) for c in ck["counts"][:]],
+                    step=int(ck["step"][0]), t=float(clock[0]), dt=float(clock[1]),
+                    next_times=tuple(float(c) for c in clock[2:6]), wall_seconds=float(clock[6]))
 
 
 def write_xdmf(h5_path: str | Path) -> Path:

@@ -12,7 +12,8 @@ from pathlib import Path
 from .case import Case
 from .core import Simulation
 from .errors import SimulationError
-from .output import RunWriter
+from .errors import CaseError
+from .output import RunWriter, checkpoint_path, read_checkpoint, write_checkpoint
 from .scene import build_scene
 
 
@@ -27,6 +28,13 @@ class RunResult:
     @property
     def particle_steps_per_second(self) -> float:
         return self.steps * self.n_fluid / max(self.wall_seconds, 1e-12)
+
+
+def _first_records(writer: RunWriter, sim: Simulation) -> None:
+    writer.snapshot(sim)
+    writer.sample(sim)
+    writer.gauges(sim)
+    writer.bodies(sim)
 
 
 class Progress:
@@ -61,22 +69,40 @@ class Progress:
             self.stream.flush()
 
 
-def run_case(case: Case, out: str | Path, progress: bool | None = None) -> RunResult:
+def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: bool = False,
+             checkpoint_every: float = 60.0) -> RunResult:
+    """Run a case into `out`. After a snapshot, once checkpoint_every wall seconds have
+    passed (0 = every snapshot), the full state goes to OUT.checkpoint; resume=True
+    continues from it (written by this driver or by sphflume-solve), cutting every
+    record back to the checkpoint, so the result equals an uninterrupted run."""
     sim = Simulation(build_scene(case))
     out = Path(out)
-    writer = RunWriter(out, case, sim)
-    t_end = case.time.t_end
-    show = case.output.progress if progress is None else progress
-    bar = Progress(t_end, show)
     snap_dt, sample_dt, gauge_dt = case.output.snapshot_every, case.output.sample_every, case.output.gauge_every
     body_dt = case.output.body_every
     next_snap, next_sample, next_gauge, next_body = snap_dt, sample_dt, gauge_dt, body_dt
     has_gauges, has_bodies = bool(case.gauges), bool(case.bodies)
-    writer.snapshot(sim)
-    writer.sample(sim)
-    writer.gauges(sim)
-    writer.bodies(sim)
+    wall_before = 0.0
+    if resume and checkpoint_path(out).is_file():
+        ck = read_checkpoint(out)
+        if ck["fluid"].shape != sim.fluid.shape or ck["boundary"].shape != sim.boundary.shape:
+            raise CaseError(f"--resume: the checkpoint {str(checkpoint_path(out))!r} does not belong to this case "
+                            f"({ck['fluid'].shape[0]} fluid particles there, {sim.fluid.shape[0]} here)")
+        sim.restore(ck)
+        next_snap, next_sample, next_gauge, next_body = ck["next_times"]
+        wall_before = ck["wall_seconds"]
+        writer = RunWriter(out, case, sim, resume_counts=ck["counts"])
+    elif resume and out.is_file():
+        # killed before its first checkpoint: start again from t = 0 in the same file
+        writer = RunWriter(out, case, sim, resume_counts=[0, 0, 0, 0, 0])
+        _first_records(writer, sim)
+    else:
+        writer = RunWriter(out, case, sim)
+        _first_records(writer, sim)
+    t_end = case.time.t_end
+    show = case.output.progress if progress is None else progress
+    bar = Progress(t_end, show)
     start = wallclock.perf_counter()
+    last_checkpoint = start
     try:
         while sim.t < t_end:
             target = min(next_snap, next_sample, next_gauge if has_gauges else t_end,
@@ -87,6 +113,8 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None) -> RunRe
             if report.failed:
                 message = sim.failure_message(report)
                 writer.snapshot(sim)  # the last good state
+                write_checkpoint(writer, sim, (next_snap, next_sample, next_gauge, next_body),
+                                 wall_before + wallclock.perf_counter() - start)
                 writer.finish("failed", message)
                 bar.close()
                 raise SimulationError(message, time=sim.t)
@@ -103,13 +131,18 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None) -> RunRe
             if sim.t >= next_snap - eps or sim.t >= t_end:
                 writer.snapshot(sim)
                 next_snap += snap_dt
+                now = wallclock.perf_counter()
+                if now - last_checkpoint >= checkpoint_every and sim.t < t_end:
+                    write_checkpoint(writer, sim, (next_snap, next_sample, next_gauge, next_body),
+                                     wall_before + now - start)
+                    last_checkpoint = now
             bar.update(sim.t, sim.step, sim.dt)
     except KeyboardInterrupt:
         writer.snapshot(sim)
         writer.finish("interrupted", f"interrupted at t = {sim.t:.6g} s")
         bar.close()
         raise
-    wall = wallclock.perf_counter() - start
+    wall = wallclock.perf_counter() - start + wall_before
     bar.close()
     writer.finish("completed", wall_seconds=wall, steps=sim.step)
     return RunResult(out, sim.step, wall, sim.fluid.shape[0], sim.boundary.shape[0])
