@@ -103,5 +103,6 @@ py.install_sources(
     'python/sphflume/cli.py',
     'python/sphflume/body_analysis.py',
     'python/sphflume/standalone.py',
+    'python/sphflume/stability.py',
   ),
   subdir : 'sphflume')

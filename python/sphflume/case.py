@@ -304,6 +304,7 @@ class Case:
                 raise CaseError(f"gauge.name: {name!r} is used twice")
         self._check_waves()
         self._check_bodies()
+        self._check_stability()
         if self.absorber.type == "beach":
             top = self.absorber.slope * (L - self.beach_toe)
             if top < self.still_water_level:
@@ -312,6 +313,21 @@ class Case:
             if top > self.tank.height:
                 raise CaseError(f"absorber.toe: the beach rises to z = {top:.4g} m, above the tank walls "
                                 f"(tank.height = {self.tank.height:g} m)")
+
+    def _check_stability(self) -> None:
+        """Warnings for settings outside what the stability suite found safe
+        (benchmarks/stability.py, table in benchmarks/RESULTS.md)."""
+        ph, tm = self.physics, self.time
+        if ph.coef_sound < 5.0:
+            self.warnings.append(f"physics.coef_sound: {ph.coef_sound:g} is below the tested 5-30; the water is "
+                                 "too compressible (at 1 the dam-break column falls through the bed)")
+        if tm.cfl > 0.5:
+            self.warnings.append(f"time.cfl: {tm.cfl:g} is above the tested 0.1-0.5; beyond ~0.5 dt is set by "
+                                 "the neighbour-cell skin limit instead, so a larger CFL does not speed the run up")
+        if self.boundary.model == "repulsive":
+            self.warnings.append("boundary.model: Monaghan-Kos walls do not hold still water hydrostatic next to "
+                                 "side walls (worst layer ~20%) and are not energy-conserving (+7% of the released "
+                                 "potential energy on the dam break); \"dbc\" is the validated model")
 
     def body_centre_z(self, b: Body) -> float:
         """Initial z of a body's centre (z, else draft, else the Archimedes draft; plus lift)."""
@@ -355,7 +371,7 @@ class Case:
             if x0 < left + 2 * dx or x1 > L - 2 * dx:
                 raise CaseError(f"{where}.x: the box spans x = {x0:.4g}..{x1:.4g} m, which overlaps the walls "
                                 f"or the paddle (the tank is 0..{L:g} m; keep 2 dx clear)")
-            if z0 < 2 * dx or z1 > H:
+            if z0 < 2 * dx or z1 > H * (1 + 1e-9):
                 raise CaseError(f"{where}.z: the box spans z = {z0:.4g}..{z1:.4g} m, outside the tank "
                                 f"(bed at 0, walls {H:g} m high; keep 2 dx above the bed)")
             if self.absorber.type != "none" and self.absorber_start < x1:
