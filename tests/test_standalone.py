@@ -7,6 +7,7 @@ import os
 import signal
 import subprocess
 import time
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -45,6 +46,21 @@ def records(path):
     return out
 
 
+def kill_mid_run(proc: subprocess.Popen, run_file: Path) -> None:
+    """SIGKILL a run once it has written its second checkpoint, i.e. mid-run."""
+    ckpt = run_file.with_name(run_file.name + ".checkpoint")
+    first, deadline = None, time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if ckpt.exists():
+            first = first or ckpt.stat().st_mtime_ns
+            if ckpt.stat().st_mtime_ns != first:
+                break
+        time.sleep(0.02)
+    assert proc.poll() is None, "the run ended before it could be killed; lengthen the case"
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+
+
 def solve(path, *extra, **popen):
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
     return subprocess.Popen([str(SOLVER), str(path), "--quiet", *extra], env=env, **popen)
@@ -75,19 +91,7 @@ def test_killed_run_resumes_to_the_same_state(tmp_path):
     assert solve(whole).wait() == 0
     killed = prepare_case(case, tmp_path / "killed.h5")
     proc = solve(killed, "--checkpoint-every", "0")
-    ckpt = killed.with_name(killed.name + ".checkpoint")
-    deadline = time.time() + 120
-    # kill once at least two checkpoints have been written, i.e. mid-run
-    first = None
-    while time.time() < deadline and proc.poll() is None:
-        if ckpt.exists():
-            first = first or ckpt.stat().st_mtime_ns
-            if ckpt.stat().st_mtime_ns != first:
-                break
-        time.sleep(0.02)
-    assert proc.poll() is None, "the run ended before it could be killed; lengthen the case"
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_mid_run(proc, killed)
     # what was written before the kill is readable
     with h5py.File(killed, "r") as f:
         n_before = f["snapshots/time"].shape[0]
@@ -123,17 +127,7 @@ def test_python_run_killed_and_resumed(tmp_path):
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
     cmd = [sys.executable, "-m", "sphflume", "run", *case_args, "-o", str(killed), "--checkpoint-every", "0"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    ckpt = killed.with_name(killed.name + ".checkpoint")
-    first, deadline = None, time.time() + 120
-    while time.time() < deadline and proc.poll() is None:
-        if ckpt.exists():
-            first = first or ckpt.stat().st_mtime_ns
-            if ckpt.stat().st_mtime_ns != first:
-                break
-        time.sleep(0.02)
-    assert proc.poll() is None, "the run ended before it could be killed; lengthen the case"
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_mid_run(proc, killed)
     with h5py.File(killed, "r") as f:
         assert f["snapshots/time"].shape[0] >= 2
     res = subprocess.run(cmd[:-2] + ["--resume"], env=env, capture_output=True, text=True)
