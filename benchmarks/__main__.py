@@ -5,7 +5,7 @@
 scaling   dam break at N ~ 10k, 50k, 200k, 1M fluid particles, 1 and 2 threads:
           particle-steps/s, pair interactions/s per core, peak RSS per particle
 accuracy  dam-break surge-front RMS error against Koshizuka & Oka vs wall time,
-          dx = a/25, a/50, a/100 (a/200 unless --quick), each kernel
+          dx = a/25, a/50, a/100 each kernel, a/200 Wendland (every kernel with --full)
 waves     wave-height error one wavelength from the piston vs wall time, three dx
 options   the cost of each option on the same dam break: density filter, XSPH,
           laminar vs artificial viscosity, DBC vs repulsive, density diffusion,
@@ -29,6 +29,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "out"
 REFERENCE = ROOT.parent / "shared" / "reference" / "dambreak_front_koshizuka_oka_1996.csv"
+FULL = False
 
 
 # ---------------------------------------------------------------- workers (fresh process each)
@@ -155,13 +156,15 @@ def part_scaling(quick: bool) -> tuple[list[str], list[dict]]:
 
 
 def part_accuracy(quick: bool) -> tuple[list[str], list[dict]]:
-    dxs = [1 / 25, 1 / 50, 1 / 100] + ([] if quick else [1 / 200])
+    # a/200 (80k particles, ~8 min a run on 2 cores) only for Wendland unless --full
+    runs = [(dx, k) for dx in (1 / 25, 1 / 50, 1 / 100) for k in ("gaussian", "cubic", "wendland")]
+    if not quick:
+        runs += [(1 / 200, k) for k in (("gaussian", "cubic", "wendland") if FULL else ("wendland",))]
     rows = []
-    for dx in dxs:
-        for kern in ("gaussian", "cubic", "wendland"):
-            r = _spawn("front", dict(dx=dx, kernel=kern), 2)
-            rows.append(r)
-            print(f"  accuracy a/{1 / dx:.0f} {kern}: RMS {r['rms']:.3f}, {r['wall']:.0f} s", file=sys.stderr)
+    for dx, kern in runs:
+        r = _spawn("front", dict(dx=dx, kernel=kern), 2)
+        rows.append(r)
+        print(f"  accuracy a/{1 / dx:.0f} {kern}: RMS {r['rms']:.3f}, {r['wall']:.0f} s", file=sys.stderr)
     md = ["| kernel | dx | fluid N | steps | wall [s] (2 threads) | front RMS error in Z, T <= 3.3 |",
           "|---|---|---|---|---|---|"]
     md += [f"| {r['kernel']} | a/{1 / r['dx']:.0f} | {r['n_fluid']} | {r['steps']} | {r['wall']:.1f} | {r['rms']:.3f} |"
@@ -281,7 +284,10 @@ def main() -> None:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", default="scaling,accuracy,waves,options", help="comma-separated parts to run")
     ap.add_argument("--quick", action="store_true", help="skip the largest sizes (1M particles, a/200)")
+    ap.add_argument("--full", action="store_true", help="a/200 with every kernel (default: Wendland only)")
     args = ap.parse_args()
+    global FULL
+    FULL = args.full
     OUT.mkdir(parents=True, exist_ok=True)
     parts = dict(scaling=part_scaling, accuracy=part_accuracy, waves=part_waves, options=part_options)
     report = [f"# sphflume benchmarks, {time.strftime('%Y-%m-%d')}", "", f"Machine: {machine()}", ""]

@@ -62,8 +62,11 @@ def configurations(parts: set[str], dx_dam: float) -> list[tuple[str, object, di
             out.append((f"dam break a/{1 / dx_dam:.0f}, coef_sound {cs:g}",
                         lambda c=cs: dam([f"physics.coef_sound={c}"], dx_dam), {}))
     if "still" in parts:
-        for bc in ("dbc", "repulsive"):
-            out.append((f"still water 100 s, {bc}", lambda b=bc: still([f'boundary.model="{b}"'], 100.0),
+        # DBC at the validation spacing (0.02 m); Monaghan-Kos, known not to hold still water
+        # (README), at 0.04 m to keep the suite's cost down
+        for bc, dx in (("dbc", 0.02), ("repulsive", 0.04)):
+            out.append((f"still water 100 s, {bc}, dx {dx:g}",
+                        lambda b=bc, d=dx: still([f'boundary.model="{b}"', f"resolution.dx={d}"], 100.0),
                         dict(speed_limit=0.05 if bc == "dbc" else 0.5, chunk=0.5)))
     if "drop" in parts:
         for bc in ("dbc", "repulsive"):
