@@ -324,6 +324,10 @@ class Case:
         if tm.cfl > 0.5:
             self.warnings.append(f"time.cfl: {tm.cfl:g} is above the tested 0.1-0.5; beyond ~0.5 dt is set by "
                                  "the neighbour-cell skin limit instead, so a larger CFL does not speed the run up")
+        if ph.kernel == "gaussian":
+            self.warnings.append("physics.kernel: the Gaussian truncated at q = 2 jumps there, which keeps still "
+                                 "water restless (peak 0.17 m/s against 0.009 m/s with Wendland, 1 m deep, "
+                                 "h = 1.7 dx) and damps waves; \"wendland\" or \"cubic\" are the validated kernels")
         if self.boundary.model == "repulsive":
             self.warnings.append("boundary.model: Monaghan-Kos walls do not hold still water hydrostatic next to "
                                  "side walls (worst layer ~20%) and are not energy-conserving (+7% of the released "
