@@ -130,7 +130,9 @@ def part_scaling(quick: bool) -> tuple[list[str], list[dict]]:
     for n in sizes:
         steps = max(10, min(200, int(4e7 / n)))
         for threads in (1, 2):
-            r = _spawn("throughput", dict(n_target=n, steps=steps, overrides=[], body=False), threads)
+            # best of three: the machine's own noise (a shared VM) is larger than the effects
+            r = min((_spawn("throughput", dict(n_target=n, steps=steps, overrides=[], body=False), threads)
+                     for _ in range(3)), key=lambda x: x["step_ms"])
             rows.append(r)
             print(f"  scaling N={r['n_fluid']} threads={threads}: {r['particle_steps_per_s']:.3g} particle-steps/s",
                   file=sys.stderr)
