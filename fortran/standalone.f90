@@ -323,7 +323,7 @@ contains
     case (STATUS_LOST)
       write (msg, '(a, i0, a, es13.6, a)') 'too many particles left the domain: ', nint(info(3)), &
         ' fluid particles are outside at t = ', info(8), &
-        ' s. Try: check the walls (boundary.model) and time.cfl, or raise time.max_out_fraction.'
+        ' s. Try: check the walls (boundary.model), time.cfl and physics.coef_sound, or raise time.max_out_fraction.'
     case default
       write (msg, '(a, i0)') 'status ', status
     end select

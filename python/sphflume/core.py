@@ -146,5 +146,6 @@ class Simulation:
             where = (f"{int(info[L.INFO_NOUT])} fluid particles are outside the domain at t = "
                      f"{info[L.INFO_BAD_T]:.6g} s, e.g. particle {int(info[L.INFO_BAD_ID])} at "
                      f"x = {info[L.INFO_BAD_X]:.4g} m, z = {info[L.INFO_BAD_Z]:.4g} m")
-            hint = "check the walls (boundary.model) and time.cfl, or raise time.max_out_fraction"
+            hint = ("check the walls (boundary.model), time.cfl and physics.coef_sound (too compressible a fluid "
+                    "sinks through walls), or raise time.max_out_fraction")
         return f"{what}: {where}. Try: {hint}."
