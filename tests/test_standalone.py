@@ -22,9 +22,8 @@ from conftest import ROOT
 
 try:
     SOLVER = solver_path()
-except CaseError as exc:  # built without HDF5's Fortran library
+except CaseError:  # built without HDF5's Fortran library
     SOLVER = None
-    REASON = str(exc)
 needs_solver = pytest.mark.skipif(SOLVER is None, reason="sphflume-solve not built")
 
 # the floating breakwater, coarse and short: paddle, damping zone, gauges and a body all take part
