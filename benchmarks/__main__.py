@@ -98,7 +98,7 @@ def worker_wave(dx: float) -> dict:
     from sphflume.case import load_case
     from sphflume.run import run_case
     from sphflume.wave_analysis import zero_crossing_stats
-    from sphflume.waves import wavenumber
+    from sphflume.waves import group_speed
     case = load_case(ROOT / "cases" / "test_flume.toml", [f"resolution.dx={dx}", "output.progress=false",
                                                           'wavemaker.type="piston"'])
     res = run_case(case, OUT / f"bench_wave_{dx:g}.h5", progress=False)
@@ -107,10 +107,7 @@ def worker_wave(dx: float) -> dict:
         L = f.attrs["wavelength"]
         g = min(f["gauges"].values(), key=lambda g: abs(g.attrs["x"] - L))
         t, eta, x = g["time"][:], g["eta"][:], g.attrs["x"]
-    import math
-    k = wavenumber(T, depth)
-    kh = k * depth
-    cg = 0.5 * (1 + 2 * kh / math.sinh(2 * kh)) * (2 * math.pi / T) / k
+    cg = group_speed(T, depth)
     s = zero_crossing_stats(t[t >= ramp + x / cg + T], eta[t >= ramp + x / cg + T])
     return dict(dx=dx, H_over_dx=H / dx, n_fluid=res.n_fluid, wall=res.wall_seconds, steps=res.steps,
                 height_ratio=s.height / H, error=abs(s.height / H - 1), x=x)

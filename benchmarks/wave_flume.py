@@ -12,7 +12,6 @@ The reflection comes from the two gauges furthest along the flume."""
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 
 import h5py
@@ -21,16 +20,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def group_speed(period: float, depth: float) -> float:
-    from sphflume.waves import wavenumber
-    k = wavenumber(period, depth)
-    kh = k * depth
-    return 0.5 * (1 + 2 * kh / math.sinh(2 * kh)) * (2 * math.pi / period) / k
-
-
 def analyse(path: Path, window_start: float | None = None) -> list[str]:
     from sphflume.wave_analysis import reflection_two_gauges, zero_crossing_stats
-    from sphflume.waves import wavenumber
+    from sphflume.waves import group_speed, wavenumber
 
     rows = []
     with h5py.File(path) as f:

@@ -64,3 +64,10 @@ def test_bad_input_names_the_argument(bad):
         wavenumber(bad, 1.0)
     with pytest.raises(ValueError, match="paddle"):
         height_to_stroke(1.0, "plunger")
+
+
+def test_group_speed_limits():
+    # linear theory: c_g -> sqrt(g h) in shallow water (kh -> 0), -> c / 2 in deep water
+    from sphflume.waves import group_speed, phase_speed
+    assert group_speed(200.0, 0.1) == pytest.approx(math.sqrt(9.81 * 0.1), rel=1e-3)
+    assert group_speed(0.8, 50.0) == pytest.approx(0.5 * phase_speed(0.8, 50.0), rel=1e-9)

@@ -10,6 +10,7 @@ import h5py
 import numpy as np
 
 from .wave_analysis import harmonic_fit, zero_crossing_stats
+from .waves import group_velocity
 
 
 @dataclass
@@ -37,9 +38,7 @@ def steady_window(f: h5py.File, x: float) -> tuple[float, float]:
     """From when the fully ramped wave has reached x (linear group speed) plus one
     period, to the end of the record."""
     T, L, depth = f.attrs["wave_period"], f.attrs["wavelength"], f.attrs["still_water_level"]
-    k = 2 * math.pi / L
-    kh = k * depth
-    cg = 0.5 * (1 + 2 * kh / math.sinh(2 * kh)) * L / T
+    cg = group_velocity(L, T, depth)
     t_end = float(f["snapshots/time"][-1])
     return min(f.attrs["ramp_time"] + x / cg + T, t_end), t_end
 

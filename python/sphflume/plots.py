@@ -92,33 +92,21 @@ def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
     """Each gauge record against linear theory, eta = (H/2) cos(kx - wt + phase), drawn
     from the time the fully ramped wave reaches the gauge (linear group speed); the
     +-H/2 envelope is shown throughout."""
-    import math
-
     with h5py.File(run_file, "r") as f:
         if "gauges" not in f or not len(f["gauges"]) or "wave_height" not in f.attrs:
             return None
-        H, T, L = f.attrs["wave_height"], f.attrs["wave_period"], f.attrs["wavelength"]
-        depth = f.attrs["still_water_level"]
-        ramp = f.attrs["ramp_time"]
+        attrs = dict(f.attrs)
         rec = [(n, f["gauges"][n].attrs["x"], f["gauges"][n]["time"][:], f["gauges"][n]["eta"][:])
                for n in f["gauges"]]
     rec.sort(key=lambda r: r[1])
-    k, w = 2 * math.pi / L, 2 * math.pi / T
-    kh = k * depth
-    cg = 0.5 * (1 + 2 * kh / math.sinh(2 * kh)) * w / k
+    H, L = attrs["wave_height"], attrs["wavelength"]
     fig, axes = plt.subplots(len(rec), 1, figsize=(9, 2.3 * len(rec) + 0.5), sharex=True, squeeze=False,
                              constrained_layout=True)
     for ax, (name, x, t, eta) in zip(axes[:, 0], rec):
         ax.plot(t, eta, lw=1.0, label="sphflume")
-        arrive = ramp + x / cg
-        tt = t[t >= arrive]
+        tt, theory = _theory_wave(attrs, x, t, eta)
         if tt.size:
-            # phase chosen so that theory and record agree on average over the window (linear theory
-            # fixes the height; the phase carries the paddle's transient)
-            sel = t >= arrive
-            c = np.exp(1j * (k * x - w * tt))
-            phase = np.angle(np.nansum(eta[sel] * np.conj(c)))
-            ax.plot(tt, 0.5 * H * np.cos(k * x - w * tt + phase), "k--", lw=0.8, label="linear theory")
+            ax.plot(tt, theory, "k--", lw=0.8, label="linear theory")
         ax.axhline(0.5 * H, color="0.6", lw=0.6)
         ax.axhline(-0.5 * H, color="0.6", lw=0.6)
         ax.set_ylabel("eta [m]")
@@ -132,14 +120,17 @@ def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
 
 
 # ---------------------------------------------------------------- floating bodies
-def _theory_wave(f: h5py.File, x: float, t: np.ndarray, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Linear-theory eta at x from the arrival of the ramped wave, phase fitted to the record."""
+def _theory_wave(attrs, x: float, t: np.ndarray, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Linear-theory eta = (H/2) cos(kx - wt + phase) at x, from the arrival of the ramped
+    wave (linear group speed); the phase is fitted to the record (linear theory fixes the
+    height; the phase carries the paddle's transient). attrs: the run file's root attributes."""
     import math
-    H, T, L = f.attrs["wave_height"], f.attrs["wave_period"], f.attrs["wavelength"]
+
+    from .waves import group_velocity
+    H, T, L = attrs["wave_height"], attrs["wave_period"], attrs["wavelength"]
     k, w = 2 * math.pi / L, 2 * math.pi / T
-    kh = k * f.attrs["still_water_level"]
-    cg = 0.5 * (1 + 2 * kh / math.sinh(2 * kh)) * w / k
-    sel = t >= f.attrs["ramp_time"] + x / cg
+    cg = group_velocity(L, T, attrs["still_water_level"])
+    sel = t >= attrs["ramp_time"] + x / cg
     tt = t[sel]
     if not tt.size:
         return tt, tt
@@ -165,7 +156,7 @@ def plot_wave_at_body(run_files: list, labels: list[str], out: str | Path, gauge
             t, eta, x = g["time"][:], g["eta"][:], g.attrs["x"]
             ax.plot(t, eta, lw=1.0, label=lab)
             if k == 0:
-                tt, th = _theory_wave(f, x, t, eta)
+                tt, th = _theory_wave(f.attrs, x, t, eta)
                 ax.plot(tt, th, "k--", lw=0.9, label="linear theory")
                 H = f.attrs["wave_height"]
                 ax.axhline(0.5 * H, color="0.6", lw=0.6)

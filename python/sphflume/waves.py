@@ -47,6 +47,16 @@ def phase_speed(period: float, depth: float, g: float = G) -> float:
     return wavelength(period, depth, g) / period
 
 
+def group_velocity(wavelength_m: float, period: float, depth: float) -> float:
+    """Linear group speed c_g = c (1 + 2kh / sinh 2kh) / 2 of a wave of known length."""
+    kh = 2.0 * math.pi / wavelength_m * depth
+    return 0.5 * (1.0 + 2.0 * kh / math.sinh(2.0 * kh)) * wavelength_m / period
+
+
+def group_speed(period: float, depth: float, g: float = G) -> float:
+    return group_velocity(wavelength(period, depth, g), period, depth)
+
+
 def height_to_stroke(kh: float, paddle: str = "piston", hinge_depth_ratio: float = 0.0) -> float:
     """H/S for a wavemaker in water of relative depth kh.
     piston:       4 sinh^2(kh) / (sinh 2kh + 2kh)
