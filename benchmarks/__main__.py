@@ -39,10 +39,6 @@ def _rss_mb() -> float:
 
 
 def worker_throughput(n_target: int, steps: int, overrides: list[str], body: bool) -> dict:
-    import numpy as np
-
-    from sphflume import _core
-    from sphflume import layout as L
     from sphflume.case import case_from_dict, load_case
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
@@ -65,12 +61,10 @@ def worker_throughput(n_target: int, steps: int, overrides: list[str], body: boo
     sim.advance(1.0, max_steps=steps)
     wall = time.perf_counter() - t0
     nsteps = sim.step - s0
+    from benchmarks.throughput import fluid_pairs
     f, b = sim.fluid, sim.boundary
-    x = np.concatenate([f[:, L.FX], b[:, L.BX]])
-    z = np.concatenate([f[:, L.FZ], b[:, L.BZ]])
-    counts, _ = _core.sph_neighbours(x, z, 2 * case.h, x.min(), x.max(), z.min(), z.max(), 1)
     nf = f.shape[0]
-    pairs = float(counts[:nf].sum() - nf)
+    pairs = fluid_pairs(sim, case.h)
     return dict(n_fluid=nf, n_boundary=b.shape[0], steps=nsteps, wall=wall,
                 step_ms=1000 * wall / nsteps, particle_steps_per_s=nsteps * nf / wall,
                 pairs_per_s=2 * pairs * nsteps / wall, neighbours=pairs / nf,

@@ -19,11 +19,20 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def measure(dx: float, t_end: float) -> dict:
+def fluid_pairs(sim, h: float) -> float:
+    """Ordered pairs (fluid a, any particle b) within 2h, self excluded, at the current state."""
     import numpy as np
 
     from sphflume import _core
     from sphflume import layout as L
+    f, b = sim.fluid, sim.boundary
+    x = np.concatenate([f[:, L.FX], b[:, L.BX]])
+    z = np.concatenate([f[:, L.FZ], b[:, L.BZ]])
+    counts, _ = _core.sph_neighbours(x, z, 2 * h, x.min(), x.max(), z.min(), z.max(), 1)
+    return float(counts[:f.shape[0]].sum() - f.shape[0])
+
+
+def measure(dx: float, t_end: float) -> dict:
     from sphflume.case import load_case
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
@@ -36,11 +45,8 @@ def measure(dx: float, t_end: float) -> dict:
     wall = time.perf_counter() - t0
     steps = sim.step - steps0
     f, b = sim.fluid, sim.boundary
-    x = np.concatenate([f[:, L.FX], b[:, L.BX]])
-    z = np.concatenate([f[:, L.FZ], b[:, L.BZ]])
-    counts, _ = _core.sph_neighbours(x, z, 2 * case.h, x.min(), x.max(), z.min(), z.max(), 1)
     nf = f.shape[0]
-    pairs_per_loop = float(counts[:nf].sum() - nf)  # ordered pairs of fluid a, self excluded
+    pairs_per_loop = fluid_pairs(sim, case.h)
     return dict(dx=dx, n_fluid=nf, n_boundary=b.shape[0], steps=steps, wall=wall,
                 particle_steps_per_s=steps * nf / wall,
                 pairs_per_s=2 * pairs_per_loop * steps / wall,
