@@ -27,7 +27,8 @@ interactions_src = custom_target('interactions',
   input : 'fortran/generate_interactions.py',
   output : 'interactions.F90',
   command : [py, '@INPUT@', '@OUTPUT@'],
-  depend_files : files('fortran/interact_main.inc', 'fortran/pair_rates.inc', 'fortran/kernel_shapes.inc',
+  depend_files : files('fortran/interact_main.inc', 'fortran/interact_gather.inc', 'fortran/pair_sym.inc',
+                       'fortran/boundary_pairs.inc', 'fortran/pair_rates.inc', 'fortran/kernel_shapes.inc',
                        'fortran/shepard.inc', 'fortran/kgc.inc', 'fortran/boundary_continuity.inc',
                        'fortran/body_force.inc'))
 

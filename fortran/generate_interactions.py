@@ -25,17 +25,22 @@ module interactions
   use kinds, only: dp
   use kernels, only: kernel_alpha, KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
   use params, only: sim_params
-  use cells, only: grid_t, cell_ranges, STENCIL_ROWS
+  use cells, only: grid_t, cell_ranges, STENCIL_ROWS, CELL_REACH
   use walls, only: repulsive_magnitude
+  !$ use omp_lib, only: omp_get_thread_num, omp_get_num_threads
   implicit none
   private
-  public :: compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, compute_body_forces
+  public :: NACC, compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, compute_body_forces
 
-#define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, nf, nb, l11, l12, l22, ax, az, drho, mumax, xsx, xsz
+#define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz
 #define KGC_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, l11, l12, l22
 #define SHEPARD_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, rho_new
 #define BCONT_ARGS g, prm, nb, xb, zb, ub, wb, cellb, xf, zf, uf, wf, cstf, nf, drhob
 #define BFORCE_ARGS g, prm, nlist, list, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cellb, xf, zf, uf, wf, rhof, pof, csf, tnf, cstf, nf, nb, fbx, fbz
+
+  !> Columns of the symmetric pair loops' per-thread work array work(nf, NACC, threads):
+  !> the unscaled sums of acceleration, density rate, viscous dt term, XSPH and density diffusion.
+  integer, parameter :: W_AX = 1, W_AZ = 2, W_DRHO = 3, W_MU = 4, W_XX = 5, W_XZ = 6, W_DEL = 7, NACC = 7
 
 contains
 
@@ -44,6 +49,7 @@ contains
 
   !> Rates for the kernel, viscosity and boundary model in prm; with_xsph asks
   !> for the XSPH correction too (start of step), else xsx/xsz are set to 0.
+  !> work is scratch with one slab per OpenMP thread (nwork >= the team size).
   subroutine compute_rates(with_xsph, MAIN_ARGS)
     logical, intent(in) :: with_xsph
     type(grid_t), intent(in) :: g
@@ -53,6 +59,8 @@ contains
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
     real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
     real(dp), intent(in), dimension(nf) :: l11, l12, l22
+    integer, intent(in) :: nwork
+    real(dp), intent(inout) :: work(nf, NACC, nwork)
     real(dp), intent(out), dimension(nf) :: ax, az, drho, mumax, xsx, xsz
     integer :: xsph_on, delta_on, kgc_on
     xsph_on = merge(1, 0, with_xsph .and. prm%xsph /= 0)
@@ -167,8 +175,10 @@ def main() -> None:
                                     (["DELTA"] if di else []) + (["KGC"] if ki else [])
                             out += [f"#define {fl}" for fl in flags]
                             out.append(f"#define MAIN_NAME rates_{name}_{v}_{bc}_{xname}_{dname}_{kname}")
-                            out.append('#include "interact_main.inc"')
-                            out += [f"#undef {fl}" for fl in flags + ["MAIN_NAME"]]
+                            out.append(f"#define SWEEP_NAME sweep_{name}_{v}_{bc}_{xname}_{dname}_{kname}")
+                            # kernel correction makes the pair terms asymmetric: the gathering loop
+                            out.append('#include "interact_gather.inc"' if ki else '#include "interact_main.inc"')
+                            out += [f"#undef {fl}" for fl in flags + ["MAIN_NAME", "SWEEP_NAME"]]
         for _, bc in BCS:
             out += [f"#define BC_{bc.upper()}", f"#define SHEPARD_NAME shepard_{name}_{bc}",
                     '#include "shepard.inc"', f"#define KGC_NAME kgc_{name}_{bc}", '#include "kgc.inc"',

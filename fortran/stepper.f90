@@ -26,8 +26,9 @@ module stepper
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density
   use paddle, only: PADDLE_NONE, paddle_state
-  use interactions, only: compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, &
+  use interactions, only: NACC, compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
+  !$ use omp_lib, only: omp_get_max_threads
   use bodies, only: NBODY_COLS, YX, YTH, YU, YOM, YSURGE, YPITCH, YFX, rigid_particle, sum_body_forces, &
                     body_accelerations
   implicit none
@@ -89,7 +90,8 @@ contains
     real(dp), allocatable, dimension(:) :: xh, zh, uh, wh, rhoh, drho, xsx, xsz, ax, az, mumax, pof, csf, tnf
     real(dp), allocatable, dimension(:) :: scratch, rhobh, drhob, pob, csb, tnb, l11, l12, l22
     integer, allocatable :: cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
-    real(dp), allocatable :: fbx(:), fbz(:), yn(:, :), yacc(:, :)
+    real(dp), allocatable :: fbx(:), fbz(:), yn(:, :), yacc(:, :), work(:, :, :)
+    integer :: nwork
     integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
     logical :: dbc, clipped, moving, paddles, floating
@@ -102,6 +104,9 @@ contains
               pof(nf), csf(nf), tnf(nf), scratch(nf), cellf(nf), order(nf), l11(nf), l12(nf), l22(nf))
     allocate (rhobh(nb), drhob(nb), pob(nb), csb(nb), tnb(nb), cellb(nb))
     allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1))
+    nwork = 1
+    !$ nwork = omp_get_max_threads()
+    allocate (work(nf, NACC, nwork))
 
     info = 0
     dtlog = 0
@@ -167,7 +172,7 @@ contains
       call compute_rates(.true., g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), fs(:, FRHO), &
                          pof, csf, tnf, cellf, cstf, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), bs(:, BRHO), &
                          pob, csb, tnb, bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, &
-                         nf, nb, l11, l12, l22, ax, az, drho, mumax, xsx, xsz)
+                         nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
       if (dbc) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
                                                 cellb, fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), cstf, &
                                                 nf, drhob)
@@ -238,7 +243,7 @@ contains
       call compute_rates(.false., g, prm, nact, xh, zh, uh, wh, rhoh, pof, csf, tnf, cellf, cstf, &
                          bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), rhobh, pob, csb, tnb, &
                          bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, nf, nb, &
-                         l11, l12, l22, ax, az, drho, mumax, xsx, xsz)
+                         l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
       if (dbc) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
                                                 cellb, xh, zh, uh, wh, cstf, nf, drhob)
       if (first_nonfinite(nact, ax, az, drho) > 0) then
@@ -357,8 +362,8 @@ contains
     real(dp), allocatable :: f(:, :), b(:, :), scratch(:), w(:, :), pof(:), csf(:), tnf(:), pob(:), &
                              csb(:), tnb(:), mumax(:), dummy(:), l11(:), l12(:), l22(:)
     integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
-    real(dp), allocatable :: y(:, :), fbx(:), fbz(:)
-    integer :: k, nact, i, nbl
+    real(dp), allocatable :: y(:, :), fbx(:), fbz(:), work(:, :, :)
+    integer :: k, nact, i, nbl, nwork
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
     allocate (f, source=fs)
@@ -380,12 +385,15 @@ contains
     call particle_terms(prm, nb, b(:, BRHO), pob, csb, tnb)
     allocate (l11(nf), l12(nf), l22(nf))
     l11 = 1; l12 = 0; l22 = 1
+    nwork = 1
+    !$ nwork = omp_get_max_threads()
+    allocate (work(nf, NACC, nwork))
     if (prm%kgc /= 0) call compute_kgc(g, prm, nact, f(:, FX), f(:, FZ), f(:, FRHO), cellf, cstf, b(:, BX), &
                                        b(:, BZ), b(:, BRHO), cstb, nf, nb, l11, l12, l22)
     call compute_rates(.true., g, prm, nact, f(:, FX), f(:, FZ), f(:, FU), f(:, FW), f(:, FRHO), pof, csf, &
                        tnf, cellf, cstf, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), pob, csb, tnb, &
                        b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB), cstb, nf, nb, &
-                       l11, l12, l22, w(:, 1), w(:, 2), w(:, 3), mumax, w(:, 5), w(:, 6))
+                       l11, l12, l22, nwork, work, w(:, 1), w(:, 2), w(:, 3), mumax, w(:, 5), w(:, 6))
     drhob = 0
     if (prm%boundary == BC_DBC) &
       call compute_boundary_continuity(g, prm, nb, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), cellb, &
@@ -474,15 +482,28 @@ contains
     real(dp), intent(in) :: rho(n)
     real(dp), intent(out) :: po(n), cs(n), tn(n)
     integer :: a
-    real(dp) :: p
-    !$omp parallel do schedule(static) private(p)
-    do a = 1, n
-      p = tait_pressure(rho(a), prm%rho0, prm%b, prm%gamma)
-      po(a) = p / (rho(a) * rho(a))
-      cs(a) = tait_sound_speed(rho(a), prm%rho0, prm%c0, prm%gamma)
-      ! Monaghan (2000): 0.2|p|/rho^2 in tension, 0.01 p/rho^2 in compression
-      tn(a) = merge(0.2_dp * abs(po(a)), 0.01_dp * po(a), p < 0.0_dp)
-    end do
+    real(dp) :: p, x, x3
+    if (prm%gamma == 7.0_dp) then
+      ! the usual gamma = 7 by multiplication: pow() was a tenth of the step
+      !$omp parallel do schedule(static) private(p, x, x3)
+      do a = 1, n
+        x = rho(a) / prm%rho0
+        x3 = x * x * x
+        p = prm%b * (x3 * x3 * x - 1.0_dp)
+        po(a) = p / (rho(a) * rho(a))
+        cs(a) = prm%c0 * x3
+        ! Monaghan (2000): 0.2|p|/rho^2 in tension, 0.01 p/rho^2 in compression
+        tn(a) = merge(0.2_dp * abs(po(a)), 0.01_dp * po(a), p < 0.0_dp)
+      end do
+    else
+      !$omp parallel do schedule(static) private(p)
+      do a = 1, n
+        p = tait_pressure(rho(a), prm%rho0, prm%b, prm%gamma)
+        po(a) = p / (rho(a) * rho(a))
+        cs(a) = tait_sound_speed(rho(a), prm%rho0, prm%c0, prm%gamma)
+        tn(a) = merge(0.2_dp * abs(po(a)), 0.01_dp * po(a), p < 0.0_dp)
+      end do
+    end if
   end subroutine particle_terms
 
   subroutine report_first_out(nf, nact, fs, fid, t, info)

@@ -1,0 +1,42 @@
+! The boundary neighbours of fluid particle a (full stencil over the boundary cells):
+! DBC boundary particles through pair_rates.inc, Monaghan-Kos walls through the
+! repulsive force and the wall friction. Included by interact_main.inc and interact_gather.inc.
+      call cell_ranges(g, cstb, cellf(a), first, last)
+      do row = 1, STENCIL_ROWS
+#ifdef BC_DBC
+#define PX xb
+#define PZ zb
+#define PU ub
+#define PW wb
+#define PRHO rhob
+#define PPO pob
+#define PCS csb
+#define PTN tnb
+#include "pair_rates.inc"
+#undef PX
+#undef PZ
+#undef PU
+#undef PW
+#undef PRHO
+#undef PPO
+#undef PCS
+#undef PTN
+#else
+        do b = first(row), last(row)
+          dxab = xa - xb(b)
+          dzab = za - zb(b)
+          psi = dxab * nxb(b) + dzab * nzb(b)
+          xi = dxab * txb(b) + dzab * tzb(b)
+          uperp = (ua - ub(b)) * nxb(b) + (wa - wb(b)) * nzb(b)
+          fm = repulsive_magnitude(psi, xi, dbb(b), za - prm%swl_z, uperp, ca, h, prm%swl_depth, &
+                                   prm%c0, prm%kperp, prm%mk_coef)
+          sfx = sfx + fm * nxb(b)
+          sfz = sfz + fm * nzb(b)
+          ! wall friction (as SPHysics's visc_wall): nu_w V_k (r.gradW)/(r^2+eta^2) v_ak, V_k = db dx
+          r2 = dxab * dxab + dzab * dzab
+          fk = KF(sqrt(r2) * hinv) * dbb(b) * r2 / (r2 + eta2)
+          swx = swx + fk * (ua - ub(b))
+          swz = swz + fk * (wa - wb(b))
+        end do
+#endif
+      end do

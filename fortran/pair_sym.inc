@@ -1,0 +1,62 @@
+! One fluid-fluid pair (a, b), evaluated once for both particles: the terms are
+! antisymmetric (or symmetric) in a and b with equal masses, so b's share is added
+! to this thread's columns b* of work. b runs over a contiguous index range, so the
+! updates of bax(b) etc. are plain vector loads and stores.
+! Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART or
+! VISC_LAM), TENSILE, XSPH and DELTA are fixed at compile time.
+        do b = first(row), last(row)
+          dxab = xa - xf(b)
+          dzab = za - zf(b)
+          r2 = dxab * dxab + dzab * dzab
+          q = sqrt(r2) * hinv
+          fk = KF(q)
+          gx = fk * dxab
+          gz = fk * dzab
+          duab = ua - uf(b)
+          dwab = wa - wf(b)
+          vdr = duab * dxab + dwab * dzab
+          ! v_ab . grad_a W_ab is the same seen from b (both factors change sign)
+          cont = duab * gx + dwab * gz
+          sdrho = sdrho + cont
+          bdrho(b) = bdrho(b) + cont
+          mu = h * vdr / (r2 + eta2)
+#ifdef VISC_ART
+          press = poa + pof(b) + merge(-alpha * (ca + csf(b)) * mu / (rhoa + rhof(b)), 0.0_dp, vdr < 0.0_dp)
+#else
+          press = poa + pof(b)
+#endif
+#ifdef TENSILE
+          wq = KW(q) * winv
+          wq = wq * wq
+          press = press + (tna + tnf(b)) * wq * wq
+#endif
+#ifdef VISC_ART
+          tx = press * gx
+          tz = press * gz
+#else
+          visc = nu4 * (dxab * gx + dzab * gz) / ((rhoa + rhof(b)) * (r2 + eta2))
+          tx = press * gx - visc * duab
+          tz = press * gz - visc * dwab
+#endif
+          sax = sax - tx
+          saz = saz - tz
+          bax(b) = bax(b) + tx
+          baz(b) = baz(b) + tz
+          mq = merge(abs(mu), 0.0_dp, q < 2.0_dp)
+          smu = max(smu, mq)
+          bmu(b) = max(bmu(b), mq)
+#ifdef DELTA
+          ! delta-SPH: (rho_a - rho_b) minus its hydrostatic part, -(rho0 g / c0^2) z_ab;
+          ! seen from b the bracket changes sign and the 1/rho of the neighbour is 1/rho_a
+          dd = (rhoa - rhof(b) + hydro * dzab) * (dxab * gx + dzab * gz) / (r2 + eta2)
+          sdel = sdel + dd / rhof(b)
+          bdel(b) = bdel(b) - dd * rinva
+#endif
+#ifdef XSPH
+          wk = KW(q) / (rhoa + rhof(b))
+          sxx = sxx - duab * wk
+          sxz = sxz - dwab * wk
+          bxx(b) = bxx(b) + duab * wk
+          bxz(b) = bxz(b) + dwab * wk
+#endif
+        end do
