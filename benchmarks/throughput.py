@@ -28,7 +28,7 @@ def fluid_pairs(sim, h: float) -> float:
     f, b = sim.fluid, sim.boundary
     x = np.concatenate([f[:, L.FX], b[:, L.BX]])
     z = np.concatenate([f[:, L.FZ], b[:, L.BZ]])
-    counts, _ = _core.sph_neighbours(x, z, 2 * h, x.min(), x.max(), z.min(), z.max(), 1)
+    counts, _ = _core.sph_neighbours(x, z, 2 * h, x.min(), x.max(), z.min(), z.max(), 1, 1)
     return float(counts[:f.shape[0]].sum() - f.shape[0])
 
 

@@ -85,18 +85,21 @@ end subroutine sph_density_for_pressure
 
 !> Neighbour lists from the cell-linked list: for each particle (original order)
 !> the indices (1-based, original order) of all particles within radius,
-!> itself included. count > maxnb means the list was cut.
-subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, counts, nbr)
+!> itself included. count > maxnb means the list was cut. method picks the
+!> stencil under test: 0 the full block of cells (cell_ranges), 1 the rows trimmed
+!> to the disc (clipped_ranges), 2 the trimmed half stencil of the symmetric pair
+!> loops, each pair found once and entered for both particles.
+subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, method, counts, nbr)
   use kinds, only: dp
-  use cells, only: grid_t, make_grid, sort_by_cell, cell_ranges, STENCIL_ROWS
+  use cells, only: grid_t, make_grid, sort_by_cell, cell_ranges, clipped_ranges, STENCIL_ROWS
   implicit none
-  integer, intent(in) :: n, maxnb
+  integer, intent(in) :: n, maxnb, method
   real(dp), intent(in) :: x(n), z(n), radius, xmin, xmax, zmin, zmax
   integer, intent(out) :: counts(n), nbr(maxnb, n)
   type(grid_t) :: g
   integer, allocatable :: cell(:), cstart(:), order(:)
   real(dp), allocatable :: xs(:), zs(:)
-  integer :: i, a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS), c
+  integer :: i, a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
   g = make_grid(xmin, xmax, zmin, zmax, radius)
   allocate (cell(n), cstart(0:g%ncell + 1), order(n), xs(n), zs(n))
   call sort_by_cell(g, n, x, z, cell, cstart, order)
@@ -106,17 +109,31 @@ subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, counts
   nbr = 0
   do i = 1, cstart(g%ncell) - 1
     a = order(i)
-    call cell_ranges(g, cstart, cell(i), first, last)
-    do row = 1, STENCIL_ROWS
+    select case (method)
+    case (0)
+      call cell_ranges(g, cstart, cell(i), first, last)
+      nrows = STENCIL_ROWS
+    case (1)
+      call clipped_ranges(g, cstart, cell(i), i, xs(i), zs(i), .false., nrows, first, last)
+    case default
+      call clipped_ranges(g, cstart, cell(i), i, xs(i), zs(i), .true., nrows, first, last)
+      call add(a, a)  ! the half stencil starts after the particle itself
+    end select
+    do row = 1, nrows
       do b = first(row), last(row)
         if ((xs(i) - xs(b))**2 + (zs(i) - zs(b))**2 <= radius * radius) then
-          c = counts(a) + 1
-          counts(a) = c
-          if (c <= maxnb) nbr(c, a) = order(b)
+          call add(a, order(b))
+          if (method == 2) call add(order(b), a)
         end if
       end do
     end do
   end do
+contains
+  subroutine add(p, q)
+    integer, intent(in) :: p, q
+    counts(p) = counts(p) + 1
+    if (counts(p) <= maxnb) nbr(counts(p), p) = q
+  end subroutine add
 end subroutine sph_neighbours
 
 !> All rates at one state, without stepping (tests and diagnostics); bforce gets

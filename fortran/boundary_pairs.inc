@@ -1,6 +1,8 @@
-! The boundary neighbours of fluid particle a (full stencil over the boundary cells):
+! The boundary neighbours of fluid particle a (the full block of boundary cells):
 ! DBC boundary particles through pair_rates.inc, Monaghan-Kos walls through the
 ! repulsive force and the wall friction. Included by interact_main.inc and interact_gather.inc.
+      ! the full block: most particles have no boundary neighbour, and the block's
+      ! empty rows cost less than trimming them
       call cell_ranges(g, cstb, cellf(a), first, last)
       do row = 1, STENCIL_ROWS
 #ifdef BC_DBC

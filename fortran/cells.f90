@@ -1,9 +1,15 @@
 !> Cell-linked list kept as a counting sort: particles are reordered by cell so
-!> that each cell is a contiguous index range. Cells are half the support wide
-!> (CELL_REACH = 2 cells per support radius) and numbered row-major
-!> (c = iz*ncx + ix), so the five cells ix-2..ix+2 of one row are one range
-!> [cstart(c-2), cstart(c+3)-1] and the 5x5 stencil is five contiguous loops.
-!> Against 3x3 cells of a full support this visits ~30% fewer candidate pairs.
+!> that each cell is a contiguous index range. Cells are numbered row-major
+!> (c = iz*ncx + ix), so a run of cells of one row is one index range
+!> [cstart(c1), cstart(c2+1)-1] and a stencil is one contiguous loop per row.
+!> Rows are half the reach tall (ROW_REACH = 2 rows per reach, reach = support +
+!> skin) and columns an eighth of it wide (COL_REACH = 8): cell_ranges gives the
+!> full block of 5 rows x 17 columns, clipped_ranges trims each row to the columns
+!> that meet the disc of the reach around the particle. Against square cells of
+!> half the reach this leaves 1.45x fewer candidates (h = 1.3 dx: 32 against 46 for
+!> 20 neighbours) with the same five long rows, which keeps the pair loops' vectors
+!> full (square cells of a quarter of the reach trim as well but leave rows of ~5
+!> candidates and ran slower).
 !> A ring of empty ghost cells lets the stencil run without bounds checks.
 !> Particles outside the domain box (or with NaN positions) go to a void cell
 !> numbered ncell, which sorts last and is in no stencil.
@@ -11,19 +17,19 @@ module cells
   use kinds, only: dp
   implicit none
   private
-  public :: grid_t, make_grid, sort_by_cell, permute_real, permute_int, cell_ranges
-  public :: CELL_REACH, STENCIL_ROWS
+  public :: grid_t, make_grid, sort_by_cell, permute_real, permute_int, cell_ranges, clipped_ranges
+  public :: ROW_REACH, COL_REACH, STENCIL_ROWS
 
-  integer, parameter :: CELL_REACH = 2, STENCIL_ROWS = 2 * CELL_REACH + 1
+  integer, parameter :: ROW_REACH = 2, COL_REACH = 8, STENCIL_ROWS = 2 * ROW_REACH + 1
 
   type :: grid_t
-    real(dp) :: xmin, zmin, xmax, zmax, size, inv_size
+    real(dp) :: xmin, zmin, xmax, zmax, reach, size_x, size_z, inv_x, inv_z
     integer :: ncx, ncz, ncell
   end type grid_t
 
 contains
 
-  !> Grid over the box for neighbours within `support` (cells support/CELL_REACH wide).
+  !> Grid over the box for neighbours within `support` (the reach).
   pure function make_grid(xmin, xmax, zmin, zmax, support) result(g)
     real(dp), intent(in) :: xmin, xmax, zmin, zmax, support
     type(grid_t) :: g
@@ -31,10 +37,13 @@ contains
     g%xmax = xmax
     g%zmin = zmin
     g%zmax = zmax
-    g%size = support / CELL_REACH
-    g%inv_size = 1.0_dp / g%size
-    g%ncx = max(1, ceiling((xmax - xmin) * g%inv_size)) + 2 * CELL_REACH
-    g%ncz = max(1, ceiling((zmax - zmin) * g%inv_size)) + 2 * CELL_REACH
+    g%reach = support
+    g%size_x = support / COL_REACH
+    g%size_z = support / ROW_REACH
+    g%inv_x = 1.0_dp / g%size_x
+    g%inv_z = 1.0_dp / g%size_z
+    g%ncx = max(1, ceiling((xmax - xmin) * g%inv_x)) + 2 * COL_REACH
+    g%ncz = max(1, ceiling((zmax - zmin) * g%inv_z)) + 2 * ROW_REACH
     g%ncell = g%ncx * g%ncz
   end function make_grid
 
@@ -53,8 +62,8 @@ contains
     do i = 1, n
       ! the comparisons are false for NaN, which sends such particles to the void
       if (x(i) >= g%xmin .and. x(i) <= g%xmax .and. z(i) >= g%zmin .and. z(i) <= g%zmax) then
-        ix = min(CELL_REACH + int((x(i) - g%xmin) * g%inv_size), g%ncx - 1 - CELL_REACH)
-        iz = min(CELL_REACH + int((z(i) - g%zmin) * g%inv_size), g%ncz - 1 - CELL_REACH)
+        ix = min(COL_REACH + int((x(i) - g%xmin) * g%inv_x), g%ncx - 1 - COL_REACH)
+        iz = min(ROW_REACH + int((z(i) - g%zmin) * g%inv_z), g%ncz - 1 - ROW_REACH)
         c = iz * g%ncx + ix
       else
         c = g%ncell
@@ -99,17 +108,63 @@ contains
     a = scratch
   end subroutine permute_int
 
-  !> The row ranges of the stencil around cell c: rows iz-CELL_REACH..iz+CELL_REACH.
+  !> The row ranges of the full stencil around cell c: rows iz-ROW_REACH..iz+ROW_REACH,
+  !> columns ix-COL_REACH..ix+COL_REACH.
   pure subroutine cell_ranges(g, cstart, c, first, last)
     type(grid_t), intent(in) :: g
     integer, intent(in) :: cstart(0:g%ncell + 1), c
     integer, intent(out) :: first(STENCIL_ROWS), last(STENCIL_ROWS)
     integer :: row, cc
     do row = 1, STENCIL_ROWS
-      cc = c + (row - 1 - CELL_REACH) * g%ncx
-      first(row) = cstart(cc - CELL_REACH)
-      last(row) = cstart(cc + CELL_REACH + 1) - 1
+      cc = c + (row - 1 - ROW_REACH) * g%ncx
+      first(row) = cstart(cc - COL_REACH)
+      last(row) = cstart(cc + COL_REACH + 1) - 1
     end do
   end subroutine cell_ranges
+
+  !> The stencil rows of a particle at (xa, za) in cell c, each trimmed to the columns
+  !> that meet the disc of radius g%reach around it (exact geometry with a hair of
+  !> slack, so nothing within the reach is missed). With half = .true. only the pairs
+  !> the particle owns in a symmetric sweep: in its own row the particles after index
+  !> a (the rest of its cell and the columns to its right), then the rows above; with
+  !> half = .false. all rows. nrows ranges are returned; an empty one has last < first.
+  pure subroutine clipped_ranges(g, cstart, c, a, xa, za, half, nrows, first, last)
+    type(grid_t), intent(in) :: g
+    integer, intent(in) :: cstart(0:g%ncell + 1), c, a
+    real(dp), intent(in) :: xa, za
+    logical, intent(in) :: half
+    integer, intent(out) :: nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
+    integer :: ix, iz, j, base, lo, hi
+    real(dp) :: zlo, dz, hw, slack, xrel
+    iz = c / g%ncx
+    ix = c - iz * g%ncx
+    slack = 1.0e-9_dp * g%reach
+    xrel = (xa - g%xmin) * g%inv_x
+    nrows = 0
+    do j = merge(0, -ROW_REACH, half), ROW_REACH
+      ! distance from za to the z-interval of row iz+j
+      zlo = g%zmin + (iz + j - ROW_REACH) * g%size_z
+      dz = max(0.0_dp, zlo - za, za - (zlo + g%size_z))
+      if (dz > g%reach + slack) cycle
+      if (dz > 0.0_dp) then
+        hw = (sqrt(max(g%reach * g%reach - dz * dz, 0.0_dp)) + slack) * g%inv_x
+      else
+        hw = (g%reach + slack) * g%inv_x
+      end if
+      base = (iz + j) * g%ncx
+      ! int() truncates towards zero, which only differs from floor() left of the
+      ! box, where the columns are ghosts (and lo is clamped to the block anyway)
+      hi = min(ix + COL_REACH, COL_REACH + int(xrel + hw))
+      nrows = nrows + 1
+      if (half .and. j == 0) then
+        first(nrows) = a + 1
+        last(nrows) = cstart(base + max(hi, ix) + 1) - 1
+      else
+        lo = max(ix - COL_REACH, COL_REACH + int(xrel - hw))
+        first(nrows) = cstart(base + lo)
+        last(nrows) = cstart(base + hi + 1) - 1
+      end if
+    end do
+  end subroutine clipped_ranges
 
 end module cells

@@ -25,7 +25,7 @@ module interactions
   use kinds, only: dp
   use kernels, only: kernel_alpha, KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
   use params, only: sim_params
-  use cells, only: grid_t, cell_ranges, STENCIL_ROWS, CELL_REACH
+  use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS
   use walls, only: repulsive_magnitude
   !$ use omp_lib, only: omp_get_thread_num, omp_get_num_threads
   implicit none

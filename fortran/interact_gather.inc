@@ -23,7 +23,7 @@
     integer, intent(in) :: nwork
     real(dp), intent(inout) :: work(nf, NACC, nwork)  ! unused here (the symmetric loops' scratch)
     real(dp), intent(out), dimension(nf) :: ax, az, drho, mumax, xsx, xsz
-    integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
+    integer :: a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, wq, wk, l11a, l12a, l22a
     real(dp) :: sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz
@@ -46,7 +46,7 @@
     visc = 0.0_dp; wq = winv; wk = 0.0_dp; gx = 0.0_dp; gz = 0.0_dp; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp; fm = 0.0_dp
 
     !$omp parallel do schedule(dynamic, 256) default(shared) &
-    !$omp private(a, b, row, first, last, xa, za, ua, wa, rhoa, poa, ca, tna, dxab, dzab, r2, q, fk, gx, gz, &
+    !$omp private(a, b, row, nrows, first, last, xa, za, ua, wa, rhoa, poa, ca, tna, dxab, dzab, r2, q, fk, gx, gz, &
     !$omp         l11a, l12a, l22a, &
     !$omp         duab, dwab, vdr, mu, press, visc, wq, wk, sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz, &
     !$omp         psi, xi, uperp, fm)
@@ -55,8 +55,8 @@
       rhoa = rhof(a); poa = pof(a); ca = csf(a); tna = tnf(a)
       l11a = l11(a); l12a = l12(a); l22a = l22(a)
       sax = 0; saz = 0; svx = 0; svz = 0; sdrho = 0; smu = 0; sfx = 0; sfz = 0; sxx = 0; sxz = 0; sdel = 0; swx = 0; swz = 0
-      call cell_ranges(g, cstf, cellf(a), first, last)
-      do row = 1, STENCIL_ROWS
+      call clipped_ranges(g, cstf, cellf(a), a, xa, za, .false., nrows, first, last)
+      do row = 1, nrows
 #define PX xf
 #define PZ zf
 #define PU uf

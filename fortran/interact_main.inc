@@ -85,9 +85,10 @@
     real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
     real(dp), intent(inout), dimension(nf) :: bax, baz, bdrho, bmu, bxx, bxz, bdel
     real(dp), intent(inout), dimension(nf) :: ax, az
-    integer :: a, b, row, c, cc, first(STENCIL_ROWS), last(STENCIL_ROWS)
+    integer :: a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna, rinva
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, mq, press, visc, wq, wk, cont, tx, tz, dd
+    real(dp) :: rsum, r2e, dinv, rinv2, rsinv
     real(dp) :: sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz
     real(dp) :: h, hinv, eta2, alpha, nu4, winv, hydro, wscale, psi, xi, uperp, fm
     h = prm%h
@@ -111,16 +112,9 @@
       rinva = 1.0_dp / rhoa
       sax = 0; saz = 0; svx = 0; svz = 0; sdrho = 0; smu = 0; sfx = 0; sfz = 0; sxx = 0; sxz = 0; sdel = 0
       swx = 0; swz = 0
-      ! the half stencil: later particles of the own row (own cell, two cells right), then the rows above
-      c = cellf(a)
-      first(1) = a + 1
-      last(1) = cstf(c + CELL_REACH + 1) - 1
-      do row = 1, CELL_REACH
-        cc = c + row * g%ncx
-        first(row + 1) = cstf(cc - CELL_REACH)
-        last(row + 1) = cstf(cc + CELL_REACH + 1) - 1
-      end do
-      do row = 1, CELL_REACH + 1
+      ! the half stencil: later particles of the own row, then the rows above, trimmed to the reach
+      call clipped_ranges(g, cstf, cellf(a), a, xa, za, .true., nrows, first, last)
+      do row = 1, nrows
 #include "pair_sym.inc"
       end do
 #include "boundary_pairs.inc"

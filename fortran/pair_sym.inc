@@ -19,9 +19,16 @@
           cont = duab * gx + dwab * gz
           sdrho = sdrho + cont
           bdrho(b) = bdrho(b) + cont
-          mu = h * vdr / (r2 + eta2)
+          ! one division gives both 1/(r^2 + eta^2) and 1/(rho_a + rho_b): the divider,
+          ! not the candidate count, bounds this loop
+          rsum = rhoa + rhof(b)
+          r2e = r2 + eta2
+          dinv = 1.0_dp / (r2e * rsum)
+          rinv2 = dinv * rsum
+          rsinv = dinv * r2e
+          mu = h * vdr * rinv2
 #ifdef VISC_ART
-          press = poa + pof(b) + merge(-alpha * (ca + csf(b)) * mu / (rhoa + rhof(b)), 0.0_dp, vdr < 0.0_dp)
+          press = poa + pof(b) + merge(-alpha * (ca + csf(b)) * mu * rsinv, 0.0_dp, vdr < 0.0_dp)
 #else
           press = poa + pof(b)
 #endif
@@ -34,7 +41,7 @@
           tx = press * gx
           tz = press * gz
 #else
-          visc = nu4 * (dxab * gx + dzab * gz) / ((rhoa + rhof(b)) * (r2 + eta2))
+          visc = nu4 * (dxab * gx + dzab * gz) * dinv
           tx = press * gx - visc * duab
           tz = press * gz - visc * dwab
 #endif
@@ -48,12 +55,12 @@
 #ifdef DELTA
           ! delta-SPH: (rho_a - rho_b) minus its hydrostatic part, -(rho0 g / c0^2) z_ab;
           ! seen from b the bracket changes sign and the 1/rho of the neighbour is 1/rho_a
-          dd = (rhoa - rhof(b) + hydro * dzab) * (dxab * gx + dzab * gz) / (r2 + eta2)
+          dd = (rhoa - rhof(b) + hydro * dzab) * (dxab * gx + dzab * gz) * rinv2
           sdel = sdel + dd / rhof(b)
           bdel(b) = bdel(b) - dd * rinva
 #endif
 #ifdef XSPH
-          wk = KW(q) / (rhoa + rhof(b))
+          wk = KW(q) * rsinv
           sxx = sxx - duab * wk
           sxz = sxz - dwab * wk
           bxx(b) = bxx(b) + duab * wk
