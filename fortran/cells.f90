@@ -21,10 +21,15 @@ module cells
   public :: ROW_REACH, COL_REACH, STENCIL_ROWS
 
   integer, parameter :: ROW_REACH = 2, COL_REACH = 8, STENCIL_ROWS = 2 * ROW_REACH + 1
+  !> bins of the half-width table over 0 <= dz <= reach
+  integer, parameter :: NHW = 512
 
   type :: grid_t
     real(dp) :: xmin, zmin, xmax, zmax, reach, size_x, size_z, inv_x, inv_z
     integer :: ncx, ncz, ncell
+    !> half-width of the disc in columns at row distance dz, rounded up to the bin
+    !> of dz: hw_cols(k) >= sqrt(reach^2 - dz^2)/size_x for k = int(dz/reach*NHW)
+    real(dp) :: hw_cols(0:NHW)
   end type grid_t
 
 contains
@@ -33,6 +38,7 @@ contains
   pure function make_grid(xmin, xmax, zmin, zmax, support) result(g)
     real(dp), intent(in) :: xmin, xmax, zmin, zmax, support
     type(grid_t) :: g
+    integer :: k
     g%xmin = xmin
     g%xmax = xmax
     g%zmin = zmin
@@ -45,6 +51,9 @@ contains
     g%ncx = max(1, ceiling((xmax - xmin) * g%inv_x)) + 2 * COL_REACH
     g%ncz = max(1, ceiling((zmax - zmin) * g%inv_z)) + 2 * ROW_REACH
     g%ncell = g%ncx * g%ncz
+    do k = 0, NHW
+      g%hw_cols(k) = (sqrt(max(0.0_dp, 1.0_dp - (real(k, dp) / NHW)**2)) * support + 1.0e-9_dp * support) * g%inv_x
+    end do
   end function make_grid
 
   !> Cell of every particle, the counting-sort order (order(i) = old index of the
@@ -135,10 +144,11 @@ contains
     logical, intent(in) :: half
     integer, intent(out) :: nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     integer :: ix, iz, j, base, lo, hi
-    real(dp) :: zlo, dz, hw, slack, xrel
+    real(dp) :: zlo, dz, hw, slack, xrel, inv_reach
     iz = c / g%ncx
     ix = c - iz * g%ncx
     slack = 1.0e-9_dp * g%reach
+    inv_reach = NHW / g%reach
     xrel = (xa - g%xmin) * g%inv_x
     nrows = 0
     do j = merge(0, -ROW_REACH, half), ROW_REACH
@@ -146,11 +156,8 @@ contains
       zlo = g%zmin + (iz + j - ROW_REACH) * g%size_z
       dz = max(0.0_dp, zlo - za, za - (zlo + g%size_z))
       if (dz > g%reach + slack) cycle
-      if (dz > 0.0_dp) then
-        hw = (sqrt(max(g%reach * g%reach - dz * dz, 0.0_dp)) + slack) * g%inv_x
-      else
-        hw = (g%reach + slack) * g%inv_x
-      end if
+      ! a table instead of sqrt(): the square root was most of this routine's time
+      hw = g%hw_cols(min(NHW, int(dz * inv_reach)))
       base = (iz + j) * g%ncx
       ! int() truncates towards zero, which only differs from floor() left of the
       ! box, where the columns are ghosts (and lo is clamped to the block anyway)
