@@ -25,7 +25,7 @@ module cells
   integer, parameter :: NHW = 512
 
   type :: grid_t
-    real(dp) :: xmin, zmin, xmax, zmax, reach, size_x, size_z, inv_x, inv_z
+    real(dp) :: xmin, zmin, xmax, zmax, reach, size_x, size_z, inv_x, inv_z, inv_ncx
     integer :: ncx, ncz, ncell
     !> half-width of the disc in columns at row distance dz, rounded up to the bin
     !> of dz: hw_cols(k) >= sqrt(reach^2 - dz^2)/size_x for k = int(dz/reach*NHW)
@@ -51,6 +51,7 @@ contains
     g%ncx = max(1, ceiling((xmax - xmin) * g%inv_x)) + 2 * COL_REACH
     g%ncz = max(1, ceiling((zmax - zmin) * g%inv_z)) + 2 * ROW_REACH
     g%ncell = g%ncx * g%ncz
+    g%inv_ncx = 1.0_dp / g%ncx
     do k = 0, NHW
       g%hw_cols(k) = (sqrt(max(0.0_dp, 1.0_dp - (real(k, dp) / NHW)**2)) * support + 1.0e-9_dp * support) * g%inv_x
     end do
@@ -145,7 +146,9 @@ contains
     integer, intent(out) :: nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     integer :: ix, iz, j, base, lo, hi
     real(dp) :: zlo, dz, hw, slack, xrel, inv_reach
-    iz = c / g%ncx
+    ! the row by a floating-point product, not an integer division (exact: the
+    ! +0.5 keeps the quotient half a cell away from an integer)
+    iz = int((c + 0.5_dp) * g%inv_ncx)
     ix = c - iz * g%ncx
     slack = 1.0e-9_dp * g%reach
     inv_reach = NHW / g%reach
