@@ -17,10 +17,10 @@ module cells
   use kinds, only: dp
   implicit none
   private
-  public :: grid_t, make_grid, sort_by_cell, permute_real, permute_int, cell_ranges, clipped_ranges
-  public :: ROW_REACH, COL_REACH, STENCIL_ROWS
+  public :: grid_t, make_grid, sort_by_cell, permute_real, permute_int, cell_ranges, clipped_ranges, half_stencils
+  public :: ROW_REACH, COL_REACH, STENCIL_ROWS, HALF_ROWS
 
-  integer, parameter :: ROW_REACH = 2, COL_REACH = 8, STENCIL_ROWS = 2 * ROW_REACH + 1
+  integer, parameter :: ROW_REACH = 2, COL_REACH = 8, STENCIL_ROWS = 2 * ROW_REACH + 1, HALF_ROWS = ROW_REACH + 1
   !> bins of the half-width table over 0 <= dz <= reach
   integer, parameter :: NHW = 512
 
@@ -154,6 +154,8 @@ contains
     inv_reach = NHW / g%reach
     xrel = (xa - g%xmin) * g%inv_x
     nrows = 0
+    first = 1
+    last = 0
     do j = merge(0, -ROW_REACH, half), ROW_REACH
       ! distance from za to the z-interval of row iz+j
       zlo = g%zmin + (iz + j - ROW_REACH) * g%size_z
@@ -176,5 +178,23 @@ contains
       end if
     end do
   end subroutine clipped_ranges
+
+  !> The half stencil (clipped_ranges with half = .true.) of particles 1..n at the
+  !> positions of the sort. The reach covers the support plus the skin, and no particle
+  !> moves more than half the skin in a step, so these ranges serve both rate
+  !> evaluations of the step: they are worked out once per step.
+  subroutine half_stencils(g, cstart, n, cell, x, z, hrows, hfirst, hlast)
+    type(grid_t), intent(in) :: g
+    integer, intent(in) :: cstart(0:g%ncell + 1), n, cell(n)
+    real(dp), intent(in) :: x(n), z(n)
+    integer, intent(out) :: hrows(n), hfirst(HALF_ROWS, n), hlast(HALF_ROWS, n)
+    integer :: a, first(STENCIL_ROWS), last(STENCIL_ROWS)
+    !$omp parallel do schedule(static) private(first, last)
+    do a = 1, n
+      call clipped_ranges(g, cstart, cell(a), a, x(a), z(a), .true., hrows(a), first, last)
+      hfirst(:, a) = first(1:HALF_ROWS)
+      hlast(:, a) = last(1:HALF_ROWS)
+    end do
+  end subroutine half_stencils
 
 end module cells

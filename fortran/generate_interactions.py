@@ -25,14 +25,14 @@ module interactions
   use kinds, only: dp
   use kernels, only: kernel_alpha, KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
   use params, only: sim_params
-  use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS
+  use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS, HALF_ROWS
   use walls, only: repulsive_magnitude
   !$ use omp_lib, only: omp_get_thread_num, omp_get_num_threads
   implicit none
   private
   public :: NACC, compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, compute_body_forces
 
-#define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz
+#define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz
 #define KGC_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, l11, l12, l22
 #define SHEPARD_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, rho_new
 #define BCONT_ARGS g, prm, nb, xb, zb, ub, wb, cellb, xf, zf, uf, wf, cstf, nf, drhob
@@ -58,6 +58,7 @@ contains
     real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
     real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
+    integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
     real(dp), intent(in), dimension(nf) :: l11, l12, l22
     integer, intent(in) :: nwork
     real(dp), intent(inout) :: work(nf, NACC, nwork)

@@ -12,13 +12,14 @@
 ! and KGC (kernel gradient correction, with the matrices in l11/l12/l22).
   subroutine MAIN_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
                        xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
-                       nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
+                       hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nact, nf, nb
     real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
     real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
+    integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
     real(dp), intent(in), dimension(nf) :: l11, l12, l22
     integer, intent(in) :: nwork
     real(dp), intent(inout) :: work(nf, NACC, nwork)  ! unused here (the symmetric loops' scratch)

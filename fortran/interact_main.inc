@@ -17,13 +17,14 @@
 ! b-loop with its stores to work does not vectorise.
   subroutine MAIN_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
                        xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
-                       nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
+                       hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nact, nf, nb
     real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
     real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
+    integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
     real(dp), intent(in), dimension(nf) :: l11, l12, l22  ! unused (no kernel correction here)
     integer, intent(in) :: nwork
     real(dp), intent(inout) :: work(nf, NACC, nwork)
@@ -45,10 +46,17 @@
     !$ nteam = omp_get_num_threads()
     if (nteam > nwork) error stop 'interactions: more threads than slabs of the work array'
     !$omp end single
-    work(1:nact, :, me) = 0.0_dp
+    ! only the columns this variant fills
+    work(1:nact, W_AX:W_MU, me) = 0.0_dp
+#ifdef XSPH
+    work(1:nact, W_XX:W_XZ, me) = 0.0_dp
+#endif
+#ifdef DELTA
+    work(1:nact, W_DEL, me) = 0.0_dp
+#endif
     call SWEEP_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
                     xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
-                    nf, nb, work(:, W_AX, me), work(:, W_AZ, me), work(:, W_DRHO, me), work(:, W_MU, me), &
+                    hrows, hfirst, hlast, nf, nb, work(:, W_AX, me), work(:, W_AZ, me), work(:, W_DRHO, me), work(:, W_MU, me), &
                     work(:, W_XX, me), work(:, W_XZ, me), work(:, W_DEL, me), ax, az)
     !$omp do schedule(static)
     do a = 1, nact
@@ -76,13 +84,14 @@
   !> its b-contributions go to the b* columns (its slab of work), the boundary-only terms and gravity to ax, az.
   subroutine SWEEP_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
                         xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
-                        nf, nb, bax, baz, bdrho, bmu, bxx, bxz, bdel, ax, az)
+                        hrows, hfirst, hlast, nf, nb, bax, baz, bdrho, bmu, bxx, bxz, bdel, ax, az)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nact, nf, nb
     real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
     real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
+    integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
     real(dp), intent(inout), dimension(nf) :: bax, baz, bdrho, bmu, bxx, bxz, bdel
     real(dp), intent(inout), dimension(nf) :: ax, az
     integer :: a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
@@ -112,9 +121,11 @@
       rinva = 1.0_dp / rhoa
       sax = 0; saz = 0; svx = 0; svz = 0; sdrho = 0; smu = 0; sfx = 0; sfz = 0; sxx = 0; sxz = 0; sdel = 0
       swx = 0; swz = 0
-      ! the half stencil: later particles of the own row, then the rows above, trimmed to the reach
-      call clipped_ranges(g, cstf, cellf(a), a, xa, za, .true., nrows, first, last)
-      do row = 1, nrows
+      ! the half stencil (later particles of the own row, then the rows above), worked
+      ! out once per step by half_stencils
+      do row = 1, hrows(a)
+        first(row) = hfirst(row, a)
+        last(row) = hlast(row, a)
 #include "pair_sym.inc"
       end do
 #include "boundary_pairs.inc"

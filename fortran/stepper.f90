@@ -22,7 +22,7 @@
 module stepper
   use kinds, only: dp
   use params, only: sim_params, params_from_arrays, NRP, NIP, BC_DBC
-  use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int
+  use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density
   use paddle, only: PADDLE_NONE, paddle_state
@@ -91,6 +91,7 @@ contains
     real(dp), allocatable, dimension(:) :: scratch, rhobh, drhob, pob, csb, tnb, l11, l12, l22
     integer, allocatable :: cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
     real(dp), allocatable :: fbx(:), fbz(:), yn(:, :), yacc(:, :), work(:, :, :)
+    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :)
     integer :: nwork
     integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
@@ -106,7 +107,7 @@ contains
     allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1))
     nwork = 1
     !$ nwork = omp_get_max_threads()
-    allocate (work(nf, NACC, nwork))
+    allocate (work(nf, NACC, nwork), hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf))
 
     info = 0
     dtlog = 0
@@ -148,6 +149,7 @@ contains
       end do
       call permute_int(nf, order, fid)
       nact = cstf(g%ncell) - 1
+      call half_stencils(g, cstf, nact, cellf, fs(:, FX), fs(:, FZ), hrows, hfirst, hlast)
       nout = nf - nact
       info(INFO_NOUT) = nout
       info(INFO_NACT) = nact
@@ -172,7 +174,7 @@ contains
       call compute_rates(.true., g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), fs(:, FRHO), &
                          pof, csf, tnf, cellf, cstf, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), bs(:, BRHO), &
                          pob, csb, tnb, bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, &
-                         nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
+                         hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
       if (dbc) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
                                                 cellb, fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), cstf, &
                                                 nf, drhob)
@@ -242,8 +244,8 @@ contains
                                          rhobh, cstb, nf, nb, l11, l12, l22)
       call compute_rates(.false., g, prm, nact, xh, zh, uh, wh, rhoh, pof, csf, tnf, cellf, cstf, &
                          bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), rhobh, pob, csb, tnb, &
-                         bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, nf, nb, &
-                         l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
+                         bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, hrows, hfirst, &
+                         hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
       if (dbc) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
                                                 cellb, xh, zh, uh, wh, cstf, nf, drhob)
       if (first_nonfinite(nact, ax, az, drho) > 0) then
@@ -363,6 +365,7 @@ contains
                              csb(:), tnb(:), mumax(:), dummy(:), l11(:), l12(:), l22(:)
     integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
     real(dp), allocatable :: y(:, :), fbx(:), fbz(:), work(:, :, :)
+    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :)
     integer :: k, nact, i, nbl, nwork
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
@@ -380,6 +383,8 @@ contains
     end do
     call permute_int(nf, order, fid)
     nact = cstf(g%ncell) - 1
+    allocate (hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf))
+    call half_stencils(g, cstf, nact, cellf, f(:, FX), f(:, FZ), hrows, hfirst, hlast)
     w = 0
     call particle_terms(prm, nf, f(:, FRHO), pof, csf, tnf)
     call particle_terms(prm, nb, b(:, BRHO), pob, csb, tnb)
@@ -392,8 +397,8 @@ contains
                                        b(:, BZ), b(:, BRHO), cstb, nf, nb, l11, l12, l22)
     call compute_rates(.true., g, prm, nact, f(:, FX), f(:, FZ), f(:, FU), f(:, FW), f(:, FRHO), pof, csf, &
                        tnf, cellf, cstf, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), pob, csb, tnb, &
-                       b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB), cstb, nf, nb, &
-                       l11, l12, l22, nwork, work, w(:, 1), w(:, 2), w(:, 3), mumax, w(:, 5), w(:, 6))
+                       b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB), cstb, hrows, hfirst, hlast, &
+                       nf, nb, l11, l12, l22, nwork, work, w(:, 1), w(:, 2), w(:, 3), mumax, w(:, 5), w(:, 6))
     drhob = 0
     if (prm%boundary == BC_DBC) &
       call compute_boundary_continuity(g, prm, nb, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), cellb, &
