@@ -41,6 +41,9 @@ module interactions
   !> Columns of the symmetric pair loops' per-thread work array work(nf, NACC, threads):
   !> the unscaled sums of acceleration, density rate, viscous dt term, XSPH and density diffusion.
   integer, parameter :: W_AX = 1, W_AZ = 2, W_DRHO = 3, W_MU = 4, W_XX = 5, W_XZ = 6, W_DEL = 7, NACC = 7
+  !> the symmetric sweeps split the particles into at most MAX_BLOCKS blocks to balance the
+  !> threads; a particle's fixed cost counts as PARTICLE_COST candidate pairs
+  integer, parameter :: MAX_BLOCKS = 4096, PARTICLE_COST = 8
 
 contains
 

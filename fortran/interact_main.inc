@@ -6,15 +6,17 @@
 ! Molteni & Colagrossi 2009 with the hydrostatic correction of Fourtakas et al. 2019).
 !
 ! Each fluid pair is evaluated once (Newton's third law): particle a visits the
-! half stencil "after" it in the row-major cell order (the rest of its own cell
-! and the two cells to its right, then the two rows above), which is half the
-! candidates of the full 5x5 stencil. b's share goes to per-thread rows of work,
-! summed after the loop in thread order. Static chunks of 256 particles (dealt
-! round-robin) balance the free surface and the dry bed and keep the sums
-! reproducible for a given thread count. Boundary neighbours are gathered as before.
-! The sweep is its own routine (an orphaned omp do) so that its arrays are dummy
-! arguments the compiler knows do not alias: inside the outlined parallel region the
-! b-loop with its stores to work does not vectorise.
+! half stencil "after" it in the row-major cell order (the rest of its own cell and
+! the columns to its right, then the rows above, each row trimmed to the disc; see
+! cells.f90), half the candidates of the full stencil. b's share goes to per-thread
+! columns of work, summed after the sweep in thread order. Each thread takes one
+! contiguous run of particles of about equal cost (candidate pairs counted from the
+! half stencils): balanced across the free surface and the dry bed, and a function of
+! the state alone, so the sums are reproducible for a given thread count. Boundary
+! neighbours are gathered as before.
+! The sweep is its own routine so that its arrays are dummy arguments the compiler
+! knows do not alias: inside the outlined parallel region the b-loop with its stores
+! to work does not vectorise.
   subroutine MAIN_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
                        xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
                        hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
@@ -29,8 +31,10 @@
     integer, intent(in) :: nwork
     real(dp), intent(inout) :: work(nf, NACC, nwork)
     real(dp), intent(out), dimension(nf) :: ax, az, drho, mumax, xsx, xsz
-    integer :: a, me, nteam
-    real(dp) :: scale, xscale, dscale, h
+    integer :: a, me, nteam, k, t, row, a0, a1, cost, tp, bsz, nblk
+    integer :: alo(nwork), ahi(nwork), atop(nwork), bfirst(STENCIL_ROWS), blast(STENCIL_ROWS)
+    integer, allocatable :: bcost(:), btop(:)
+    real(dp) :: scale, xscale, dscale, h, acc, tgt, sx, sz, sd, sm, s1, s2, s3
     h = prm%h
     scale = prm%mass * kernel_alpha(prm%kernel, h) / (h * h)
     ! eps * m * alpha_D * 2 (the 2 turns 1/rho_ab into 2/(rho_a+rho_b))
@@ -38,56 +42,111 @@
     ! 2 delta h c0 * m * alpha_D/h^2
     dscale = 2.0_dp * prm%delta * h * prm%c0 * scale
     nteam = 1
+    ! blocks of particles for the cost-balanced split below
+    bsz = max(1, (nact + MAX_BLOCKS - 1) / MAX_BLOCKS)
+    nblk = (nact + bsz - 1) / bsz
+    allocate (bcost(max(nblk, 1)), btop(max(nblk, 1)))
 
-    !$omp parallel default(shared) private(a, me)
+    !$omp parallel default(shared) private(a, me, k, t, row, a0, a1, cost, tp, bfirst, blast, sx, sz, sd, sm, s1, s2, s3)
     me = 1
     !$ me = omp_get_thread_num() + 1
     !$omp single
     !$ nteam = omp_get_num_threads()
     if (nteam > nwork) error stop 'interactions: more threads than slabs of the work array'
     !$omp end single
-    ! only the columns this variant fills
-    work(1:nact, W_AX:W_MU, me) = 0.0_dp
+    ! the cost of each block: its candidate pairs (half stencils and boundary) plus a fixed
+    ! per-particle share, and the highest index its particles write to
+    !$omp do schedule(static)
+    do k = 1, nblk
+      a0 = (k - 1) * bsz + 1
+      a1 = min(nact, k * bsz)
+      cost = PARTICLE_COST * (a1 - a0 + 1)
+      tp = a1
+      do a = a0, a1
+        do row = 1, hrows(a)
+          cost = cost + max(0, hlast(row, a) - hfirst(row, a) + 1)
+          tp = max(tp, hlast(row, a))
+        end do
+        ! the boundary candidates too: the rows next to a wall carry most of them
+        call cell_ranges(g, cstb, cellf(a), bfirst, blast)
+        do row = 1, STENCIL_ROWS
+          cost = cost + max(0, blast(row) - bfirst(row) + 1)
+        end do
+      end do
+      bcost(k) = cost
+      btop(k) = tp
+    end do
+    !$omp end do
+    ! one contiguous run of blocks per thread, of about equal cost: balanced like dynamic
+    ! scheduling, but a function of the state alone, so the sums are reproducible
+    !$omp single
+    tgt = real(sum(bcost(1:nblk)), dp) / nteam
+    k = 1
+    acc = 0
+    do t = 1, nteam
+      alo(t) = (k - 1) * bsz + 1
+      atop(t) = 0
+      do while (k <= nblk)
+        if (t < nteam .and. acc + 0.5_dp * bcost(k) > t * tgt) exit
+        acc = acc + bcost(k)
+        atop(t) = max(atop(t), btop(k))
+        k = k + 1
+      end do
+      ahi(t) = min(nact, (k - 1) * bsz)
+    end do
+    !$omp end single
+    ! only the rows this thread writes, only the columns this variant fills
+    if (atop(me) >= alo(me)) then
+      work(alo(me):atop(me), W_AX:W_MU, me) = 0.0_dp
 #ifdef XSPH
-    work(1:nact, W_XX:W_XZ, me) = 0.0_dp
+      work(alo(me):atop(me), W_XX:W_XZ, me) = 0.0_dp
 #endif
 #ifdef DELTA
-    work(1:nact, W_DEL, me) = 0.0_dp
+      work(alo(me):atop(me), W_DEL, me) = 0.0_dp
 #endif
-    call SWEEP_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
+    end if
+    call SWEEP_NAME(g, prm, alo(me), ahi(me), xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
                     xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
-                    hrows, hfirst, hlast, nf, nb, work(:, W_AX, me), work(:, W_AZ, me), work(:, W_DRHO, me), work(:, W_MU, me), &
-                    work(:, W_XX, me), work(:, W_XZ, me), work(:, W_DEL, me), ax, az)
+                    hrows, hfirst, hlast, nf, nb, work(:, W_AX, me), work(:, W_AZ, me), work(:, W_DRHO, me), &
+                    work(:, W_MU, me), work(:, W_XX, me), work(:, W_XZ, me), work(:, W_DEL, me), ax, az)
+    !$omp barrier
+    ! a's sums over the slabs that hold it, in thread order
     !$omp do schedule(static)
     do a = 1, nact
-      ax(a) = ax(a) + scale * sum(work(a, W_AX, 1:nteam))
-      az(a) = az(a) + scale * sum(work(a, W_AZ, 1:nteam))
-#ifdef DELTA
-      drho(a) = scale * sum(work(a, W_DRHO, 1:nteam)) + dscale * sum(work(a, W_DEL, 1:nteam))
-#else
-      drho(a) = scale * sum(work(a, W_DRHO, 1:nteam))
-#endif
-      mumax(a) = maxval(work(a, W_MU, 1:nteam))
+      sx = 0; sz = 0; sd = 0; sm = 0; s1 = 0; s2 = 0; s3 = 0
+      do t = 1, nteam
+        if (a < alo(t) .or. a > atop(t)) cycle
+        sx = sx + work(a, W_AX, t)
+        sz = sz + work(a, W_AZ, t)
+        sd = sd + work(a, W_DRHO, t)
+        sm = max(sm, work(a, W_MU, t))
 #ifdef XSPH
-      xsx(a) = xscale * sum(work(a, W_XX, 1:nteam))
-      xsz(a) = xscale * sum(work(a, W_XZ, 1:nteam))
-#else
-      xsx(a) = 0.0_dp
-      xsz(a) = 0.0_dp
+        s1 = s1 + work(a, W_XX, t)
+        s2 = s2 + work(a, W_XZ, t)
 #endif
+#ifdef DELTA
+        s3 = s3 + work(a, W_DEL, t)
+#endif
+      end do
+      ax(a) = ax(a) + scale * sx
+      az(a) = az(a) + scale * sz
+      drho(a) = scale * sd + dscale * s3
+      mumax(a) = sm
+      xsx(a) = xscale * s1
+      xsz(a) = xscale * s2
     end do
     !$omp end do
     !$omp end parallel
   end subroutine MAIN_NAME
 
-  !> This thread's share of the pair sweep (called inside the parallel region):
+  !> This thread's share of the pair sweep, particles alo..ahi (called inside the parallel region):
   !> its b-contributions go to the b* columns (its slab of work), the boundary-only terms and gravity to ax, az.
-  subroutine SWEEP_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
+  subroutine SWEEP_NAME(g, prm, alo, ahi, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
                         xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
                         hrows, hfirst, hlast, nf, nb, bax, baz, bdrho, bmu, bxx, bxz, bdel, ax, az)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nact, nf, nb
+    integer, intent(in) :: alo, ahi, nf, nb
     real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
     real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
@@ -114,8 +173,7 @@
     visc = 0.0_dp; wq = winv; wk = 0.0_dp; gx = 0.0_dp; gz = 0.0_dp; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp
     fm = 0.0_dp; dd = 0.0_dp; rinva = 0.0_dp; svx = 0.0_dp; svz = 0.0_dp
 
-    !$omp do schedule(static, 256)
-    do a = 1, nact
+    do a = alo, ahi
       xa = xf(a); za = zf(a); ua = uf(a); wa = wf(a)
       rhoa = rhof(a); poa = pof(a); ca = csf(a); tna = tnf(a)
       rinva = 1.0_dp / rhoa
@@ -148,5 +206,4 @@
       az(a) = sfz + prm%gz + wscale * swz
 #endif
     end do
-    !$omp end do
   end subroutine SWEEP_NAME
