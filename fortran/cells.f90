@@ -59,16 +59,36 @@ contains
 
   !> Cell of every particle, the counting-sort order (order(i) = old index of the
   !> particle now at i) and cstart(0:ncell+1), cstart(c) = first index in cell c.
-  subroutine sort_by_cell(g, n, x, z, cell, cstart, order)
+  !> fill(0:ncell+1) and ucell(n) are scratch: a caller that sorts every step passes
+  !> its own (an allocation of ncell integers per step costs page faults); without
+  !> them the routine allocates.
+  subroutine sort_by_cell(g, n, x, z, cell, cstart, order, fill, ucell)
     type(grid_t), intent(in) :: g
     integer, intent(in) :: n
     real(dp), intent(in) :: x(n), z(n)
     integer, intent(out) :: cell(n), cstart(0:g%ncell + 1), order(n)
-    integer :: i, ix, iz, c
-    integer, allocatable :: unsorted_cell(:), fill(:)
+    integer, intent(inout), optional :: fill(0:g%ncell + 1), ucell(n)
+    integer, allocatable :: own_fill(:), own_ucell(:)
+    if (present(fill) .and. present(ucell)) then
+      call counting_sort(g, n, x, z, cell, cstart, order, fill, ucell)
+    else
+      allocate (own_fill(0:g%ncell + 1), own_ucell(n))
+      call counting_sort(g, n, x, z, cell, cstart, order, own_fill, own_ucell)
+    end if
+  end subroutine sort_by_cell
 
-    allocate (unsorted_cell(n), fill(0:g%ncell))
-    cstart = 0
+  subroutine counting_sort(g, n, x, z, cell, cstart, order, fill, ucell)
+    type(grid_t), intent(in) :: g
+    integer, intent(in) :: n
+    real(dp), intent(in) :: x(n), z(n)
+    integer, intent(out) :: cell(n), cstart(0:g%ncell + 1), order(n)
+    integer, intent(inout) :: fill(0:g%ncell + 1), ucell(n)
+    ! the cell-wise passes run in blocks on all threads (the grid has several cells
+    ! per particle, so these, not the particle passes, were the serial part of a step)
+    integer, parameter :: NBLK = 64
+    integer :: i, ix, iz, c, k, lo, hi, run, bsize, bsum(NBLK), boff(NBLK)
+
+    !$omp parallel do schedule(static) private(ix, iz, c)
     do i = 1, n
       ! the comparisons are false for NaN, which sends such particles to the void
       if (x(i) >= g%xmin .and. x(i) <= g%xmax .and. z(i) >= g%zmin .and. z(i) <= g%zmax) then
@@ -78,21 +98,49 @@ contains
       else
         c = g%ncell
       end if
-      unsorted_cell(i) = c
-      cstart(c + 1) = cstart(c + 1) + 1
+      ucell(i) = c
+    end do
+    bsize = (g%ncell + 2 + NBLK - 1) / NBLK
+    !$omp parallel do schedule(static) private(lo, hi)
+    do k = 1, NBLK
+      lo = (k - 1) * bsize
+      hi = min(g%ncell + 1, k * bsize - 1)
+      if (lo <= hi) cstart(lo:hi) = 0
+    end do
+    do i = 1, n
+      cstart(ucell(i) + 1) = cstart(ucell(i) + 1) + 1
     end do
     cstart(0) = 1
-    do c = 1, g%ncell + 1
-      cstart(c) = cstart(c) + cstart(c - 1)
+    ! inclusive prefix sum in blocks: block sums, their running offsets, then each block
+    !$omp parallel do schedule(static) private(lo, hi)
+    do k = 1, NBLK
+      lo = (k - 1) * bsize
+      hi = min(g%ncell + 1, k * bsize - 1)
+      bsum(k) = 0
+      if (lo <= hi) bsum(k) = sum(cstart(lo:hi))
     end do
-    fill = cstart(0:g%ncell)
+    boff(1) = 0
+    do k = 2, NBLK
+      boff(k) = boff(k - 1) + bsum(k - 1)
+    end do
+    !$omp parallel do schedule(static) private(lo, hi, run, c)
+    do k = 1, NBLK
+      lo = (k - 1) * bsize
+      hi = min(g%ncell + 1, k * bsize - 1)
+      run = boff(k)
+      do c = lo, hi
+        run = run + cstart(c)
+        cstart(c) = run
+        fill(c) = run
+      end do
+    end do
     do i = 1, n
-      c = unsorted_cell(i)
+      c = ucell(i)
       order(fill(c)) = i
       cell(fill(c)) = c
       fill(c) = fill(c) + 1
     end do
-  end subroutine sort_by_cell
+  end subroutine counting_sort
 
   subroutine permute_real(n, order, a, scratch)
     integer, intent(in) :: n, order(n)

@@ -55,17 +55,19 @@ module stepper
 contains
 
   !> Reorder boundary particles by cell (boundary particles do not move here).
-  subroutine sort_boundary(g, nb, bs, bid, cellb, cstb)
+  !> fill(0:ncell+1) is the caller's scratch for the sort.
+  subroutine sort_boundary(g, nb, bs, bid, cellb, cstb, fill)
     type(grid_t), intent(in) :: g
     integer, intent(in) :: nb
     real(dp), intent(inout) :: bs(nb, NB_COLS)
     integer, intent(inout) :: bid(nb)
     integer, intent(out) :: cellb(nb), cstb(0:g%ncell + 1)
-    integer, allocatable :: order(:)
+    integer, intent(inout) :: fill(0:g%ncell + 1)
+    integer, allocatable :: order(:), ucell(:)
     real(dp), allocatable :: scratch(:)
     integer :: k
-    allocate (order(nb), scratch(nb))
-    call sort_by_cell(g, nb, bs(:, BX), bs(:, BZ), cellb, cstb, order)
+    allocate (order(nb), scratch(nb), ucell(nb))
+    call sort_by_cell(g, nb, bs(:, BX), bs(:, BZ), cellb, cstb, order, fill, ucell)
     do k = 1, NB_COLS
       call permute_real(nb, order, bs(:, k), scratch)
     end do
@@ -91,7 +93,7 @@ contains
     real(dp), allocatable, dimension(:) :: scratch, rhobh, drhob, pob, csb, tnb, l11, l12, l22
     integer, allocatable :: cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
     real(dp), allocatable :: fbx(:), fbz(:), yn(:, :), yacc(:, :), work(:, :, :)
-    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :)
+    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :), sfill(:), ucell(:)
     integer :: nwork
     integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
@@ -104,7 +106,7 @@ contains
     allocate (xh(nf), zh(nf), uh(nf), wh(nf), rhoh(nf), drho(nf), xsx(nf), xsz(nf), ax(nf), az(nf), mumax(nf), &
               pof(nf), csf(nf), tnf(nf), scratch(nf), cellf(nf), order(nf), l11(nf), l12(nf), l22(nf))
     allocate (rhobh(nb), drhob(nb), pob(nb), csb(nb), tnb(nb), cellb(nb))
-    allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1))
+    allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1), sfill(0:g%ncell + 1), ucell(nf))
     nwork = 1
     !$ nwork = omp_get_max_threads()
     allocate (work(nf, NACC, nwork), hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf))
@@ -125,7 +127,7 @@ contains
       ys(:, YOM) = ys(:, YOM) * ys(:, YPITCH)
     end if
     if (moving) call place_moving(t)
-    call sort_boundary(g, nb, bs, bid, cellb, cstb)
+    call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill)
     if (floating) call list_body_particles
     drhob = 0
     l11 = 1; l12 = 0; l22 = 1
@@ -140,10 +142,10 @@ contains
       ! 1. cells at r^n (moving boundaries placed at t and re-binned)
       if (moving) then
         call place_moving(t)
-        call sort_boundary(g, nb, bs, bid, cellb, cstb)
+        call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill)
         if (floating) call list_body_particles
       end if
-      call sort_by_cell(g, nf, fs(:, FX), fs(:, FZ), cellf, cstf, order)
+      call sort_by_cell(g, nf, fs(:, FX), fs(:, FZ), cellf, cstf, order, sfill, ucell)
       do k = 1, NF_COLS
         call permute_real(nf, order, fs(:, k), scratch)
       end do
@@ -365,7 +367,7 @@ contains
                              csb(:), tnb(:), mumax(:), dummy(:), l11(:), l12(:), l22(:)
     integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
     real(dp), allocatable :: y(:, :), fbx(:), fbz(:), work(:, :, :)
-    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :)
+    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :), sfill(:)
     integer :: k, nact, i, nbl, nwork
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
@@ -376,7 +378,8 @@ contains
               pob(nb), csb(nb), tnb(nb), mumax(nf), dummy(nb))
     fid = [(i, i = 1, nf)]
     bid = [(i, i = 1, nb)]
-    call sort_boundary(g, nb, b, bid, cellb, cstb)
+    allocate (sfill(0:g%ncell + 1))
+    call sort_boundary(g, nb, b, bid, cellb, cstb, sfill)
     call sort_by_cell(g, nf, f(:, FX), f(:, FZ), cellf, cstf, order)
     do k = 1, NF_COLS
       call permute_real(nf, order, f(:, k), scratch)
