@@ -56,3 +56,32 @@ def _compare(sim, kernel, viscosity, bc):
     for key in ("ax", "az", "drho", "xsph_x", "xsph_z", "drho_boundary"):
         scale = max(np.abs(want[key]).max(), 1e-30)
         np.testing.assert_allclose(got[key], want[key], atol=1e-10 * scale, err_msg=key)
+
+
+@pytest.mark.parametrize("kernel", ["cubic", "wendland"])
+@pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
+def test_fluid_pair_forces_cancel(kernel, viscosity):
+    # A disordered drop in mid-air, out of every wall's reach: the pair loop evaluates each
+    # pair once and gives b the opposite share, so the internal forces (pressure, viscosity)
+    # and the XSPH corrections must sum to zero and the total force be the weight.
+    # Tolerance 1e-10 of the summed magnitudes: round-off of ~40 pairs per particle.
+    case = make_case(tank={"length": 1.0, "height": 1.0},
+                     water=[{"x": 0.35, "z": 0.4, "width": 0.3, "height": 0.2}],
+                     physics={"kernel": kernel, "viscosity": viscosity, "nu": 1e-3})
+    sim = Simulation(build_scene(case))
+    rng = np.random.default_rng(3)
+    f = sim.fluid
+    n = f.shape[0]
+    f[:, L.FX] += rng.uniform(-0.2, 0.2, n) * case.resolution.dx
+    f[:, L.FZ] += rng.uniform(-0.2, 0.2, n) * case.resolution.dx
+    f[:, L.FU] = rng.normal(0, 0.3, n)
+    f[:, L.FW] = rng.normal(0, 0.3, n)
+    f[:, L.FRHO] *= 1 + rng.normal(0, 0.003, n)
+    r = sim.rates()
+    g = case.physics.gravity
+    internal_z = r["az"] + g
+    scale = np.abs(r["ax"]).sum() + np.abs(internal_z).sum()
+    assert abs(r["ax"].sum()) < 1e-10 * scale
+    assert abs(internal_z.sum()) < 1e-10 * scale
+    assert abs(r["xsph_x"].sum()) + abs(r["xsph_z"].sum()) < 1e-10 * (np.abs(r["xsph_x"]).sum() + np.abs(r["xsph_z"]).sum())
+    assert scale > g * n  # far from equilibrium (mean internal acceleration above g): not trivially zero
