@@ -13,8 +13,9 @@
 !> The half-step velocity matters: evaluating the half-step continuity with v^n
 !> instead makes the density/velocity coupling explicit-Euler-like, and still
 !> water goes unstable at CFL 0.2.
-!> The cells of step 1 serve both neighbour loops: they are 2h + skin wide and dt
-!> is also limited so that no particle moves more than skin/2 within a step.
+!> The cells and half stencils of step 1 serve both neighbour loops: they reach
+!> 2h + skin and dt is also limited so that no particle moves more than skin/2
+!> within a step.
 !>
 !> Guards: a non-finite rate stops the step before the state is touched (the
 !> state stays at the last good step); dt below dt_min, or more than max_out
