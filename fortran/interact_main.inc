@@ -153,7 +153,7 @@
     integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
     real(dp), intent(inout), dimension(nf) :: bax, baz, bdrho, bmu, bxx, bxz, bdel
     real(dp), intent(inout), dimension(nf) :: ax, az
-    integer :: a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
+    integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna, rinva
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, mq, press, visc, wq, wk, cont, tx, tz, dd
     real(dp) :: rsum, r2e, dinv, rinv2, rsinv
@@ -182,8 +182,6 @@
       ! the half stencil (later particles of the own row, then the rows above), worked
       ! out once per step by half_stencils
       do row = 1, hrows(a)
-        first(row) = hfirst(row, a)
-        last(row) = hlast(row, a)
 #include "pair_sym.inc"
       end do
 #include "boundary_pairs.inc"

@@ -4,7 +4,7 @@
 ! updates of bax(b) etc. are plain vector loads and stores.
 ! Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART or
 ! VISC_LAM), TENSILE, XSPH and DELTA are fixed at compile time.
-        do b = first(row), last(row)
+        do b = hfirst(row, a), hlast(row, a)
           dxab = xa - xf(b)
           dzab = za - zf(b)
           r2 = dxab * dxab + dzab * dzab
