@@ -43,5 +43,6 @@ case "$mode" in
   run)
     mkdir -p runs
     # The main job: the paper's pile-supported floating breakwater at the coarse default resolution
-    exec .venv/bin/sphflume run cases/floating_breakwater.toml -o runs/floating_breakwater.h5 --overwrite --plot ;;
+    # (with --companion: the same flume without the box too, for the wave that reaches it)
+    exec .venv/bin/sphflume run cases/floating_breakwater.toml -o runs/floating_breakwater.h5 --overwrite --companion --plot ;;
 esac

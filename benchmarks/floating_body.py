@@ -4,9 +4,10 @@
         free heave decay: a box (density 500) released `lift` above its
         equilibrium in still water; the measured natural period and the decay
         of the peaks, against a strip-theory estimate.
-    python -m benchmarks.floating_body breakwater RUN.h5 [RUN.h5 ...]
-        the paper's figures of merit from floating-breakwater runs: steady
-        heave height against the wave height, peak heave speed, peak water
+    python -m benchmarks.floating_body breakwater RUN.h5[:COMPANION.h5] ...
+        the paper's figures of merit from floating-breakwater runs: heave RAO
+        against the target wave and the wave that reaches the body (companion
+        run without the body; two-gauge split), peak heave speed, peak water
         speed near the box and where, wall time.
 
 Writes its table to stdout (paste into benchmarks/RESULTS.md)."""
@@ -75,18 +76,28 @@ def decay(dx: float, lift: float, t_end: float, reuse: bool = False) -> list[str
 
 
 def breakwater(paths: list[Path]) -> list[str]:
-    from sphflume.body_analysis import body_response, peak_water_speed
-    rows = ["| run | dx [m] | kernel | heave peak-to-trough [cm] | / H | heave period [s] | peak heave speed [m/s] "
-            "| peak water speed within 3 dx of the box [m/s] | where | / peak heave speed | wall [s] |",
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
-    for p in paths:
-        r = body_response(p)
-        with h5py.File(p) as f:
-            dx, kern, wall = f.attrs["dx"], f.attrs["kernel"], f.attrs.get("wall_seconds", float("nan"))
-        w = peak_water_speed(p, reach=3 * dx)
-        rows.append(f"| {Path(p).name} | {dx:g} | {kern} | {r.heave_height * 100:.2f} | "
-                    f"{r.heave_height / r.wave_height:.2f} | {r.heave_period:.3f} | {r.peak_heave_speed:.3f} | "
-                    f"{w.speed:.3f} | {w.where} ({w.x:.3f}, {w.z:.3f}) m | {w.speed / r.peak_heave_speed:.2f} | "
+    """Each RUN.h5 (optionally RUN.h5:COMPANION.h5, the flume without the body): the
+    heave RAO against the target and the incident wave, and the peak speeds."""
+    from sphflume.body_analysis import analyse_body, peak_water_speed
+    rows = ["| run | dx [m] | window [s] | heave (1st harmonic) [cm] | / target H | H_inc companion [cm] | RAO "
+            "(companion) | H_inc split [cm] | RAO (split) | K_r | peak heave speed [m/s] | peak water speed "
+            "within 3 dx [m/s] | where | wall [s] |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for spec in paths:
+        run, _, comp = str(spec).partition(":")
+        res = analyse_body(run, comp or None)
+        r = res.response
+        inc = {w.method: w for w in res.incident}
+        c, sp = inc.get("companion"), inc.get("two-gauge split")
+        with h5py.File(run) as f:
+            dx, wall = f.attrs["dx"], f.attrs.get("wall_seconds", float("nan"))
+        w = peak_water_speed(run, reach=3 * dx)
+        cell = lambda v, fmt: format(v, fmt) if v is not None else "-"  # noqa: E731
+        rows.append(f"| {Path(run).name} | {dx:g} | {r.window[0]:.2f}-{r.window[1]:.2f} | "
+                    f"{200 * r.heave_amplitude:.2f} | {res.rao_target:.3f} | "
+                    f"{cell(c and 100 * c.height, '.2f')} | {cell(c and res.rao(c), '.3f')} | "
+                    f"{cell(sp and 100 * sp.height, '.2f')} | {cell(sp and res.rao(sp), '.3f')} | "
+                    f"{cell(sp and sp.reflection, '.3f')} | {r.peak_heave_speed:.3f} | {w.speed:.3f} | {w.where} | "
                     f"{wall:.0f} |")
     return rows
 
@@ -100,7 +111,7 @@ def main() -> None:
     d.add_argument("--t-end", type=float, default=4.0)
     d.add_argument("--reuse", action="store_true", help="analyse an existing run of the same dx")
     b = sub.add_parser("breakwater", help="figures of merit of floating-breakwater runs")
-    b.add_argument("runs", nargs="+", type=Path)
+    b.add_argument("runs", nargs="+", type=Path, help="RUN.h5 or RUN.h5:COMPANION.h5 (the flume without the body)")
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     rows = decay(args.dx, args.lift, args.t_end, args.reuse) if args.what == "decay" else breakwater(args.runs)

@@ -5,15 +5,15 @@
 
 !> Advance the simulation until t_end or max_steps steps, whichever first.
 !> ys holds one row per floating body (nbody may be 0).
-subroutine sph_advance(nf, fs, fid, nb, bs, bid, nbody, ys, nrp, rp, nip, ip, t, dt, step, t_end, max_steps, &
-                       dtlog, nsteps, status, ninfo, info)
+subroutine sph_advance(nf, fs, fid, nb, bs, bid, nbody, ys, nps, ps, nrp, rp, nip, ip, t, dt, step, t_end, &
+                       max_steps, dtlog, nsteps, status, ninfo, info)
   use kinds, only: dp
   use params, only: NRP_ => NRP, NIP_ => NIP
-  use stepper, only: advance, NF_COLS, NB_COLS, NINFO_ => NINFO
+  use stepper, only: advance, NF_COLS, NB_COLS, NINFO_ => NINFO, NPS_ => NPS
   use bodies, only: NBODY_COLS
   implicit none
-  integer, intent(in) :: nf, nb, nbody, nrp, nip, max_steps, ninfo
-  real(dp), intent(inout) :: fs(nf, 5), bs(nb, 15), ys(nbody, 14)
+  integer, intent(in) :: nf, nb, nbody, nps, nrp, nip, max_steps, ninfo
+  real(dp), intent(inout) :: fs(nf, 5), bs(nb, 15), ys(nbody, 14), ps(nps)
   integer, intent(inout) :: fid(nf), bid(nb)
   real(dp), intent(in) :: rp(nrp)
   integer, intent(in) :: ip(nip)
@@ -22,19 +22,20 @@ subroutine sph_advance(nf, fs, fid, nb, bs, bid, nbody, ys, nrp, rp, nip, ip, t,
   real(dp), intent(in) :: t_end
   real(dp), intent(out) :: dtlog(max_steps), info(ninfo)
   integer, intent(out) :: nsteps, status
-  if (nrp /= NRP_ .or. nip /= NIP_ .or. ninfo /= NINFO_ .or. NF_COLS /= 5 .or. NB_COLS /= 15 &
+  if (nrp /= NRP_ .or. nip /= NIP_ .or. ninfo /= NINFO_ .or. nps /= NPS_ .or. NF_COLS /= 5 .or. NB_COLS /= 15 &
       .or. NBODY_COLS /= 14) error stop 'sph_advance: parameter layout differs between Python and Fortran'
-  call advance(nf, fs, fid, nb, bs, bid, nbody, ys, rp, ip, t, dt, step, t_end, max_steps, dtlog, nsteps, &
+  call advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, t_end, max_steps, dtlog, nsteps, &
                status, info)
 end subroutine sph_advance
 
 !> Sizes of the calling convention, so Python can check its mirror of it.
-subroutine sph_layout(n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols)
+subroutine sph_layout(n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols, n_paddle_state)
   use params, only: NRP, NIP
-  use stepper, only: NINFO, NF_COLS, NB_COLS
+  use stepper, only: NINFO, NF_COLS, NB_COLS, NPS
   use bodies, only: NBODY_COLS
   implicit none
-  integer, intent(out) :: n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols
+  integer, intent(out) :: n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols, n_paddle_state
+  n_paddle_state = NPS
   n_body_cols = NBODY_COLS
   n_real = NRP
   n_int = NIP

@@ -6,7 +6,7 @@ module diagnostics
   use eos, only: tait_b, tait_internal_energy
   implicit none
   private
-  public :: surface_elevation, fluid_energies
+  public :: surface_elevation, line_surface, fluid_energies
 
 contains
 
@@ -19,42 +19,49 @@ contains
     real(dp), intent(in) :: x(n), z(n), vol(n), xg, h, swl, dz
     logical, intent(in) :: active(n)
     real(dp) :: eta
-    real(dp) :: zlo, zhi, zi, phi, phi_prev, alpha, r
-    integer :: b, i, nline, last
-    logical, allocatable :: near(:)
-    real(dp), allocatable :: phis(:)
-    allocate (near(n))
-    near = active .and. abs(x - xg) < 2.0_dp * h
+    integer, allocatable :: near(:)
+    integer :: b
+    near = pack([(b, b = 1, n)], active .and. abs(x - xg) < 2.0_dp * h)
+    eta = line_surface(size(near), x(near), z(near), vol(near), xg, h, kernel, swl, dz)
+  end function surface_elevation
+
+  !> surface_elevation for the particles of one column (all within 2h of xg).
+  !> The line is sampled on the grid zlo + (i - 1) dz, zlo = min z - 2h, from the
+  !> top down: the first sample with phi >= 1/2 is the last crossing going up, so
+  !> only the samples above the surface are summed (the sums, in particle order, are
+  !> those of a full sweep of the line).
+  function line_surface(m, x, z, vol, xg, h, kernel, swl, dz) result(eta)
+    integer, intent(in) :: m, kernel
+    real(dp), intent(in) :: x(m), z(m), vol(m), xg, h, swl, dz
+    real(dp) :: eta
+    real(dp) :: zlo, zhi, zi, phi, phi_above, alpha, r
+    integer :: b, i, nline
     eta = ieee_nan()
-    if (.not. any(near)) return
-    zlo = minval(z, mask=near) - 2.0_dp * h
-    zhi = maxval(z, mask=near) + 2.0_dp * h + dz
+    if (m == 0) return
+    zlo = minval(z) - 2.0_dp * h
+    zhi = maxval(z) + 2.0_dp * h + dz
     ! as numpy.arange(zlo, zhi, dz)
     nline = max(0, ceiling((zhi - zlo) / dz))
-    allocate (phis(nline))
     alpha = kernel_alpha(kernel, h)
-    last = 0
-    do i = 1, nline
+    phi_above = -1
+    do i = nline, 1, -1
       zi = zlo + (i - 1) * dz
       phi = 0
-      do b = 1, n
-        if (near(b)) then
-          r = hypot(x(b) - xg, z(b) - zi)
-          phi = phi + vol(b) * alpha * kernel_w(kernel, r / h)
-        end if
+      do b = 1, m
+        r = hypot(x(b) - xg, z(b) - zi)
+        phi = phi + vol(b) * alpha * kernel_w(kernel, r / h)
       end do
-      phis(i) = phi
-      if (phi >= 0.5_dp) last = i
+      if (phi >= 0.5_dp) then
+        if (i == nline) then
+          eta = zi - swl
+        else
+          eta = zi + (phi - 0.5_dp) / (phi - phi_above) * dz - swl
+        end if
+        return
+      end if
+      phi_above = phi
     end do
-    if (last == 0) return
-    if (last + 1 > nline) then
-      eta = zlo + (last - 1) * dz - swl
-      return
-    end if
-    phi = phis(last)
-    phi_prev = phis(last + 1)
-    eta = zlo + (last - 1) * dz + (phi - 0.5_dp) / (phi - phi_prev) * dz - swl
-  end function surface_elevation
+  end function line_surface
 
   !> Kinetic, potential (above z = 0) and elastic energy [J/m] of the active fluid.
   pure subroutine fluid_energies(n, u, w, z, rho, active, mass, g, rho0, c0, gamma, ke, pe, el)

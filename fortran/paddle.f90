@@ -4,7 +4,8 @@
 !> by X(t); a flap rotates about a hinge at z = hinge_z (at or below the bed) by
 !> theta(t) = atan(X(t) / (swl_z - hinge_z)), so that the still-water level moves
 !> by X(t); the hinge is at (hinge_x, hinge_z). Positions follow from each
-!> particle's rest position (x0, z0).
+!> particle's rest position (x0, z0). An absorbing paddle adds a correction
+!> displacement xc and velocity uc (at the still-water level) to the target motion.
 module paddle
   use kinds, only: dp, pi
   implicit none
@@ -34,13 +35,15 @@ contains
 
   !> Position, velocity and normal of a paddle particle with rest position
   !> (x0, z0) and rest normal (nx0, nz0) at time t.
-  pure subroutine paddle_state(kind, stroke, omega, t_ramp, hinge_x, hinge_z, swl_z, t, x0, z0, nx0, nz0, &
+  pure subroutine paddle_state(kind, stroke, omega, t_ramp, hinge_x, hinge_z, swl_z, t, xc, uc, x0, z0, nx0, nz0, &
                                x, z, u, w, nx, nz)
     integer, intent(in) :: kind
-    real(dp), intent(in) :: stroke, omega, t_ramp, hinge_x, hinge_z, swl_z, t, x0, z0, nx0, nz0
+    real(dp), intent(in) :: stroke, omega, t_ramp, hinge_x, hinge_z, swl_z, t, xc, uc, x0, z0, nx0, nz0
     real(dp), intent(out) :: x, z, u, w, nx, nz
     real(dp) :: disp, vel, arm, theta, dtheta, c, s, rx, rz
     call paddle_displacement(stroke, omega, t_ramp, t, disp, vel)
+    disp = disp + xc
+    vel = vel + uc
     select case (kind)
     case (PADDLE_PISTON)
       x = x0 + disp

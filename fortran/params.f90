@@ -10,7 +10,7 @@ module params
   public :: NRP, NIP
   public :: VISC_ARTIFICIAL, VISC_LAMINAR, BC_DBC, BC_REPULSIVE
 
-  integer, parameter :: NRP = 34, NIP = 9
+  integer, parameter :: NRP = 40, NIP = 10
   integer, parameter :: VISC_ARTIFICIAL = 1, VISC_LAMINAR = 2
   integer, parameter :: BC_DBC = 1, BC_REPULSIVE = 2
 
@@ -21,10 +21,12 @@ module params
                         R_ZMAX = 18, R_SKIN = 19, R_DT_MIN = 20, R_ETA2 = 21, R_SWL_DEPTH = 22, &
                         R_MK_COEF = 23, R_DT_MAX = 24, R_DELTA = 25, R_WALL_VISC = 26, &
                         R_PADDLE_STROKE = 27, R_PADDLE_OMEGA = 28, R_PADDLE_RAMP = 29, R_HINGE_X = 30, &
-                        R_HINGE_Z = 31, R_DAMP_X0 = 32, R_DAMP_X1 = 33, R_DAMP_RATE = 34
+                        R_HINGE_Z = 31, R_DAMP_X0 = 32, R_DAMP_X1 = 33, R_DAMP_RATE = 34, &
+                        R_ABSORB_GAIN = 35, R_ABSORB_CU = 36, R_ABSORB_CX = 37, R_ABSORB_TWO_COS = 38, &
+                        R_ABSORB_GAP = 39, R_ABSORB_TAU = 40
   ! integer parameter indices
   integer, parameter :: I_KERNEL = 1, I_VISC = 2, I_BC = 3, I_XSPH = 4, I_SHEPARD = 5, &
-                        I_MAX_OUT = 6, I_TENSILE = 7, I_KGC = 8, I_PADDLE = 9
+                        I_MAX_OUT = 6, I_TENSILE = 7, I_KGC = 8, I_PADDLE = 9, I_ABSORB = 10
 
   type :: sim_params
     real(dp) :: h, dx, mass, rho0, c0, gamma, b, gx, gz
@@ -33,7 +35,9 @@ module params
     real(dp) :: xmin, xmax, zmin, zmax, skin
     real(dp) :: dt_min, dt_max, eta2, delta, wall_visc
     real(dp) :: paddle_stroke, paddle_omega, paddle_ramp, hinge_x, hinge_z, damp_x0, damp_x1, damp_rate
-    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle
+    ! active absorption at the paddle (python/sphflume/waves.py absorption_coefficients)
+    real(dp) :: absorb_gain, absorb_cu, absorb_cx, absorb_two_cos, absorb_gap, absorb_tau
+    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb
   end type sim_params
 
 contains
@@ -77,6 +81,12 @@ contains
     prm%damp_x0 = rp(R_DAMP_X0)
     prm%damp_x1 = rp(R_DAMP_X1)
     prm%damp_rate = rp(R_DAMP_RATE)
+    prm%absorb_gain = rp(R_ABSORB_GAIN)
+    prm%absorb_cu = rp(R_ABSORB_CU)
+    prm%absorb_cx = rp(R_ABSORB_CX)
+    prm%absorb_two_cos = rp(R_ABSORB_TWO_COS)
+    prm%absorb_gap = rp(R_ABSORB_GAP)
+    prm%absorb_tau = rp(R_ABSORB_TAU)
     prm%kernel = ip(I_KERNEL)
     prm%viscosity = ip(I_VISC)
     prm%boundary = ip(I_BC)
@@ -85,6 +95,7 @@ contains
     prm%max_out = ip(I_MAX_OUT)
     prm%tensile = ip(I_TENSILE)
     prm%paddle = ip(I_PADDLE)
+    prm%absorb = ip(I_ABSORB)
     ! only the repulsive-wall loops have a corrected variant
     prm%kgc = merge(ip(I_KGC), 0, prm%boundary == BC_REPULSIVE)
   end function params_from_arrays

@@ -17,7 +17,7 @@ program sphflume_solve
   use iso_fortran_env, only: real32, error_unit, output_unit
   use kinds, only: dp
   use params, only: NRP, NIP
-  use stepper, only: advance, NF_COLS, NB_COLS, NINFO, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
+  use stepper, only: advance, NF_COLS, NB_COLS, NINFO, NPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
   use bodies, only: NBODY_COLS
   use eos, only: tait_b, tait_pressure
   use diagnostics, only: surface_elevation, fluid_energies
@@ -35,7 +35,7 @@ program sphflume_solve
   real(dp) :: ckpt_interval
   integer(hid_t) :: file, solver
   integer :: err, i, nf, nb, nbody, ngauge, status, nsteps, step, nargs
-  real(dp), allocatable :: fs(:, :), bs(:, :), ys(:, :), rp(:), gauge_x(:), dtlog(:)
+  real(dp), allocatable :: fs(:, :), bs(:, :), ys(:, :), rp(:), gauge_x(:), dtlog(:), ps(:)
   integer, allocatable :: fid(:), bid(:), ip(:), body_row(:)
   character(len=128), allocatable :: gauge_names(:), body_names(:)
   real(dp) :: t, dt, t_end, snap_dt, sample_dt, gauge_dt, body_dt, next_snap, next_sample, next_gauge, next_body
@@ -66,7 +66,7 @@ program sphflume_solve
     target = min(next_snap, next_sample, merge(next_gauge, t_end, has_gauges), &
                  merge(next_body, t_end, has_bodies), t_end)
     t0 = t
-    call advance(nf, fs, fid, nb, bs, bid, nbody, ys, rp, ip, t, dt, step, target, MAX_STEPS, dtlog, nsteps, &
+    call advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, target, MAX_STEPS, dtlog, nsteps, &
                  status, info)
     call write_steps(t0, dtlog(1:nsteps))
     if (status >= STATUS_NONFINITE) then
@@ -174,9 +174,11 @@ contains
     call read_real_2d(solver, 'bodies', a)
     call read_real_1d(solver, 'rp', rp)
     call read_int_1d(solver, 'ip', ip)
+    call read_real_1d(solver, 'paddle', ps)
     nf = size(fs, 1)
     nb = size(bs, 1)
-    if (size(fs, 2) /= NF_COLS .or. size(bs, 2) /= NB_COLS .or. size(rp) /= NRP .or. size(ip) /= NIP) &
+    if (size(fs, 2) /= NF_COLS .or. size(bs, 2) /= NB_COLS .or. size(rp) /= NRP .or. size(ip) /= NIP &
+        .or. size(ps) /= NPS) &
       call usage_error('the /solver layout of ' // trim(run_path) // ' is not this build''s; prepare it again')
     nbody = size(a, 1)
     if (size(a, 2) /= NBODY_COLS) nbody = 0
@@ -432,6 +434,7 @@ contains
     call write_real_2d(ck, 'boundary', bs)
     call write_int_1d(ck, 'boundary_id', bid)
     call write_real_2d(ck, 'bodies', ys)
+    call write_real_1d(ck, 'paddle', ps)
     call write_int_1d(ck, 'counts', counts)
     call write_int_1d(ck, 'step', [step])
     call write_real_1d(ck, 'clock', [t, dt, next_snap, next_sample, next_gauge, next_body, wall_seconds()])
@@ -463,6 +466,7 @@ contains
     call read_real_2d(ck, 'boundary', bs)
     call read_int_1d(ck, 'boundary_id', bid)
     call read_real_2d(ck, 'bodies', a)
+    call read_real_1d(ck, 'paddle', ps)
     if (nbody > 0) ys = a
     call read_int_1d(ck, 'counts', counts)
     call read_int_1d(ck, 'step', st)

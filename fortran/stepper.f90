@@ -26,7 +26,8 @@ module stepper
   use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density
-  use paddle, only: PADDLE_NONE, paddle_state
+  use paddle, only: PADDLE_NONE, paddle_state, paddle_displacement
+  use diagnostics, only: line_surface
   use interactions, only: NACC, compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
   !$ use omp_lib, only: omp_get_max_threads
@@ -35,10 +36,14 @@ module stepper
   implicit none
   private
   public :: advance, sort_boundary, evaluate_rates
-  public :: NF_COLS, NB_COLS, NINFO
+  public :: NF_COLS, NB_COLS, NINFO, NPS
   public :: STATUS_DONE, STATUS_MAX_STEPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
 
   integer, parameter :: NF_COLS = 5, NB_COLS = 15, NINFO = 12
+  ! paddle state: correction displacement and velocity of an absorbing paddle at the
+  ! still-water level, the surface elevation it last measured and the running mean
+  ! of that elevation (layout.py PS_*)
+  integer, parameter :: NPS = 4, PS_XC = 1, PS_UC = 2, PS_ETA = 3, PS_ETA_MEAN = 4
   integer, parameter :: FX = 1, FZ = 2, FU = 3, FW = 4, FRHO = 5
   ! boundary columns; X0..NZ0 are the rest position and normal of a paddle particle
   ! (for a body particle: its body-frame offset from the centre of mass and its
@@ -75,10 +80,10 @@ contains
     call permute_int(nb, order, bid)
   end subroutine sort_boundary
 
-  subroutine advance(nf, fs, fid, nb, bs, bid, nbody, ys, rp, ip, t, dt, step, t_end, max_steps, &
+  subroutine advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, t_end, max_steps, &
                      dtlog, nsteps, status, info)
     integer, intent(in) :: nf, nb, nbody, max_steps
-    real(dp), intent(inout) :: fs(nf, NF_COLS), bs(nb, NB_COLS), ys(nbody, NBODY_COLS)
+    real(dp), intent(inout) :: fs(nf, NF_COLS), bs(nb, NB_COLS), ys(nbody, NBODY_COLS), ps(NPS)
     integer, intent(inout) :: fid(nf), bid(nb)
     real(dp), intent(in) :: rp(NRP)
     integer, intent(in) :: ip(NIP)
@@ -98,7 +103,7 @@ contains
     integer :: nwork
     integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
-    logical :: dbc, clipped, moving, paddles, floating
+    logical :: dbc, clipped, moving, paddles, floating, absorbing
     real(dp) :: vpaddle
 
     prm = params_from_arrays(rp, ip)
@@ -119,6 +124,7 @@ contains
     paddles = prm%paddle /= PADDLE_NONE .and. any(abs(bs(:, BMOVE) - 1.0_dp) < 0.5_dp)
     floating = nbody > 0
     moving = paddles .or. floating
+    absorbing = paddles .and. prm%absorb /= 0
     allocate (blist(nb), bowner(nb), fbx(nb), fbz(nb), yn(max(nbody, 1), YOM - YX + 1), yacc(max(nbody, 1), 3))
     nbl = 0
     if (floating) then
@@ -140,7 +146,9 @@ contains
         exit
       end if
 
-      ! 1. cells at r^n (moving boundaries placed at t and re-binned)
+      ! 1. cells at r^n (moving boundaries placed at t and re-binned); an absorbing
+      ! paddle first sets its correction velocity for this step from the surface
+      if (absorbing) call absorb_update(t)
       if (moving) then
         call place_moving(t)
         call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill)
@@ -232,7 +240,7 @@ contains
         ys(:, YX:YTH) = ys(:, YX:YTH) + half * ys(:, YU:YOM)
         ys(:, YU:YOM) = ys(:, YU:YOM) + half * yacc(1:nbody, :)
       end if
-      if (moving) call place_moving(t + half)
+      if (moving) call place_moving(t + half, ps(PS_XC) + half * ps(PS_UC))
       if (dbc) then
         do k = 1, nb
           rhobh(k) = dbc_clamp_density(bs(k, BRHO) + half * drhob(k), prm%rho0)
@@ -282,6 +290,7 @@ contains
         ys(:, YX:YTH) = ys(:, YX:YTH) + half * ys(:, YU:YOM)
       end if
 
+      if (absorbing) ps(PS_XC) = ps(PS_XC) + dt_step * ps(PS_UC)
       t = merge(t_end, t + dt_step, clipped)
       step = step + 1
       nsteps = nsteps + 1
@@ -292,14 +301,18 @@ contains
 
   contains
 
-    !> Paddle particles at t_place, body particles at the current body state;
-    !> vpaddle gets the largest boundary speed.
-    subroutine place_moving(t_place)
+    !> Paddle particles at t_place (with the absorbing correction xc_place, else the
+    !> current one), body particles at the current body state; vpaddle gets the
+    !> largest boundary speed.
+    subroutine place_moving(t_place, xc_place)
       real(dp), intent(in) :: t_place
-      real(dp) :: vbody
+      real(dp), intent(in), optional :: xc_place
+      real(dp) :: vbody, xc
       integer :: kk, j
       vpaddle = 0
-      if (paddles) call move_boundary(prm, nb, bs, t_place, vpaddle)
+      xc = ps(PS_XC)
+      if (present(xc_place)) xc = xc_place
+      if (paddles) call move_boundary(prm, nb, bs, t_place, xc, ps(PS_UC), vpaddle)
       if (.not. floating) return
       vbody = 0
       do kk = 1, nb
@@ -315,6 +328,40 @@ contains
       end do
       vpaddle = max(vpaddle, vbody)
     end subroutine place_moving
+
+    !> Active absorption (first order, at the design frequency; docs/equations.md):
+    !> the surface eta_m measured absorb_gap in front of the paddle's face at the
+    !> still-water level, less what the target motion makes there, is the incoming
+    !> wave and its reflection; the correction velocity cancels that reflection.
+    !> The measured surface is high-passed (its running mean over absorb_tau/5,
+    !> two periods, removed: a mean offset of the surface must not walk the paddle
+    !> away), a slow pull (absorb_tau) keeps the correction centred, and the
+    !> correction stays within half a stroke (the floor reaches that far behind).
+    subroutine absorb_update(t_now)
+      real(dp), intent(in) :: t_now
+      real(dp) :: xt, ut, xm, eta_m, eta_hp, reach
+      integer, allocatable :: near(:)
+      integer :: aa
+      call paddle_displacement(prm%paddle_stroke, prm%paddle_omega, prm%paddle_ramp, t_now, xt, ut)
+      xm = prm%hinge_x + xt + ps(PS_XC) + prm%absorb_gap
+      near = pack([(aa, aa = 1, nf)], abs(fs(:, FX) - xm) < 2.0_dp * prm%h .and. fs(:, FX) >= prm%xmin &
+                  .and. fs(:, FX) <= prm%xmax .and. fs(:, FZ) >= prm%zmin .and. fs(:, FZ) <= prm%zmax)
+      eta_m = line_surface(size(near), fs(near, FX), fs(near, FZ), prm%mass / fs(near, FRHO), xm, prm%h, &
+                           prm%kernel, prm%swl_z, prm%dx / 5.0_dp)
+      ps(PS_UC) = -ps(PS_XC) / prm%absorb_tau
+      if (eta_m == eta_m) then
+        ps(PS_ETA) = eta_m
+        ps(PS_ETA_MEAN) = ps(PS_ETA_MEAN) + (eta_m - ps(PS_ETA_MEAN)) * min(1.0_dp, 5.0_dp * dt / prm%absorb_tau)
+        eta_hp = eta_m - ps(PS_ETA_MEAN)
+        ! the correction's own near field (in phase with X_c) is left out: at zero
+        ! frequency it would feed back on the drift
+        ps(PS_UC) = ps(PS_UC) - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * xt) &
+                    / (prm%absorb_two_cos - prm%absorb_gain * prm%absorb_cu)
+      end if
+      reach = 0.5_dp * prm%paddle_stroke
+      if ((ps(PS_XC) >= reach .and. ps(PS_UC) > 0.0_dp) .or. (ps(PS_XC) <= -reach .and. ps(PS_UC) < 0.0_dp)) &
+        ps(PS_UC) = 0
+    end subroutine absorb_update
 
     !> The body particles (in the current boundary order) and their bodies.
     subroutine list_body_particles
@@ -430,18 +477,18 @@ contains
   end subroutine evaluate_rates
 
   !> Place every moving boundary particle at time t; vmax gets their largest speed.
-  subroutine move_boundary(prm, nb, bs, t, vmax)
+  subroutine move_boundary(prm, nb, bs, t, xc, uc, vmax)
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nb
     real(dp), intent(inout) :: bs(nb, NB_COLS)
-    real(dp), intent(in) :: t
+    real(dp), intent(in) :: t, xc, uc
     real(dp), intent(out) :: vmax
     integer :: k
     vmax = 0
     do k = 1, nb
       if (bs(k, BMOVE) > 0.5_dp) then
         call paddle_state(prm%paddle, prm%paddle_stroke, prm%paddle_omega, prm%paddle_ramp, prm%hinge_x, &
-                          prm%hinge_z, prm%swl_z, t, bs(k, BX0), bs(k, BZ0), bs(k, BNX0), bs(k, BNZ0), &
+                          prm%hinge_z, prm%swl_z, t, xc, uc, bs(k, BX0), bs(k, BZ0), bs(k, BNX0), bs(k, BNZ0), &
                           bs(k, BX), bs(k, BZ), bs(k, BU), bs(k, BW), bs(k, BNX), bs(k, BNZ))
         ! tangent from the normal, n = (-t_z, t_x)
         bs(k, BTX) = bs(k, BNZ)

@@ -9,8 +9,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from .wave_analysis import harmonic_fit, zero_crossing_stats
-from .waves import group_velocity
+from .wave_analysis import harmonic_fit, reflection_two_gauges, zero_crossing_stats
+from .waves import group_velocity, wavenumber
 
 
 @dataclass
@@ -21,7 +21,7 @@ class BodyResponse:
     heave_amplitude: float        # first-harmonic amplitude at the wave period [m]
     heave_period: float           # zero-crossing period of the heave [s]
     peak_heave_speed: float       # max |w| in the window [m/s]
-    wave_height: float            # target (incident) wave height [m]
+    wave_height: float            # target wave height H (the wavemaker's) [m]
 
 
 @dataclass
@@ -34,13 +34,26 @@ class PeakWaterSpeed:
     snapshot: int
 
 
-def steady_window(f: h5py.File, x: float) -> tuple[float, float]:
-    """From when the fully ramped wave has reached x (linear group speed) plus one
-    period, to the end of the record."""
+def _wave_attrs(f: h5py.File) -> tuple[float, float, float, float]:
+    """Period, wavelength, depth and the linear group speed of a run's wave."""
     T, L, depth = f.attrs["wave_period"], f.attrs["wavelength"], f.attrs["still_water_level"]
-    cg = group_velocity(L, T, depth)
+    return float(T), float(L), float(depth), group_velocity(L, T, depth)
+
+
+def absorbing_paddle(f: h5py.File) -> bool:
+    return bool(f.attrs.get("absorbing_paddle", False))
+
+
+def steady_window(f: h5py.File, x: float) -> tuple[float, float]:
+    """The steady state at a body at x: from when the fully ramped wave has reached x
+    (linear group speed) plus one period, to when the wave the body reflects, sent
+    back by the paddle, can first be back (the front of the wave train, 3 x / c_g),
+    or the end of the record with an absorbing paddle."""
+    T, _, _, cg = _wave_attrs(f)
     t_end = float(f["snapshots/time"][-1])
-    return min(f.attrs["ramp_time"] + x / cg + T, t_end), t_end
+    lo = min(f.attrs["ramp_time"] + x / cg + T, t_end)
+    hi = t_end if absorbing_paddle(f) else min(t_end, 3.0 * x / cg)
+    return lo, max(lo, hi)
 
 
 def body_response(run_file: str | Path, name: str | None = None) -> BodyResponse:
@@ -52,10 +65,136 @@ def body_response(run_file: str | Path, name: str | None = None) -> BodyResponse
         T, H = f.attrs["wave_period"], f.attrs["wave_height"]
         lo, hi = steady_window(f, x0)
     sel = (t >= lo) & (t <= hi)
+    if sel.sum() < 4:   # the run ended before the steady state
+        nan = float("nan")
+        return BodyResponse(name, (lo, hi), nan, nan, nan, nan, float(H))
     stats = zero_crossing_stats(t[sel], z[sel])
     amp = abs(harmonic_fit(t[sel], z[sel], T)) if sel.sum() > 3 else float("nan")
     return BodyResponse(name, (lo, hi), stats.height, amp, stats.period,
                         float(np.abs(w[sel]).max()) if sel.any() else float("nan"), float(H))
+
+
+# ---------------------------------------------------------------- the wave that reaches the body
+@dataclass
+class IncidentWave:
+    method: str                   # "companion" or "two-gauge split"
+    height: float                 # incident wave height at the body: 2 x first-harmonic amplitude [m]
+    window: tuple[float, float]   # window of the records used [s]
+    source: str                   # companion file and gauge, or the two gauges
+    reflection: float = float("nan")   # K_r (split only)
+
+
+def companion_incident(companion: str | Path, x_body: float, window: tuple[float, float]) -> IncidentWave:
+    """The wave at the body's position in a run of the same flume without the body:
+    the gauge at x_body (written by 'sphflume run --companion' as at_<body>), over the
+    body's steady window."""
+    with h5py.File(companion, "r") as f:
+        if "gauges" not in f or not len(f["gauges"]):
+            raise ValueError(f"companion run {str(companion)!r} has no gauges")
+        if "bodies" in f and len(f["bodies"]):
+            raise ValueError(f"companion run {str(companion)!r} has bodies; it must be the flume without them")
+        name = min(f["gauges"], key=lambda n: abs(f["gauges"][n].attrs["x"] - x_body))
+        g = f["gauges"][name]
+        if abs(g.attrs["x"] - x_body) > float(f.attrs["dx"]):
+            raise ValueError(f"companion run {str(companion)!r} has no gauge at the body's x = {x_body:g} m "
+                             f"(nearest: {name!r} at {g.attrs['x']:g} m)")
+        t, eta, T = g["time"][:], g["eta"][:], float(f.attrs["wave_period"])
+    sel = (t >= window[0]) & (t <= window[1])
+    if sel.sum() < 4:
+        raise ValueError(f"companion run {str(companion)!r} does not cover the window {window[0]:.2f}-{window[1]:.2f} s")
+    amp = abs(harmonic_fit(t[sel], eta[sel], T))
+    return IncidentWave("companion", 2.0 * amp, window, f"{Path(companion).name}:{name}")
+
+
+def split_gauge_pair(f: h5py.File, x_body: float, half_width: float) -> tuple[str, str] | None:
+    """The two gauges ahead of the body, clear of it and of the paddle by 2h, whose
+    spacing is 0.05-0.45 wavelengths (where the two-gauge split is well posed),
+    nearest the body."""
+    _, L, _, _ = _wave_attrs(f)
+    reach = 2.0 * float(f.attrs["h"])
+    left = 0.5 * float(f.attrs.get("paddle_stroke", 0.0)) + reach
+    gs = sorted(((float(f["gauges"][n].attrs["x"]), n) for n in f["gauges"]), reverse=True)
+    ahead = [(x, n) for x, n in gs if left < x < x_body - half_width - reach]
+    for i, (x2, n2) in enumerate(ahead):
+        for x1, n1 in ahead[i + 1:]:
+            if 0.05 <= (x2 - x1) / L <= 0.45:
+                return n1, n2
+    return None
+
+
+def split_incident(run_file: str | Path, x_body: float, half_width: float) -> IncidentWave | None:
+    """Incident wave at the body from two gauges ahead of it (Goda & Suzuki), over the
+    window in which both the incident wave and the body's reflection are steady at the
+    gauges and the reflection has not come back off the paddle (unless it absorbs)."""
+    with h5py.File(run_file, "r") as f:
+        if "gauges" not in f or "wave_period" not in f.attrs:
+            return None
+        pair = split_gauge_pair(f, x_body, half_width)
+        if pair is None:
+            return None
+        T, L, depth, cg = _wave_attrs(f)
+        (n1, n2) = pair
+        g1, g2 = f["gauges"][n1], f["gauges"][n2]
+        x1, x2 = float(g1.attrs["x"]), float(g2.attrs["x"])
+        t, e1, e2 = g1["time"][:], g1["eta"][:], g2["eta"][:]
+        t_end = float(t[-1])
+        face = x_body - half_width
+        lo = f.attrs["ramp_time"] + (2 * face - x1) / cg + T
+        hi = t_end if absorbing_paddle(f) else min(t_end, (2 * face + x1) / cg)
+    sel = (t >= lo) & (t <= hi)
+    if sel.sum() < 4 or hi - lo < T:
+        return None
+    a_i, a_r, kr = reflection_two_gauges(t[sel], e1[sel], e2[sel], x2 - x1, wavenumber(T, depth), T)
+    return IncidentWave("two-gauge split", 2.0 * a_i, (float(lo), float(hi)), f"{n1} ({x1:g} m), {n2} ({x2:g} m)", kr)
+
+
+@dataclass
+class BodyRAO:
+    """Heave response normalised by the target wave and by the wave that reaches the body."""
+    response: BodyResponse
+    incident: list[IncidentWave]
+
+    @property
+    def rao_target(self) -> float:
+        """First-harmonic heave height over the wavemaker's target H."""
+        return 2.0 * self.response.heave_amplitude / self.response.wave_height
+
+    def rao(self, wave: IncidentWave) -> float:
+        return 2.0 * self.response.heave_amplitude / wave.height
+
+
+def analyse_body(run_file: str | Path, companion: str | Path | None = None, name: str | None = None,
+                 store: bool = True) -> BodyRAO:
+    """Heave RAO of a body against the target wave, the companion run's wave at the
+    body (if given) and the two-gauge split ahead of it; with store, written to the
+    run file's /analysis/<body> (attributes; replaced on every call)."""
+    resp = body_response(run_file, name)
+    with h5py.File(run_file, "r") as f:
+        g = f["bodies"][resp.name]
+        x_body, half_width = float(g.attrs["x0"]), 0.5 * float(g.attrs["width"])
+    waves = []
+    if companion is not None:
+        waves.append(companion_incident(companion, x_body, resp.window))
+    split = split_incident(run_file, x_body, half_width)
+    if split is not None:
+        waves.append(split)
+    out = BodyRAO(resp, waves)
+    if store:
+        with h5py.File(run_file, "r+") as f:
+            grp = f.require_group("analysis").require_group(resp.name)
+            grp.attrs.clear()
+            grp.attrs.update(dict(
+                window=np.array(resp.window), heave_height_zero_crossing=resp.heave_height,
+                heave_height=2.0 * resp.heave_amplitude, heave_period=resp.heave_period,
+                peak_heave_speed=resp.peak_heave_speed, target_wave_height=resp.wave_height,
+                rao_target=out.rao_target))
+            for w in waves:
+                key = "companion" if w.method == "companion" else "split"
+                grp.attrs.update({f"incident_height_{key}": w.height, f"rao_incident_{key}": out.rao(w),
+                                  f"incident_window_{key}": np.array(w.window), f"incident_source_{key}": w.source})
+                if key == "split":
+                    grp.attrs["reflection_split"] = w.reflection
+    return out
 
 
 def _classify(dxb: float, dzb: float, half_w: float, half_h: float) -> str:

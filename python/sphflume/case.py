@@ -95,6 +95,20 @@ class WaterBlock:
     width: float = _spec(dataclasses.MISSING, float, "block width [m]", gt=0.0)
     height: float = _spec(dataclasses.MISSING, float, "block height [m]", gt=0.0)
 
+    def layers(self, dx: float) -> tuple[int, int]:
+        """Particle columns and rows of the block's square lattice at spacing dx."""
+        return lattice_count(self.width, dx), lattice_count(self.height, dx)
+
+    def filled_top(self, dx: float) -> float:
+        """z of the surface the particles really have: the block's lattice of whole
+        rows, each dx tall (the top row's centre sits dx/2 below it)."""
+        return self.z + self.layers(dx)[1] * dx
+
+
+def lattice_count(length: float, dx: float) -> int:
+    """Whole lattice spacings that fit a length (nearest, at least one)."""
+    return max(1, int(round(length / dx)))
+
 
 @dataclass(kw_only=True)
 class Resolution:
@@ -169,6 +183,9 @@ class Wavemaker:
     period: float = _spec(1.0, float, "wave period T [s]", gt=0.0)
     ramp_periods: float = _spec(2.0, float, "smooth ramp-in over this many periods", ge=0.0, le=100.0)
     hinge_below_bed: float = _spec(0.0, float, "flap_offset: hinge depth l below the bed [m]", ge=0.0)
+    absorbing: bool = _spec(False, bool, "active absorption: the paddle also cancels the waves coming back "
+                            "to it, from the surface it measures 2h in front of its face (first order, tuned to "
+                            "the wave period)")
 
 
 @dataclass(kw_only=True)
@@ -251,9 +268,12 @@ class Case:
     # ------------------------------------------------------------ derived
     @property
     def still_water_level(self) -> float:
+        """The given level, else the top of the highest water block as filled: a whole
+        number of particle rows, so that gauges, the body's draft and the wave theory
+        all refer to the surface the particles really have."""
         if self.physics.still_water_level is not None:
             return self.physics.still_water_level
-        return max(b.z + b.height for b in self.water)
+        return max(b.filled_top(self.resolution.dx) for b in self.water)
 
     @property
     def h(self) -> float:
@@ -283,6 +303,15 @@ class Case:
             if b.width < dx or b.height < dx:
                 raise CaseError(f"resolution.dx: {dx:g} m is larger than water[{i}] "
                                 f"({b.width:g} m x {b.height:g} m); no particle would fit")
+            nx, nz = b.layers(dx)
+            if abs(nz * dx - b.height) > 1e-6 * dx:
+                self.warnings.append(
+                    f"water[{i}].height: {b.height:g} m is not a whole number of particle rows at dx = {dx:g} m; "
+                    f"the block is filled to z = {b.filled_top(dx):.6g} m ({nz} rows), and the still-water level, "
+                    "gauges, body drafts and wave theory use that level")
+            if abs(nx * dx - b.width) > 1e-6 * dx:
+                self.warnings.append(f"water[{i}].width: {b.width:g} m is not a whole number of particle columns "
+                                     f"at dx = {dx:g} m; the block is filled {nx * dx:.6g} m wide ({nx} columns)")
         if self.still_water_level > H:
             raise CaseError(f"physics.still_water_level: {self.still_water_level:g} m is above the tank "
                             f"(tank.height = {H:g} m)")
@@ -304,6 +333,7 @@ class Case:
                 raise CaseError(f"gauge.name: {name!r} is used twice")
         self._check_waves()
         self._check_bodies()
+        self._check_gauge_clearance()
         self._check_stability()
         if self.absorber.type == "beach":
             top = self.absorber.slope * (L - self.beach_toe)
@@ -313,6 +343,29 @@ class Case:
             if top > self.tank.height:
                 raise CaseError(f"absorber.toe: the beach rises to z = {top:.4g} m, above the tank walls "
                                 f"(tank.height = {self.tank.height:g} m)")
+
+    def _check_gauge_clearance(self) -> None:
+        """A gauge's kernel line reaches 2h to each side: nearer a wall, the paddle or a
+        body it is cut by the solid (and measures the solid's own particle gap), so the
+        reading is biased. Warn, naming the gauge and the clearance."""
+        reach = 2.0 * self.h
+        L = self.tank.length
+        left = 0.5 * self.paddle_stroke if self.wavemaker.type != "none" else 0.0
+        for i, g in enumerate(self.gauges):
+            near = []
+            if g.x - left < reach:
+                near.append(("the paddle" if left else "the left wall", g.x - left))
+            if L - g.x < reach:
+                near.append(("the right wall", L - g.x))
+            for b in self.bodies:
+                gap = abs(g.x - b.x) - 0.5 * b.width
+                if gap < reach:
+                    near.append((f"body {b.name!r}", gap))
+            for what, gap in near:
+                where = "inside" if gap < 0 else f"{gap:.4g} m from"
+                self.warnings.append(
+                    f"gauge[{i}].x: gauge {g.name!r} at x = {g.x:g} m is {where} {what}, within the kernel "
+                    f"reach 2h = {reach:.4g} m; its reading is biased by the solid (move it at least 2h away)")
 
     def _check_stability(self) -> None:
         """Warnings for settings outside what the stability suite found safe
@@ -452,6 +505,19 @@ class Case:
         wm = self.wavemaker
         return wm.height if wm.height is not None else wm.stroke * self._height_to_stroke
 
+    def companion(self) -> "Case":
+        """The same flume without its bodies (same dx and numerics), with a gauge at
+        each body's position: the run that gives the wave reaching each body."""
+        if not self.bodies:
+            raise CaseError("body: the case has no [[body]]; a companion run is for cases with bodies")
+        taken = {g.name for g in self.gauges}
+        extra = [Gauge(name=companion_gauge_name(b.name, taken), x=b.x) for b in self.bodies]
+        info = CaseInfo(name=f"{self.case.name}_incident",
+                        description=f"{self.case.name} without its bodies: the incident wave at each body")
+        twin = dataclasses.replace(self, case=info, bodies=[], gauges=list(self.gauges) + extra, warnings=[])
+        twin.check()
+        return twin
+
     # ------------------------------------------------------------ TOML out
     def to_toml(self) -> str:
         lines: list[str] = []
@@ -472,6 +538,13 @@ class Case:
             lines += _toml_fields(b)
             lines.append("")
         return "\n".join(lines)
+
+
+def companion_gauge_name(body: str, taken: set[str]) -> str:
+    name = f"at_{body}"
+    while name in taken:
+        name += "_"
+    return name
 
 
 def _toml_value(v: Any) -> str:

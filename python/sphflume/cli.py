@@ -1,6 +1,8 @@
 """sphflume command line.
 
     sphflume run CASE.toml [-o OUT.h5] [--dx DX] [--kernel K] [--t-end T] [--set SECTION.FIELD=VALUE ...]
+                           [--companion | --incident RUN.h5]  heave RAO against the wave that reaches the body
+    sphflume analyse OUT.h5 [--incident RUN.h5]         body response against the target and incident wave
     sphflume plot OUT.h5 [--field p|speed]
     sphflume prepare CASE.toml -o RUN.h5                  input for the standalone solver
     sphflume solve RUN.h5 [--resume]                      run it with sphflume-solve (no Python at run time)
@@ -60,6 +62,15 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--threads", type=int, help="OpenMP threads (default: OMP_NUM_THREADS or all cores)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.add_argument("--plot", action="store_true", help="draw the standard plots after the run")
+    r.add_argument("--companion", action="store_true",
+                   help="with bodies: also run the same flume without them (same dx and numerics) into "
+                        "OUT_incident.h5, and normalise the body's response by the wave it gives at the body")
+    r.add_argument("--incident", metavar="RUN.h5",
+                   help="with bodies: an existing run of the flume without them, to normalise by")
+    an = sub.add_parser("analyse", help="a body's heave against the target wave and the wave that reaches it "
+                                        "(companion run and two-gauge split); stored in OUT.h5 /analysis")
+    an.add_argument("run_file", help="an OUT.h5 with a floating body")
+    an.add_argument("--incident", metavar="RUN.h5", help="a run of the same flume without the bodies")
     c = sub.add_parser("check", help="validate a case file without running it")
     _add_case_args(c)
     pr = sub.add_parser("prepare", help="write RUN.h5 for the standalone solver (sphflume-solve RUN.h5)")
@@ -84,35 +95,49 @@ def build_parser() -> argparse.ArgumentParser:
     pl.add_argument("run_file", help="an OUT.h5 written by 'sphflume run'")
     pl.add_argument("--field", choices=("p", "speed"), default="p", help="colour particles by this")
     pl.add_argument("--count", type=int, default=6, help="number of snapshots to draw")
+    pl.add_argument("--incident", metavar="RUN.h5", help="companion run without the bodies: the wave-at-body "
+                    "figure shows its record at the body")
     return p
 
 
-def _plot(run_file: Path, field: str, count: int) -> list[Path]:
+def _plot(run_file: Path, field: str, count: int, incident: Path | None = None) -> list[Path]:
     from .plots import plot_body_fields, plot_energy, plot_gauges, plot_heave, plot_snapshots, plot_wave_at_body
     stem = run_file.with_suffix("")
     out = [plot_snapshots(run_file, f"{stem}_snapshots_{field}.png", field=field, count=count),
            plot_energy(run_file, f"{stem}_energy.png"),
            plot_gauges(run_file, f"{stem}_gauges.png"),
-           plot_wave_at_body([run_file], ["sphflume"], f"{stem}_wave_at_body.png"),
+           plot_wave_at_body([run_file], ["sphflume"], f"{stem}_wave_at_body.png", incident=incident),
            plot_heave([run_file], ["sphflume"], f"{stem}_heave.png"),
            plot_body_fields(run_file, f"{stem}_body_fields.png")]
     return [p for p in out if p is not None]
 
 
-def _print_body_summary(run_file: Path) -> None:
+def _print_body_summary(run_file: Path, incident: Path | None = None) -> None:
     import h5py
     with h5py.File(run_file, "r") as f:
         if "bodies" not in f or not len(f["bodies"]) or "wave_height" not in f.attrs:
             return
-    from .body_analysis import body_response, peak_water_speed
-    r = body_response(run_file)
-    with h5py.File(run_file, "r") as f:
         dx = float(f.attrs["dx"])
+    from .body_analysis import analyse_body, peak_water_speed
+    try:
+        res = analyse_body(run_file, incident)
+    except ValueError as exc:
+        from .errors import CaseError
+        raise CaseError(f"--incident: {exc}") from None
+    r = res.response
+    print(f"body '{r.name}', steady window {r.window[0]:.2f}-{r.window[1]:.2f} s: heave {200 * r.heave_amplitude:.2f} cm "
+          f"(first harmonic, peak to trough; zero crossings {100 * r.heave_height:.2f} cm), heave period "
+          f"{r.heave_period:.3f} s, peak heave speed {r.peak_heave_speed:.3f} m/s")
+    print(f"  RAO against the target wave H = {100 * r.wave_height:.2f} cm: {res.rao_target:.3f}")
+    for w in res.incident:
+        extra = f", K_r = {w.reflection:.3f}" if w.method != "companion" else ""
+        print(f"  RAO against the incident wave at the body ({w.method}: {w.source}, {w.window[0]:.2f}-"
+              f"{w.window[1]:.2f} s): H_inc = {100 * w.height:.2f} cm, RAO {res.rao(w):.3f}{extra}")
+    if not res.incident:
+        print("  no incident-wave estimate: run with --companion, or give two gauges ahead of the body "
+              "0.05-0.45 L apart")
     near = peak_water_speed(run_file, reach=3 * dx)
     wide = peak_water_speed(run_file, reach=0.1)
-    print(f"body '{r.name}', steady window {r.window[0]:.2f}-{r.window[1]:.2f} s: heave peak-to-trough "
-          f"{r.heave_height * 100:.2f} cm (wave H = {r.wave_height * 100:.2f} cm, ratio {r.heave_height / r.wave_height:.2f}), "
-          f"heave period {r.heave_period:.3f} s, peak heave speed {r.peak_heave_speed:.3f} m/s")
     for label, p in ((f"within 3 dx ({3 * dx:.3g} m)", near), ("within 0.1 m", wide)):
         print(f"  peak water speed {label} of the box: {p.speed:.3f} m/s "
               f"({p.speed / r.peak_heave_speed:.2f} x peak heave speed) at t = {p.time:.2f} s, "
@@ -164,11 +189,22 @@ def main(argv: list[str] | None = None) -> int:
             run_file = Path(args.run_file)
             if not run_file.is_file():
                 raise CaseError(f"run_file: {str(run_file)!r} does not exist")
-            for out in _plot(run_file, args.field, args.count):
+            incident = Path(args.incident) if args.incident else None
+            if incident is not None and not incident.is_file():
+                raise CaseError(f"--incident: {str(incident)!r} does not exist")
+            for out in _plot(run_file, args.field, args.count, incident):
                 print(out)
             return 0
         if args.command == "kernels":
             return _run_kernels(args)
+        if args.command == "analyse":
+            run_file = Path(args.run_file)
+            incident = Path(args.incident) if args.incident else None
+            for p in (run_file, incident):
+                if p is not None and not p.is_file():
+                    raise CaseError(f"{'run_file' if p is run_file else '--incident'}: {str(p)!r} does not exist")
+            _print_body_summary(run_file, incident)
+            return 0
         if args.command == "solve":
             from .standalone import read_status, run_solver
             run_file = Path(args.run_file)
@@ -205,13 +241,25 @@ def main(argv: list[str] | None = None) -> int:
         from .run import run_case
         if args.checkpoint_every < 0:
             raise CaseError(f"--checkpoint-every: must be >= 0 seconds, got {args.checkpoint_every:g}")
+        incident = Path(args.incident) if args.incident else None
+        if args.companion and incident is not None:
+            raise CaseError("--companion and --incident: choose one (run the companion, or use an existing one)")
+        if incident is not None and not incident.is_file():
+            raise CaseError(f"--incident: {str(incident)!r} does not exist")
+        twin = case.companion() if args.companion else None   # validated before anything runs
         res = run_case(case, out, progress=not args.no_progress and None, resume=resume,
                        checkpoint_every=args.checkpoint_every)
         print(f"wrote {res.path} ({res.steps} steps, {res.n_fluid} fluid particles, {res.wall_seconds:.1f} s wall, "
               f"{res.particle_steps_per_second:.3g} particle-steps/s)")
-        _print_body_summary(out)
+        if twin is not None:
+            incident = out.with_name(out.stem + "_incident.h5")
+            print(f"companion run without the bodies -> {incident}")
+            res2 = run_case(twin, incident, progress=not args.no_progress and None, resume=resume and incident.exists(),
+                            checkpoint_every=args.checkpoint_every)
+            print(f"wrote {res2.path} ({res2.steps} steps, {res2.wall_seconds:.1f} s wall)")
+        _print_body_summary(out, incident)
         if args.plot:
-            for p in _plot(out, "p", 6):
+            for p in _plot(out, "p", 6, incident):
                 print(p)
         return 0
     except CaseError as exc:

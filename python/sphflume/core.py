@@ -20,7 +20,7 @@ STATUS_TEXT = {
 
 def _check_layout() -> None:
     got = tuple(_core.sph_layout())
-    want = (L.N_REAL, L.N_INT, L.N_INFO, L.N_FLUID_COLS, L.N_BOUNDARY_COLS, L.N_BODY_COLS)
+    want = (L.N_REAL, L.N_INT, L.N_INFO, L.N_FLUID_COLS, L.N_BOUNDARY_COLS, L.N_BODY_COLS, L.N_PADDLE_STATE)
     if got != want:
         raise RuntimeError(f"sphflume: compiled core layout {got} differs from layout.py {want}; rebuild")
 
@@ -49,6 +49,7 @@ class Simulation:
         self.boundary_kind = scene.boundary_kind.copy()
         self.bodies = np.asfortranarray(scene.bodies.copy())
         self.body_names = tuple(scene.body_names)
+        self.paddle = np.zeros(L.N_PADDLE_STATE)   # absorbing paddle: correction (x, u), measured eta
         self.rp = np.ascontiguousarray(scene.rp, dtype=np.float64)
         self.ip = np.ascontiguousarray(scene.ip, dtype=np.int32)
         self._t = np.array(0.0)
@@ -91,6 +92,7 @@ class Simulation:
         self.boundary = np.asfortranarray(state["boundary"], dtype=np.float64)
         self.boundary_id = np.ascontiguousarray(state["boundary_id"], dtype=np.int32)
         self.bodies = np.asfortranarray(state["bodies"].reshape(self.bodies.shape), dtype=np.float64)
+        self.paddle = np.array(state.get("paddle", np.zeros(L.N_PADDLE_STATE)), dtype=np.float64)
         self._t = np.array(float(state["t"]))
         self._dt = np.array(float(state["dt"]))
         self._step = np.array(int(state["step"]), dtype=np.int32)
@@ -98,7 +100,7 @@ class Simulation:
     # stepping ---------------------------------------------------------------
     def advance(self, t_end: float, max_steps: int = 200_000) -> StepReport:
         dtlog, nsteps, status, info = _core.sph_advance(
-            self.fluid, self.fluid_id, self.boundary, self.boundary_id, self.bodies, self.rp, self.ip,
+            self.fluid, self.fluid_id, self.boundary, self.boundary_id, self.bodies, self.paddle, self.rp, self.ip,
             self._t, self._dt, self._step, float(t_end), int(max_steps), L.N_INFO)
         self.last_info = info
         return StepReport(int(status), int(nsteps), dtlog[:nsteps].copy(), info)

@@ -13,6 +13,8 @@ opens directly. This module is the one place that knows the layout
     /series/time, kinetic, potential, elastic, total, front_x, top_z   [samples]
     /gauges/<name>/time, eta  [samples]  attrs: x   (free-surface elevation above still water)
     /bodies/<name>/time, x, z, theta, u, w, omega, fx, fz, moment   [samples]
+    /analysis/<body>        attrs: heave RAO against the target and the incident wave
+                            (body_analysis.analyse_body; written by 'sphflume run/analyse')
                             attrs: mass, inertia, width, height, corner_radius, dof, x0, z0
                             (centre of mass, angle, velocities; fluid force and moment about
                             the centre of mass, per metre of span, at the last half step)
@@ -71,7 +73,8 @@ class RunWriter:
             case_toml=case.to_toml(), sphflume_version=__version__, h=case.h, c0=case.c0,
             particle_mass=case.particle_mass, dx=case.resolution.dx, n_fluid=nf, n_boundary=nb,
             kernel=case.physics.kernel, viscosity=case.physics.viscosity,
-            boundary_model=case.boundary.model, status="running", message=""))
+            boundary_model=case.boundary.model, still_water_level=case.still_water_level,
+            status="running", message=""))
         parts = f.create_group("particles")
         parts["kind"] = np.concatenate([np.full(nf, L.KIND_FLUID, np.int8), sim.boundary_kind])
         parts["kind"].attrs["legend"] = "0 fluid, 1 wall, 2 paddle, 3 floating body"
@@ -101,7 +104,8 @@ class RunWriter:
             f.attrs.update(dict(wave_height=case.wave_height, wave_period=case.wavemaker.period,
                                 wavelength=case.wavelength, paddle_stroke=case.paddle_stroke,
                                 ramp_time=case.wavemaker.ramp_periods * case.wavemaker.period,
-                                still_water_level=case.still_water_level, wavemaker=case.wavemaker.type))
+                                wavemaker=case.wavemaker.type,
+                                absorbing_paddle=case.wavemaker.absorbing))
         self.case = case
         f.flush()
 
@@ -213,6 +217,7 @@ def write_checkpoint(writer: "RunWriter", sim: Simulation, next_times: tuple[flo
         ck["boundary"] = np.ascontiguousarray(sim.boundary.T)
         ck["boundary_id"] = sim.boundary_id
         ck["bodies"] = np.ascontiguousarray(sim.bodies.T)
+        ck["paddle"] = sim.paddle
         ck["counts"] = np.asarray(counts, np.int32)
         ck["step"] = np.asarray([sim.step], np.int32)
         ck["clock"] = np.asarray([sim.t, sim.dt, *next_times, wall_seconds])
@@ -226,7 +231,8 @@ def read_checkpoint(run_file: str | Path) -> dict:
         return dict(fluid=np.asfortranarray(ck["fluid"][:].T), fluid_id=ck["fluid_id"][:].astype(np.int32),
                     boundary=np.asfortranarray(ck["boundary"][:].T),
                     boundary_id=ck["boundary_id"][:].astype(np.int32),
-                    bodies=np.asfortranarray(ck["bodies"][:].T), counts=[int(c) for c in ck["counts"][:]],
+                    bodies=np.asfortranarray(ck["bodies"][:].T),
+                    paddle=ck["paddle"][:] if "paddle" in ck else np.zeros(L.N_PADDLE_STATE), counts=[int(c) for c in ck["counts"][:]],
                     step=int(ck["step"][0]), t=float(clock[0]), dt=float(clock[1]),
                     next_times=tuple(float(c) for c in clock[2:6]), wall_seconds=float(clock[6]))
 

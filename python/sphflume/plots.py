@@ -89,9 +89,9 @@ def plot_front(run_file: str | Path, reference_csv: str | Path, column_width: fl
 
 
 def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
-    """Each gauge record against linear theory, eta = (H/2) cos(kx - wt + phase), drawn
-    from the time the fully ramped wave reaches the gauge (linear group speed); the
-    +-H/2 envelope is shown throughout."""
+    """Each gauge record against first-order theory with its theoretical phase,
+    eta = (H/2) ramp cos(wt - kx) (no fit: a lag shows as a lag); the +-H/2 envelope
+    is shown throughout."""
     with h5py.File(run_file, "r") as f:
         if "gauges" not in f or not len(f["gauges"]) or "wave_height" not in f.attrs:
             return None
@@ -104,9 +104,9 @@ def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
                              constrained_layout=True)
     for ax, (name, x, t, eta) in zip(axes[:, 0], rec):
         ax.plot(t, eta, lw=1.0, label="sphflume")
-        tt, theory = _theory_wave(attrs, x, t, eta)
+        tt, theory = _theory_wave(attrs, x, t)
         if tt.size:
-            ax.plot(tt, theory, "k--", lw=0.8, label="linear theory")
+            ax.plot(tt, theory, "k--", lw=0.8, label="first-order theory (theoretical phase)")
         ax.axhline(0.5 * H, color="0.6", lw=0.6)
         ax.axhline(-0.5 * H, color="0.6", lw=0.6)
         ax.set_ylabel("eta [m]")
@@ -120,48 +120,59 @@ def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
 
 
 # ---------------------------------------------------------------- floating bodies
-def _theory_wave(attrs, x: float, t: np.ndarray, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Linear-theory eta = (H/2) cos(kx - wt + phase) at x, from the arrival of the ramped
-    wave (linear group speed); the phase is fitted to the record (linear theory fixes the
-    height; the phase carries the paddle's transient). attrs: the run file's root attributes."""
-    import math
-
-    from .waves import group_velocity
-    H, T, L = attrs["wave_height"], attrs["wave_period"], attrs["wavelength"]
-    k, w = 2 * math.pi / L, 2 * math.pi / T
-    cg = group_velocity(L, T, attrs["still_water_level"])
-    sel = t >= attrs["ramp_time"] + x / cg
+def _theory_wave(attrs, x: float, t: np.ndarray, eta: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """First-order theory at x with its theoretical phase (paddle motion plus travel at
+    the linear speeds, waves.paddle_wave; nothing fitted), from when the ramped wave
+    front arrives. attrs: the run file's root attributes."""
+    from .waves import group_speed, paddle_wave
+    H, T, depth = attrs["wave_height"], attrs["wave_period"], attrs["still_water_level"]
+    sel = t >= x / group_speed(T, depth)
     tt = t[sel]
-    if not tt.size:
-        return tt, tt
-    phase = np.angle(np.nansum(eta[sel] * np.exp(-1j * (k * x - w * tt))))
-    return tt, 0.5 * H * np.cos(k * x - w * tt + phase)
+    return tt, paddle_wave(x, tt, H, T, depth, attrs["ramp_time"])
 
 
-def plot_wave_at_body(run_files: list, labels: list[str], out: str | Path, gauge: str | None = None) -> Path | None:
-    """The paper's figure 5: the wave record at the body's gauge, each run against linear theory."""
+def plot_wave_at_body(run_files: list, labels: list[str], out: str | Path, gauge: str | None = None,
+                      incident: str | Path | None = None) -> Path | None:
+    """The paper's figure 5: the wave at the body's position against first-order theory
+    with its theoretical phase. With `incident` (a companion run without the body) that
+    is the companion's record at the body; otherwise the gauge ahead of the body
+    nearest it, which also carries the body's reflection (said in the title)."""
     fig, ax = plt.subplots(figsize=(9, 3.5), constrained_layout=True)
     drawn = False
+    title = ""
     for k, (run, lab) in enumerate(zip(run_files, labels)):
         with h5py.File(run, "r") as f:
             if ("gauges" not in f or not len(f["gauges"]) or "wave_height" not in f.attrs
                     or "bodies" not in f or not len(f["bodies"])):
                 continue
-            names = list(f["gauges"])
-            if gauge is None or gauge not in names:
-                # the gauge nearest the (first) body, else the last one
-                x_body = next(iter(f["bodies"].values())).attrs["x0"]
-                gauge = min(names, key=lambda n: abs(f["gauges"][n].attrs["x"] - x_body))
-            g = f["gauges"][gauge]
-            t, eta, x = g["time"][:], g["eta"][:], g.attrs["x"]
-            ax.plot(t, eta, lw=1.0, label=lab)
+            body = next(iter(f["bodies"].values()))
+            x_body, half = body.attrs["x0"], 0.5 * body.attrs["width"]
+            attrs = dict(f.attrs)
+            if k == 0 and incident is not None:
+                with h5py.File(incident, "r") as fc:
+                    name = min(fc["gauges"], key=lambda n: abs(fc["gauges"][n].attrs["x"] - x_body))
+                    g = fc["gauges"][name]
+                    t, eta, x = g["time"][:], g["eta"][:], g.attrs["x"]
+                ax.plot(t, eta, lw=1.1, color="C0", label=f"{lab}: incident wave (run without the body)")
+                title = f"incident wave at the body (x = {x:g} m, companion run '{Path(incident).name}')"
+            else:
+                names = list(f["gauges"])
+                if gauge is None or gauge not in names:
+                    ahead = [n for n in names if f["gauges"][n].attrs["x"] < x_body - half - 2 * attrs["h"]] or names
+                    gauge = max(ahead, key=lambda n: f["gauges"][n].attrs["x"])
+                g = f["gauges"][gauge]
+                t, eta, x = g["time"][:], g["eta"][:], g.attrs["x"]
+                ax.plot(t, eta, lw=1.0, label=f"{lab}: gauge '{gauge}'")
+                if k == 0:
+                    title = (f"wave at gauge '{gauge}' (x = {x:g} m, {x_body - half - x:.3g} m ahead of the body: "
+                             "incident + reflected)")
             if k == 0:
-                tt, th = _theory_wave(f.attrs, x, t, eta)
-                ax.plot(tt, th, "k--", lw=0.9, label="linear theory")
-                H = f.attrs["wave_height"]
+                tt, th = _theory_wave(attrs, x, t)
+                ax.plot(tt, th, "k--", lw=0.9, label="first-order theory (theoretical phase)")
+                H = attrs["wave_height"]
                 ax.axhline(0.5 * H, color="0.6", lw=0.6)
                 ax.axhline(-0.5 * H, color="0.6", lw=0.6)
-                ax.set_title(f"wave at gauge '{gauge}' (x = {x:g} m)")
+                ax.set_title(title, fontsize=9)
             drawn = True
     if not drawn:
         plt.close(fig)

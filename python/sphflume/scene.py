@@ -19,7 +19,7 @@ import numpy as np
 
 from . import layout as L
 from ._core import sph_density_for_pressure
-from .case import Body, Case
+from .case import Body, Case, lattice_count
 
 
 @dataclass
@@ -46,8 +46,7 @@ class Scene:
 
 
 def lattice_block(x0: float, z0: float, width: float, height: float, dx: float) -> tuple[np.ndarray, np.ndarray]:
-    nx = max(1, int(round(width / dx)))
-    nz = max(1, int(round(height / dx)))
+    nx, nz = lattice_count(width, dx), lattice_count(height, dx)
     xs = x0 + (np.arange(nx) + 0.5) * dx
     zs = z0 + (np.arange(nz) + 0.5) * dx
     X, Z = np.meshgrid(xs, zs, indexing="xy")
@@ -65,9 +64,11 @@ def _water_pressure_depth(case: Case, x: np.ndarray, z: np.ndarray, reach: float
     no water is near: boundary particles start at the pressure of the water they
     hold, and dry walls at rho0."""
     depth = np.zeros_like(x)
+    dx = case.resolution.dx
     for b in case.water:
-        near = (x >= b.x - reach) & (x <= b.x + b.width + reach) & (z <= b.z + b.height)
-        depth = np.where(near, np.maximum(depth, b.z + b.height - z), depth)
+        top = b.filled_top(dx)
+        near = (x >= b.x - reach) & (x <= b.x + b.width + reach) & (z <= top)
+        depth = np.where(near, np.maximum(depth, top - z), depth)
     return depth
 
 
@@ -75,7 +76,9 @@ def _floor_behind_paddle(case: Case) -> int:
     """Extra floor columns behind a paddle, so that it never uncovers the bed."""
     if case.wavemaker.type == "none":
         return 0
-    return int(np.ceil(0.5 * case.paddle_stroke / case.resolution.dx)) + 1
+    # an absorbing paddle may add up to half a stroke of correction (fortran/stepper.f90)
+    reach = case.paddle_stroke if case.wavemaker.absorbing else 0.5 * case.paddle_stroke
+    return int(np.ceil(reach / case.resolution.dx)) + 1
 
 
 def tank_dbc(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -140,7 +143,7 @@ def build_scene(case: Case) -> Scene:
         x, z = lattice_block(b.x, b.z, b.width, b.height, dx)
         xs.append(x)
         zs.append(z)
-        depth.append(b.z + b.height - z)
+        depth.append(b.filled_top(dx) - z)
     xf, zf, df = np.concatenate(xs), np.concatenate(zs), np.concatenate(depth)
     if case.absorber.type == "beach":  # no water inside the beach (half a spacing of clearance)
         keep = zf > beach_height(case, xf) + 0.5 * dx
@@ -406,6 +409,15 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
         rp[L.R_PADDLE_RAMP] = wm.ramp_periods * wm.period
         rp[L.R_HINGE_X] = 0.0
         rp[L.R_HINGE_Z] = -wm.hinge_below_bed if wm.type == "flap_offset" else 0.0
+        if wm.absorbing:
+            from .waves import absorption_coefficients
+            gap = 2.0 * h
+            co = absorption_coefficients(wm.period, case.still_water_level, wm.type, gap, wm.hinge_below_bed,
+                                         ph.gravity)
+            ip[L.I_ABSORB] = 1
+            rp[L.R_ABSORB_GAIN], rp[L.R_ABSORB_CU], rp[L.R_ABSORB_CX] = co["gain"], co["c_u"], co["c_x"]
+            rp[L.R_ABSORB_TWO_COS], rp[L.R_ABSORB_GAP] = co["two_cos_kd"], gap
+            rp[L.R_ABSORB_TAU] = 10.0 * wm.period   # drift pull: 1/(w tau) = 1.6% of the correction
     ab = case.absorber
     if ab.type == "damping":
         length = ab.length if ab.length is not None else case.wavelength if wm.type != "none" else 0.25 * case.tank.length

@@ -33,7 +33,7 @@ def prepare_case(case: Case, out: str | Path) -> Path:
     o = case.output
     with_rows = dict(
         fluid=sim.fluid.T, fluid_id=sim.fluid_id, boundary=sim.boundary.T, boundary_id=sim.boundary_id,
-        bodies=sim.bodies.T, rp=sim.rp, ip=sim.ip)
+        bodies=sim.bodies.T, paddle=sim.paddle, rp=sim.rp, ip=sim.ip)
     solver = writer.file.create_group("solver")
     for name, arr in with_rows.items():
         # C-order numpy (cols, rows) is (rows, cols) for Fortran

@@ -92,3 +92,95 @@ def miche_limit(period: float, depth: float, g: float = G) -> float:
     """Largest height of a non-breaking wave: H/L = 0.142 tanh(kh)."""
     k = wavenumber(period, depth, g)
     return 0.142 * math.tanh(k * depth) * 2.0 * math.pi / k
+
+
+def paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_time: float = 0.0, g: float = G):
+    """First-order far-field wave of a paddle whose displacement at the still-water
+    level is X(t) = ramp(t) (S/2) sin(w t) (fortran/paddle.f90): the surface is in
+    phase with the paddle velocity, eta = (H/2) cos(w t - k x), and the ramp travels
+    at the linear group speed. This is the theoretical phase: nothing is fitted."""
+    import numpy as np
+    t = np.asarray(t, float)
+    k, w = wavenumber(period, depth, g), 2.0 * math.pi / period
+    tau = t - x / group_speed(period, depth, g)
+    if ramp_time > 0:
+        ramp = np.where(tau <= 0, 0.0, np.where(tau < ramp_time, 0.5 * (1 - np.cos(math.pi * np.clip(tau, 0, ramp_time)
+                                                                                    / ramp_time)), 1.0))
+    else:
+        ramp = (tau > 0).astype(float)
+    return 0.5 * height * ramp * np.cos(w * t - k * x)
+
+
+def _paddle_profile(paddle: str, depth: float, hinge_below_bed: float):
+    """Horizontal paddle velocity over depth, per unit velocity at the still-water level."""
+    if paddle == "piston":
+        return lambda z: np_ones_like(z)
+    arm = depth + (hinge_below_bed if paddle == "flap_offset" else 0.0)
+    return lambda z: (arm + z) / arm
+
+
+def np_ones_like(z):
+    import numpy as np
+    return np.ones_like(z)
+
+
+def evanescent_wavenumbers(period: float, depth: float, count: int = 60, g: float = G) -> list[float]:
+    """k_n (n = 1..count) of the local modes cos(k_n (h + z)) e^{-k_n x}, the roots of
+    w^2 = -g k_n tan(k_n h) with k_n h in ((n - 1/2) pi, n pi), by bisection."""
+    w2 = (2.0 * math.pi / period) ** 2
+    out = []
+    for n in range(1, count + 1):
+        lo, hi = (n - 0.5) * math.pi + 1e-12, n * math.pi - 1e-12
+        f = lambda q: w2 * depth / g + q * math.tan(q)  # noqa: E731  (q = k_n h)
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            if f(lo) * f(mid) <= 0:
+                hi = mid
+            else:
+                lo = mid
+        out.append(0.5 * (lo + hi) / depth)
+    return out
+
+
+def paddle_surface_transfer(x: float, period: float, depth: float, paddle: str = "piston",
+                            hinge_below_bed: float = 0.0, modes: int = 60, g: float = G) -> complex:
+    """Complex ratio of the surface elevation at distance x in front of a paddle to the
+    paddle's velocity at the still-water level, for motion at the wave period, from
+    linear wavemaker theory with the local (evanescent) modes: with velocity
+    U(t) = Re(U e^{iwt}), eta(x, t) = Re(T U e^{iwt}). Modes Z_m(z) (cosh k(h+z) and
+    cos k_n(h+z)) are fitted to the paddle's velocity profile by orthogonality;
+    eta = -(1/g) d(phi)/dt at z = 0. Far from the paddle |T| w = H/S."""
+    import numpy as np
+    w = 2.0 * math.pi / period
+    k = wavenumber(period, depth, g)
+    zq, wq = np.polynomial.legendre.leggauss(400)
+    z = 0.5 * depth * (zq - 1.0)          # -h..0
+    wz = 0.5 * depth * wq
+    f = _paddle_profile(paddle, depth, hinge_below_bed)(z)
+    total = 0j
+    Z0 = np.cosh(k * (depth + z))
+    total += (1j * w / g) * np.sum(wz * f * Z0) * math.cosh(k * depth) / (1j * k * np.sum(wz * Z0 * Z0)) \
+        * np.exp(-1j * k * x)
+    for kn in evanescent_wavenumbers(period, depth, modes, g):
+        Zn = np.cos(kn * (depth + z))
+        total += (1j * w / g) * np.sum(wz * f * Zn) * math.cos(kn * depth) / (kn * np.sum(wz * Zn * Zn)) \
+            * math.exp(-kn * x)
+    return complex(total)
+
+
+def absorption_coefficients(period: float, depth: float, paddle: str, gap: float, hinge_below_bed: float = 0.0,
+                            g: float = G) -> dict[str, float]:
+    """Coefficients of first-order active absorption at the design frequency
+    (docs/equations.md, "Absorbing paddle"): the surface measured `gap` in front of
+    the paddle, eta_m, minus what the paddle's own motion makes there,
+    eta_self = c_u U + c_x X (the transfer above, near field included), is the incoming
+    wave plus its reflection off a fixed paddle, 2 a cos(k gap); the paddle cancels
+    the reflection by moving -G a more, G = w S/H. Solved for the correction velocity
+    with eta_self taken from the corrected motion:
+        U_c = -G (eta_m - c_u U_target - c_x X) / (2 cos(k gap) - G c_u)."""
+    w = 2.0 * math.pi / period
+    k = wavenumber(period, depth, g)
+    far = paddle_surface_transfer(1e3 * 2 * math.pi / k, period, depth, paddle, hinge_below_bed, g=g)
+    gain = 1.0 / abs(far)                     # w S / H: paddle velocity per unit surface elevation
+    t = paddle_surface_transfer(gap, period, depth, paddle, hinge_below_bed, g=g)
+    return dict(gain=gain, c_u=t.real, c_x=-w * t.imag, two_cos_kd=2.0 * math.cos(k * gap))

@@ -1,0 +1,81 @@
+"""Active absorption at the paddle: the incident wave near the paddle while a
+reflection comes back, with and without `wavemaker.absorbing`.
+
+    python -m benchmarks.absorbing_paddle wall [--dx 0.01]
+        the test flume (h = 0.15 m, T = 0.8 s, H = 0.03 m) with a reflecting far wall
+        at 2.25 m instead of its damping zone, 10 s; the suite runs the absorbing half
+    python -m benchmarks.absorbing_paddle box [--dx 0.02] [--periods 20]
+        issue 11's check: the breakwater flume with the box fixed (dof = "none") 2 m from
+        the flap, reflecting the waves for 20 periods; incident height at one
+        wavelength from the two-gauge split (1.18 and 1.43 m)
+
+Each prints the incident and reflected heights over successive two-period windows,
+for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "benchmarks" / "out"
+
+
+def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, start: float) -> list[tuple]:
+    from sphflume.wave_analysis import reflection_two_gauges
+    from sphflume.waves import wavenumber
+    with h5py.File(path) as f:
+        x1, x2 = f["gauges"][g1].attrs["x"], f["gauges"][g2].attrs["x"]
+        t, e1, e2 = f["gauges"][g1]["time"][:], f["gauges"][g1]["eta"][:], f["gauges"][g2]["eta"][:]
+    rows = []
+    for lo in np.arange(start, t[-1] - 2 * T + 1e-9, T):
+        s = (t >= lo) & (t < lo + 2 * T)
+        a_i, a_r, _ = reflection_two_gauges(t[s], e1[s], e2[s], x2 - x1, wavenumber(T, depth), T)
+        rows.append((float(lo), 2 * a_i / H, 2 * a_r / H))
+    return rows
+
+
+def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, float]], tag: str, start: float):
+    from sphflume.case import Gauge, load_case
+    from sphflume.run import run_case
+    results = {}
+    for absorbing in (False, True):
+        case = load_case(case_file, base + [f"wavemaker.absorbing={'true' if absorbing else 'false'}",
+                                             "output.progress=false"])
+        case.gauges[:] = [Gauge(name=n, x=x) for n, x in extra_gauges]
+        out = OUT / f"absorbing_{tag}_{'on' if absorbing else 'off'}_dx{case.resolution.dx:g}.h5"
+        out.parent.mkdir(parents=True, exist_ok=True)
+        t0 = time.perf_counter()
+        run_case(case, out, progress=False)
+        wall = time.perf_counter() - t0
+        T, depth, H = case.wavemaker.period, case.still_water_level, case.wave_height
+        results[absorbing] = (split_table(out, extra_gauges[0][0], extra_gauges[1][0], H, T, depth, start), wall)
+    print(f"| window [s] | plain paddle H_inc/H | H_refl/H | absorbing H_inc/H | H_refl/H |")
+    print("|---|---|---|---|---|")
+    for (lo, hi0, hr0), (_, hi1, hr1) in zip(results[False][0], results[True][0]):
+        print(f"| {lo:.2f}-{lo + 2 * T:.2f} | {hi0:.3f} | {hr0:.3f} | {hi1:.3f} | {hr1:.3f} |")
+    print(f"wall: plain {results[False][1]:.0f} s, absorbing {results[True][1]:.0f} s")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("which", choices=("wall", "box"))
+    ap.add_argument("--dx", type=float)
+    ap.add_argument("--periods", type=float, default=20.0)
+    args = ap.parse_args()
+    if args.which == "wall":
+        dx = args.dx or 0.01
+        run_pair([f"resolution.dx={dx}", 'absorber.type="none"', "time.t_end=10.0"],
+                 ROOT / "cases" / "test_flume.toml", [("g1", 0.5), ("g2", 0.65)], "wall", 2.0)
+    else:
+        dx = args.dx or 0.02
+        t_end = 2 * 0.87 + args.periods * 0.87
+        run_pair([f"resolution.dx={dx}", 'body[0].dof="none"', f"time.t_end={t_end}", "output.snapshot_every=0.5"],
+                 ROOT / "cases" / "floating_breakwater.toml", [("one_wavelength", 1.18), ("pair", 1.43)], "box", 2.5)
+
+
+if __name__ == "__main__":
+    main()

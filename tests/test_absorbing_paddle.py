@@ -1,0 +1,85 @@
+"""Active absorption at the paddle (docs/equations.md, "Absorbing paddle").
+
+The near-field transfer against the closed-form first-order transfer functions
+(far from the paddle), its shallow-water limit against the Riemann-invariant
+absorber U = (c/h)(2 eta_target - eta), and, in a flume whose far end is a
+reflecting wall, the incident wave that an absorbing paddle keeps at its height
+while the plain paddle's grows with the re-reflected wave."""
+import math
+
+import h5py
+import numpy as np
+import pytest
+
+from sphflume import waves
+from sphflume.case import Gauge, load_case
+from sphflume.run import run_case
+from sphflume.wave_analysis import reflection_two_gauges
+
+from conftest import ROOT
+
+
+@pytest.mark.parametrize("paddle,hinge", [("piston", 0.0), ("flap", 0.0), ("flap_offset", 0.3)])
+@pytest.mark.parametrize("period,depth", [(0.87, 1.17), (1.0, 0.25), (3.0, 0.2)])
+def test_far_field_transfer_is_the_wavemaker_formula(paddle, hinge, period, depth):
+    k = waves.wavenumber(period, depth)
+    w = 2 * math.pi / period
+    far = waves.paddle_surface_transfer(40 * depth + 20 / k, period, depth, paddle, hinge)
+    # |eta/U| w = H/S: the mode sum (60 local modes, 400-point quadrature) against the
+    # closed form of Dean & Dalrymple to 1e-9 (quadrature error only)
+    assert abs(far) * w == pytest.approx(waves.height_to_stroke(k * depth, paddle, hinge / depth), rel=1e-9)
+    # and it is a progressive wave in phase with the paddle velocity at x = 0
+    x = 5.0 / k + 40 * depth
+    t = waves.paddle_surface_transfer(x, period, depth, paddle, hinge)
+    assert np.angle(t * np.exp(1j * k * x)) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_shallow_water_limit_is_the_riemann_absorber():
+    # kh = 0.05: G -> sqrt(g/h), c_u -> 1/G, c_x -> 0 (a piston has no local field in
+    # shallow water), so U = U_t + U_c = 2 U_t - G eta_m = (c/h)(2 eta_t - eta_m)
+    depth = 0.1
+    period = 2 * math.pi / (0.05 / depth * math.sqrt(9.81 * depth))   # kh ~ 0.05
+    co = waves.absorption_coefficients(period, depth, "piston", 0.0)
+    assert co["gain"] == pytest.approx(math.sqrt(9.81 / depth), rel=2e-3)
+    assert co["gain"] * co["c_u"] == pytest.approx(1.0, rel=1e-9)
+    assert abs(co["c_x"]) * depth / (co["c_u"] * math.sqrt(9.81 * depth)) < 2e-3
+    assert co["two_cos_kd"] == pytest.approx(2.0)
+
+
+def incident_heights(absorbing: bool, tmp_path):
+    """Test flume (h = 0.15 m, T = 0.8 s, H = 0.03 m) at dx = 0.01 with a reflecting
+    far wall instead of the damping zone; incident height from the two-gauge split at
+    0.5 and 0.65 m in successive two-period windows."""
+    case = load_case(ROOT / "cases" / "test_flume.toml", [
+        "output.progress=false", "resolution.dx=0.01", 'absorber.type="none"', "time.t_end=10.0",
+        f"wavemaker.absorbing={'true' if absorbing else 'false'}", 'gauge[0].name="g1"', "gauge[0].x=0.5"])
+    case.gauges.append(Gauge(name="g2", x=0.65))
+    out = run_case(case, tmp_path / f"absorbing_{absorbing}.h5", progress=False).path
+    T, h, H = case.wavemaker.period, case.still_water_level, case.wave_height
+    with h5py.File(out) as f:
+        t, e1, e2 = f["gauges/g1/time"][:], f["gauges/g1/eta"][:], f["gauges/g2/eta"][:]
+    k = waves.wavenumber(T, h)
+    rows = []
+    for lo in np.arange(2.0, 10.0 - 2 * T + 1e-9, T):
+        s = (t >= lo) & (t < lo + 2 * T)
+        a_i, a_r, _ = reflection_two_gauges(t[s], e1[s], e2[s], 0.15, k, T)
+        rows.append((lo, 2 * a_i / H, 2 * a_r / H))
+    return rows
+
+
+@pytest.mark.slow
+def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
+    """The reflection off the far wall is back at the gauges from ~6 s. Before it, the
+    incident height is that of the paddle (0.93-0.95 H at this H/dx = 3). After it, an
+    absorbing paddle keeps the incident wave within 10% of that (measured: 0.88-0.95 H,
+    worst 6% low); a plain paddle re-reflects the wall's wave and the incident height
+    swings to 0.50-0.70 H (benchmarks/absorbing_paddle.py runs both). 10% is the
+    absorber's first-order error at the gauge gap (the correction's own near field is
+    left out) plus the split's noise on two periods."""
+    rows = incident_heights(True, tmp_path)
+    before = [h for lo, h, _ in rows if lo + 1.6 <= 5.2]
+    after = [h for lo, h, _ in rows if lo >= 7.5]
+    assert before and after
+    ref = float(np.mean(before))
+    assert min(after) >= 0.9 * ref, (ref, after)
+    assert max(after) <= 1.1 * ref, (ref, after)
