@@ -71,9 +71,10 @@ def incident_heights(absorbing: bool, tmp_path):
 def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
     """The reflection off the far wall is back at the gauges from ~6 s. Before it, the
     incident height is that of the paddle (0.93-0.95 H at this H/dx = 3). After it, an
-    absorbing paddle keeps the incident wave within 10% of that (measured: 0.88-0.95 H,
-    worst 6% low); a plain paddle re-reflects the wall's wave and the incident height
-    swings to 0.50-0.70 H (benchmarks/absorbing_paddle.py runs both). 10% is the
+    absorbing paddle keeps the incident wave within 10% of that (measured: 0.878-0.894 H
+    in the windows checked here, 6% below the 0.936 H before); a plain paddle re-reflects
+    the wall's wave and the incident height swings to 0.50-0.70 H
+    (python -m benchmarks.absorbing_paddle wall runs both). 10% is the
     absorber's first-order error at the gauge gap (the correction's own near field is
     left out) plus the split's noise on two periods."""
     rows = incident_heights(True, tmp_path)

@@ -6,17 +6,16 @@ not (0.2075 m: 10.4, 20.75 and 41.5 rows at dx = 0.02, 0.01, 0.005); in the seco
 case the block is filled to whole rows and the still-water level the gauges use is
 the filled one (case.still_water_level), so the reading must not carry the half-row
 offset. Criterion (issue 11): |eta| <= 0.05 dx at every gauge at every sample. Measured
-with DBC: 0.037 / 0.029 / 0.018 dx at dx = 0.02 / 0.01 / 0.005 (the residual is the
-lattice settling under the hydrostatic start, well inside the bound). The finest dx
+with DBC (python -m benchmarks.still_water_gauges): 0.045 / 0.039 / 0.035 dx at
+dx = 0.02 / 0.01 / 0.005 for both depths (the residual is the lattice settling under the
+hydrostatic start); Monaghan-Kos walls 1.04-1.34 dx (1.15-1.17 dx at dx = 0.005). The finest dx
 runs the non-whole depth with DBC only, to keep the suite short (Monaghan-Kos walls,
-a strict xfail here at the coarser two, read 1.32 dx at dx = 0.005 as well).
+a strict xfail here at the coarser two, are in the benchmark's table).
 """
-import numpy as np
 import pytest
 
 from sphflume import layout as L
-from sphflume.core import Simulation
-from sphflume.gauges import surface_elevation
+from sphflume.diagnostics import still_gauge_error
 from sphflume.scene import build_scene
 
 from conftest import make_case
@@ -25,30 +24,14 @@ GAUGES = (0.1, 0.15, 0.2)
 BOUND = 0.05   # |eta| / dx, the issue's criterion
 REPULSIVE_XFAIL = pytest.mark.xfail(
     strict=True, reason="issue 12: Monaghan-Kos walls do not hold still water; the column rises about 1 dx "
-                        "off the repulsive bed (measured |eta| ~ 1.1 dx at dx = 0.02)")
+                        "off the repulsive bed (measured |eta| 1.23-1.34 dx at dx = 0.02, 1.04-1.07 dx at 0.01)")
 
 
 def still_water_case(dx: float, depth: float, model: str):
+    """Also used by benchmarks/still_water_gauges.py for the table in RESULTS.md."""
     return make_case(tank={"length": 0.3, "height": depth + 0.1}, water=[{"width": 0.3, "height": depth}],
                      resolution={"dx": dx, "coef_h": 1.2}, physics={"alpha": 0.1}, boundary={"model": model},
                      gauge=[{"name": f"g{i}", "x": x} for i, x in enumerate(GAUGES)])
-
-
-def worst_gauge_reading(case, t_end: float = 2.0, every: float = 0.02) -> float:
-    sim = Simulation(build_scene(case))
-    dx, worst = case.resolution.dx, 0.0
-    while True:
-        fl, act = sim.fluid, sim.active_mask()
-        vol = sim.mass / fl[act, L.FRHO]
-        for g in case.gauges:
-            eta = surface_elevation(fl[act, L.FX], fl[act, L.FZ], vol, g.x, case.h, L.KERNELS[case.physics.kernel],
-                                    case.still_water_level, dx / 5)
-            assert np.isfinite(eta), (g.name, sim.t)
-            worst = max(worst, abs(eta) / dx)
-        if sim.t >= t_end:
-            return worst
-        rep = sim.advance(min(sim.t + every, t_end))
-        assert not rep.failed, sim.failure_message(rep)
 
 
 CASES = [(dx, depth, model) for model in ("dbc", "repulsive") for dx in (0.02, 0.01)
@@ -62,7 +45,7 @@ def test_still_water_gauges_read_zero(dx, depth, model):
     case = still_water_case(dx, depth, model)
     rows = round(depth / dx)
     assert case.still_water_level == pytest.approx(rows * dx, abs=1e-12)  # the filled level, not the declared
-    worst = worst_gauge_reading(case)
+    worst = still_gauge_error(case)
     assert worst <= BOUND, f"{model}, dx = {dx}, depth {depth}: worst |eta| = {worst:.4f} dx (bound {BOUND} dx)"
 
 

@@ -203,6 +203,14 @@ def main(argv: list[str] | None = None) -> int:
             for p in (run_file, incident):
                 if p is not None and not p.is_file():
                     raise CaseError(f"{'run_file' if p is run_file else '--incident'}: {str(p)!r} does not exist")
+            import h5py
+            try:
+                with h5py.File(run_file, "r") as f:
+                    has_body = "bodies" in f and len(f["bodies"]) > 0 and "wave_height" in f.attrs
+            except OSError:
+                raise CaseError(f"run_file: {str(run_file)!r} is not an HDF5 run file") from None
+            if not has_body:
+                raise CaseError(f"run_file: {str(run_file)!r} has no floating body in waves to analyse")
             _print_body_summary(run_file, incident)
             return 0
         if args.command == "solve":

@@ -48,3 +48,27 @@ def layer_pressure_errors(z: np.ndarray, p: np.ndarray, z_layers: np.ndarray, su
         d = surface - z[sel].mean()
         errs.append(p[sel].mean() / (rho0 * gravity * d) - 1.0)
     return np.array(errs)
+
+
+def still_gauge_error(case, t_end: float = 2.0, every: float = 0.02) -> float:
+    """Largest |eta| / dx read by the case's gauges, every `every` seconds over
+    t_end of its run from rest (for still water: the gauges' bias)."""
+    from . import layout as L
+    from .core import Simulation
+    from .gauges import surface_elevation
+    from .errors import SimulationError
+    from .scene import build_scene
+    sim = Simulation(build_scene(case))
+    dx, worst = case.resolution.dx, 0.0
+    while True:
+        fl, act = sim.fluid, sim.active_mask()
+        vol = sim.mass / fl[act, L.FRHO]
+        for g in case.gauges:
+            eta = surface_elevation(fl[act, L.FX], fl[act, L.FZ], vol, g.x, case.h, L.KERNELS[case.physics.kernel],
+                                    case.still_water_level, dx / 5)
+            worst = max(worst, abs(eta) / dx) if np.isfinite(eta) else float("inf")
+        if sim.t >= t_end:
+            return worst
+        rep = sim.advance(min(sim.t + every, t_end))
+        if rep.failed:
+            raise SimulationError(sim.failure_message(rep), time=sim.t)
