@@ -120,7 +120,7 @@ def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
 
 
 # ---------------------------------------------------------------- floating bodies
-def _theory_wave(attrs, x: float, t: np.ndarray, eta: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+def _theory_wave(attrs, x: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """First-order theory at x with its theoretical phase (paddle motion plus travel at
     the linear speeds, waves.paddle_wave; nothing fitted), from when the ramped wave
     front arrives. attrs: the run file's root attributes."""

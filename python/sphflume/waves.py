@@ -111,17 +111,12 @@ def paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_ti
     return 0.5 * height * ramp * np.cos(w * t - k * x)
 
 
-def _paddle_profile(paddle: str, depth: float, hinge_below_bed: float):
-    """Horizontal paddle velocity over depth, per unit velocity at the still-water level."""
+def _paddle_profile(paddle: str, depth: float, hinge_below_bed: float, z):
+    """Horizontal paddle velocity at heights z (-h..0), per unit velocity at the still-water level."""
     if paddle == "piston":
-        return lambda z: np_ones_like(z)
+        return z * 0.0 + 1.0
     arm = depth + (hinge_below_bed if paddle == "flap_offset" else 0.0)
-    return lambda z: (arm + z) / arm
-
-
-def np_ones_like(z):
-    import numpy as np
-    return np.ones_like(z)
+    return (arm + z) / arm
 
 
 def evanescent_wavenumbers(period: float, depth: float, count: int = 60, g: float = G) -> list[float]:
@@ -156,7 +151,7 @@ def paddle_surface_transfer(x: float, period: float, depth: float, paddle: str =
     zq, wq = np.polynomial.legendre.leggauss(400)
     z = 0.5 * depth * (zq - 1.0)          # -h..0
     wz = 0.5 * depth * wq
-    f = _paddle_profile(paddle, depth, hinge_below_bed)(z)
+    f = _paddle_profile(paddle, depth, hinge_below_bed, z)
     total = 0j
     Z0 = np.cosh(k * (depth + z))
     total += (1j * w / g) * np.sum(wz * f * Z0) * math.cosh(k * depth) / (1j * k * np.sum(wz * Z0 * Z0)) \
