@@ -174,6 +174,8 @@ contains
     call read_real_2d(solver, 'bodies', a)
     call read_real_1d(solver, 'rp', rp)
     call read_int_1d(solver, 'ip', ip)
+    if (.not. has_object(solver, 'paddle')) &
+      call usage_error('the /solver layout of ' // trim(run_path) // ' is not this build''s; prepare it again')
     call read_real_1d(solver, 'paddle', ps)
     nf = size(fs, 1)
     nb = size(bs, 1)
@@ -466,7 +468,7 @@ contains
     call read_real_2d(ck, 'boundary', bs)
     call read_int_1d(ck, 'boundary_id', bid)
     call read_real_2d(ck, 'bodies', a)
-    call read_real_1d(ck, 'paddle', ps)
+    if (has_object(ck, 'paddle')) call read_real_1d(ck, 'paddle', ps)   ! older checkpoints: no absorbing paddle
     if (nbody > 0) ys = a
     call read_int_1d(ck, 'counts', counts)
     call read_int_1d(ck, 'step', st)

@@ -49,7 +49,7 @@ class Simulation:
         self.boundary_kind = scene.boundary_kind.copy()
         self.bodies = np.asfortranarray(scene.bodies.copy())
         self.body_names = tuple(scene.body_names)
-        self.paddle = np.zeros(L.N_PADDLE_STATE)   # absorbing paddle: correction (x, u), measured eta
+        self.paddle = np.zeros(L.N_PADDLE_STATE)   # absorbing paddle state, layout.PS_* (checkpointed)
         self.rp = np.ascontiguousarray(scene.rp, dtype=np.float64)
         self.ip = np.ascontiguousarray(scene.ip, dtype=np.int32)
         self._t = np.array(0.0)
