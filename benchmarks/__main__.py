@@ -28,7 +28,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "out"
-REFERENCE = ROOT.parent / "shared" / "reference" / "dambreak_front_koshizuka_oka_1996.csv"
+REFERENCE = ROOT / "tests" / "reference" / "dambreak_front_koshizuka_oka_1996.csv"
 FULL = False
 
 

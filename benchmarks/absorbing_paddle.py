@@ -8,6 +8,8 @@ reflection comes back, with and without `wavemaker.absorbing`.
         issue 11's check: the breakwater flume with the box fixed (dof = "none") 2 m from
         the flap, reflecting the waves for 20 periods; incident height at one
         wavelength from the two-gauge split (1.18 and 1.43 m)
+    --paddle plain|absorbing|both|none  run one half (e.g. two processes side by side),
+        both, or only tabulate the runs already in benchmarks/out
 
 Each prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
@@ -38,7 +40,10 @@ def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, 
     return rows
 
 
-def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, float]], tag: str, start: float):
+def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, float]], tag: str, start: float,
+             paddles: tuple[bool, ...] = (False, True)):
+    """Run the plain and/or absorbing paddle (each may run in its own process; the
+    wall time is stored in the run file), then tabulate whichever files exist."""
     from sphflume.case import Gauge, load_case
     from sphflume.run import run_case
     results = {}
@@ -48,11 +53,26 @@ def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, flo
         case.gauges[:] = [Gauge(name=n, x=x) for n, x in extra_gauges]
         out = OUT / f"absorbing_{tag}_{'on' if absorbing else 'off'}_dx{case.resolution.dx:g}.h5"
         out.parent.mkdir(parents=True, exist_ok=True)
-        t0 = time.perf_counter()
-        run_case(case, out, progress=False)
-        wall = time.perf_counter() - t0
+        if absorbing in paddles:
+            t0 = time.perf_counter()
+            run_case(case, out, progress=False)
+            with h5py.File(out, "a") as f:
+                f.attrs["benchmark_wall_s"] = time.perf_counter() - t0
+        if not out.exists():
+            continue
+        try:
+            with h5py.File(out) as f:
+                wall = float(f.attrs.get("benchmark_wall_s", float("nan")))
+                complete = float(f["gauges"][extra_gauges[0][0]]["time"][-1]) >= case.time.t_end - 0.05
+        except (OSError, KeyError):  # still being written by the other process, or incomplete
+            continue
+        if not complete:
+            continue
         T, depth, H = case.wavemaker.period, case.still_water_level, case.wave_height
         results[absorbing] = (split_table(out, extra_gauges[0][0], extra_gauges[1][0], H, T, depth, start), wall)
+    if len(results) < 2:
+        print(f"results so far: {sorted(results)} (False = plain, True = absorbing); run the other paddle too")
+        return
     print(f"| window [s] | plain paddle H_inc/H | H_refl/H | absorbing H_inc/H | H_refl/H |")
     print("|---|---|---|---|---|")
     for (lo, hi0, hr0), (_, hi1, hr1) in zip(results[False][0], results[True][0]):
@@ -65,16 +85,20 @@ def main() -> None:
     ap.add_argument("which", choices=("wall", "box"))
     ap.add_argument("--dx", type=float)
     ap.add_argument("--periods", type=float, default=20.0)
+    ap.add_argument("--paddle", choices=("plain", "absorbing", "both", "none"), default="both",
+                    help="which paddle to run now (two processes with OMP_NUM_THREADS=1 use both cores "
+                         "better than one after the other); 'none' only tabulates existing runs")
     args = ap.parse_args()
+    paddles = {"plain": (False,), "absorbing": (True,), "both": (False, True), "none": ()}[args.paddle]
     if args.which == "wall":
         dx = args.dx or 0.01
         run_pair([f"resolution.dx={dx}", 'absorber.type="none"', "time.t_end=10.0"],
-                 ROOT / "cases" / "test_flume.toml", [("g1", 0.5), ("g2", 0.65)], "wall", 2.0)
+                 ROOT / "cases" / "test_flume.toml", [("g1", 0.5), ("g2", 0.65)], "wall", 2.0, paddles)
     else:
         dx = args.dx or 0.02
         t_end = 2 * 0.87 + args.periods * 0.87
         run_pair([f"resolution.dx={dx}", 'body[0].dof="none"', f"time.t_end={t_end}", "output.snapshot_every=0.5"],
-                 ROOT / "cases" / "floating_breakwater.toml", [("one_wavelength", 1.18), ("pair", 1.43)], "box", 2.5)
+                 ROOT / "cases" / "floating_breakwater.toml", [("one_wavelength", 1.18), ("pair", 1.43)], "box", 2.5, paddles)
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-REFERENCE = ROOT.parent / "shared" / "reference" / "dambreak_front_koshizuka_oka_1996.csv"
+REFERENCE = ROOT / "tests" / "reference" / "dambreak_front_koshizuka_oka_1996.csv"
 
 
 def main() -> None:

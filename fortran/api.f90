@@ -139,17 +139,20 @@ end subroutine sph_neighbours
 
 !> All rates at one state, without stepping (tests and diagnostics); bforce gets
 !> the fluid force (fx, fz, moment about the centre of mass) on each body.
-subroutine sph_rates(nf, fs, nb, bs, nbody, ys, nrp, rp, nip, ip, ax, az, drho, xsx, xsz, drhob, bforce)
+subroutine sph_rates(nf, fs, nb, bs, nbody, ys, nrp, rp, nip, ip, with_xsph, ax, az, drho, xsx, xsz, drhob, &
+                     bforce)
   use kinds, only: dp
   use params, only: NRP_ => NRP, NIP_ => NIP
   use stepper, only: evaluate_rates
   implicit none
   integer, intent(in) :: nf, nb, nbody, nrp, nip
+  !> 1: the loop variant with the XSPH sums (the stepper's rates at n), 0: without (at n+1/2)
+  integer, intent(in) :: with_xsph
   real(dp), intent(in) :: fs(nf, 5), bs(nb, 15), ys(nbody, 14), rp(nrp)
   integer, intent(in) :: ip(nip)
   real(dp), intent(out) :: ax(nf), az(nf), drho(nf), xsx(nf), xsz(nf), drhob(nb), bforce(nbody, 3)
   if (nrp /= NRP_ .or. nip /= NIP_) error stop 'sph_rates: parameter layout differs between Python and Fortran'
-  call evaluate_rates(nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, bforce)
+  call evaluate_rates(with_xsph /= 0, nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, bforce)
 end subroutine sph_rates
 
 !> Free-surface elevation at x = xg from the particles (see diagnostics.f90).

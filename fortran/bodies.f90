@@ -1,4 +1,4 @@
-!> Floating rigid bodies (PHYSICS.md "Floating rigid bodies"): a body is a set of
+!> Floating rigid bodies (docs/equations.md "Floating rigid bodies"): a body is a set of
 !> boundary particles moving rigidly with its centre of mass (X, Z), angle theta,
 !> velocity (U, W) and angular velocity omega. The fluid force and moment come
 !> from the particles' forces (summed here); Newton-Euler with gravity gives the

@@ -1,4 +1,4 @@
-!> Wavemaker kinematics (first-order theory, PHYSICS.md "Wave generation").
+!> Wavemaker kinematics (first-order theory, docs/equations.md "First-order wavemaker theory").
 !> The displacement at the still-water level is X(t) = ramp(t) (S/2) sin(w t), with
 !> a smooth ramp 0.5 (1 - cos(pi t / t_ramp)) over t_ramp. A piston translates
 !> by X(t); a flap rotates about a hinge at z = hinge_z (at or below the bed) by

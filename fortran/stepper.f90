@@ -1,5 +1,5 @@
 !> Symplectic time stepping with variable dt, SPHysics/DualSPHysics form
-!> (PHYSICS.md "Time stepping"), many steps per call.
+!> (docs/equations.md "Time stepping"), many steps per call.
 !>
 !> One step:
 !>   1. sort fluid by cell at r^n; Shepard filter when due;
@@ -403,7 +403,8 @@ contains
   !> One evaluation of every rate at the given state, without stepping, returned
   !> in the callers' particle order: acceleration, density rate, XSPH correction,
   !> and the boundary density rate (DBC). For tests and diagnostics.
-  subroutine evaluate_rates(nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, yforce)
+  subroutine evaluate_rates(with_xsph, nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, yforce)
+    logical, intent(in) :: with_xsph
     integer, intent(in) :: nf, nb, nbody
     real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP), ys(nbody, NBODY_COLS)
     integer, intent(in) :: ip(NIP)
@@ -446,7 +447,7 @@ contains
     allocate (work(nf, NACC, nwork))
     if (prm%kgc /= 0) call compute_kgc(g, prm, nact, f(:, FX), f(:, FZ), f(:, FRHO), cellf, cstf, b(:, BX), &
                                        b(:, BZ), b(:, BRHO), cstb, nf, nb, l11, l12, l22)
-    call compute_rates(.true., g, prm, nact, f(:, FX), f(:, FZ), f(:, FU), f(:, FW), f(:, FRHO), pof, csf, &
+    call compute_rates(with_xsph, g, prm, nact, f(:, FX), f(:, FZ), f(:, FU), f(:, FW), f(:, FRHO), pof, csf, &
                        tnf, cellf, cstf, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), pob, csb, tnb, &
                        b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB), cstb, hrows, hfirst, hlast, &
                        nf, nb, l11, l12, l22, nwork, work, w(:, 1), w(:, 2), w(:, 3), mumax, w(:, 5), w(:, 6))

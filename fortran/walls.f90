@@ -2,7 +2,7 @@
 !>
 !> Repulsive boundary (Monaghan & Kos 1999, as modified in SPHysics): a wall
 !> particle k pushes a fluid particle along the wall normal n_k with a force per
-!> unit mass  n_k R(psi) P(xi) (eps(z) + eps(u_perp)), see PHYSICS.md.
+!> unit mass  n_k R(psi) P(xi) (eps(z) + eps(u_perp)), see docs/equations.md, "Walls: repulsive force".
 !>
 !> Dynamic boundary (DBC): wall particles are ordinary SPH particles in the
 !> continuity equation and equation of state but are moved only by their

@@ -1,4 +1,4 @@
-"""Shared helpers: small cases built in code, and the path to shared references."""
+"""Shared helpers: small cases built in code, and the reference data in tests/reference."""
 from __future__ import annotations
 
 import copy
@@ -9,8 +9,8 @@ import pytest
 from sphflume.case import case_from_dict
 
 ROOT = Path(__file__).resolve().parents[1]
-# shared/ sits beside the checkout (../shared), as in CI
-SHARED = ROOT.parent / "shared"
+# published data the validation compares with, kept in the repository (sources in each file's header)
+REFERENCE = ROOT / "tests" / "reference"
 
 
 def base_case_dict(**sections) -> dict:
@@ -36,7 +36,4 @@ def make_case(**sections):
 
 @pytest.fixture
 def reference_front_csv() -> Path:
-    path = SHARED / "reference" / "dambreak_front_koshizuka_oka_1996.csv"
-    if not path.exists():
-        pytest.skip(f"shared reference data not found at {path}")
-    return path
+    return REFERENCE / "dambreak_front_koshizuka_oka_1996.csv"

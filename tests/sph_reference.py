@@ -1,5 +1,5 @@
 """A brute-force O(N^2) numpy implementation of the rate equations in
-PHYSICS.md, written independently of the Fortran loops, to test them against."""
+docs/equations.md, written independently of the Fortran loops, to test them against."""
 from __future__ import annotations
 
 import numpy as np
@@ -8,7 +8,7 @@ from sphflume import layout as L
 
 
 def kernel(name: str, q: np.ndarray, h: float):
-    """W and F = W'(r)/r written from the PHYSICS.md table (full formulas, no shape/scale split)."""
+    """W and F = W'(r)/r written from the docs/equations.md table (full formulas, no shape/scale split)."""
     if name == "gaussian":
         ad = 1.0 / (np.pi * h * h) / (1.0 - np.exp(-4.0))
         w = ad * np.exp(-q * q)
@@ -123,7 +123,7 @@ KERNEL_NAMES = {v: k for k, v in L.KERNELS.items()}
 
 
 def repulsive(fluid, boundary, rp, c_fluid, ip_kernel):
-    """Monaghan-Kos force per unit mass on each fluid particle (PHYSICS.md, Boundaries 1)."""
+    """Monaghan-Kos force per unit mass on each fluid particle (docs/equations.md, "Walls: repulsive force")."""
     h, c0, h0 = rp[L.R_H], rp[L.R_C0], rp[L.R_SWL_DEPTH]
     k, coef = rp[L.R_KPERP], rp[L.R_MK_COEF]
     x, z, u, w = (fluid[:, i] for i in (L.FX, L.FZ, L.FU, L.FW))

@@ -92,7 +92,7 @@ def test_action_equals_reaction(kernel, viscosity, model):
         f_body = r["body_force"][0]
         walls_only = np.asfortranarray(sim.boundary_state()[not_body])
         ax0, az0, *_ = _core.sph_rates(sim.fluid_state(), walls_only, np.zeros((0, L.N_BODY_COLS), order="F"),
-                                       sim.rp, sim.ip)
+                                       sim.rp, sim.ip, 1)
         m = sim.mass
         fx_on_fluid = m * float(np.sum(r["ax"] - ax0))
         fz_on_fluid = m * float(np.sum(r["az"] - az0))

@@ -1,6 +1,7 @@
 """The compiled pair loops against a brute-force numpy implementation of the same
-equations, for every kernel x viscosity x boundary model, on a disordered block
-of water with random velocities and densities next to a wall."""
+equations, for every kernel x viscosity x boundary model x density diffusion, and
+both loop variants (with the XSPH sums, used at step n, and without, used at n+1/2),
+on a disordered block of water with random velocities and densities next to a wall."""
 import numpy as np
 import pytest
 
@@ -37,23 +38,30 @@ def disordered_simulation(kernel, viscosity, bc, delta=0.0, kgc=False, seed=0):
 @pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
 @pytest.mark.parametrize("bc", ["dbc", "repulsive"])
 @pytest.mark.parametrize("delta", [0.0, 0.1])
-def test_rates_equal_brute_force(kernel, viscosity, bc, delta):
+@pytest.mark.parametrize("xsph", [True, False], ids=["xsph", "no_xsph"])
+def test_rates_equal_brute_force(kernel, viscosity, bc, delta, xsph):
     sim = disordered_simulation(kernel, viscosity, bc, delta)
-    _compare(sim, kernel, viscosity, bc)
+    _compare(sim, kernel, viscosity, bc, xsph)
 
 
 @pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
 @pytest.mark.parametrize("delta", [0.0, 0.1])
-def test_corrected_gradient_rates_equal_brute_force(kernel, delta):
+@pytest.mark.parametrize("xsph", [True, False], ids=["xsph", "no_xsph"])
+def test_corrected_gradient_rates_equal_brute_force(kernel, delta, xsph):
     sim = disordered_simulation(kernel, "laminar", "repulsive", delta, kgc=True)
-    _compare(sim, kernel, "laminar", "repulsive")
+    _compare(sim, kernel, "laminar", "repulsive", xsph)
 
 
-def _compare(sim, kernel, viscosity, bc):
-    got = sim.rates()
+def _compare(sim, kernel, viscosity, bc, xsph=True):
+    got = sim.rates(xsph=xsph)
     want = reference_rates(sim.fluid_state(), sim.boundary_state(), sim.rp, sim.ip, kernel, viscosity, bc)
+    if not xsph:
+        # the variant without XSPH leaves its sums at zero and must agree on everything else
+        assert not got["xsph_x"].any() and not got["xsph_z"].any()
+        assert np.abs(want["xsph_x"]).max() > 0  # (the random velocities give XSPH sums that would show)
+    keys = ("ax", "az", "drho", "drho_boundary") + (("xsph_x", "xsph_z") if xsph else ())
     # Same sums in another order: agreement to ~1e-12 of each field's magnitude.
-    for key in ("ax", "az", "drho", "xsph_x", "xsph_z", "drho_boundary"):
+    for key in keys:
         scale = max(np.abs(want[key]).max(), 1e-30)
         np.testing.assert_allclose(got[key], want[key], atol=1e-10 * scale, err_msg=key)
 

@@ -22,9 +22,25 @@ from conftest import ROOT
 
 try:
     SOLVER = solver_path()
-except CaseError:  # built without HDF5's Fortran library
+    _MISSING = ""
+except CaseError as err:  # built without HDF5's Fortran library
     SOLVER = None
-needs_solver = pytest.mark.skipif(SOLVER is None, reason="sphflume-solve not built")
+    _MISSING = str(err)
+
+
+def needs_solver(test):
+    """The setup installs HDF5's Fortran library, so a missing solver is a broken build:
+    these tests fail. Only someone who builds without HDF5 on purpose says so
+    (SPHFLUME_WITHOUT_SOLVER=1) and gets them skipped, with the reason."""
+    if SOLVER is not None:
+        return test
+    if os.environ.get("SPHFLUME_WITHOUT_SOLVER") == "1":
+        return pytest.mark.skip(reason=f"SPHFLUME_WITHOUT_SOLVER=1: {_MISSING}")(test)
+
+    def fails(*args, **kwargs):
+        pytest.fail(f"{_MISSING} (set SPHFLUME_WITHOUT_SOLVER=1 only for a build made without HDF5 on purpose)")
+    fails.__name__, fails.__doc__ = test.__name__, test.__doc__
+    return fails
 
 # the floating breakwater, coarse and short: paddle, damping zone, gauges and a body all take part
 OVERRIDES = ["resolution.dx=0.05", "output.progress=false", "output.snapshot_every=0.1"]

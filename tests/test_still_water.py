@@ -31,50 +31,56 @@ def run_still_water(model: str):
     return dict(errs=errs, peak=peak, x=f[:, L.FX], z=f[:, L.FZ], length=case.tank.length)
 
 
-@pytest.fixture(scope="module", params=["dbc", "repulsive"])
-def still(request):
-    return request.param, run_still_water(request.param)
+# Known, open (issue 12): with Monaghan-Kos walls the kernel-truncated column along each
+# side wall lacks vertical pressure support and slides down (worst layer ~20%, peak ~0.6
+# m/s). Strict: the day the wall holds still water these XPASS and fail the suite, so
+# the mark comes off. The measured figures are in each assertion's message.
+REPULSIVE_OPEN = pytest.mark.xfail(strict=True, reason="Monaghan-Kos walls do not hold still water yet "
+                                   "(issue 12); measured values in the assertion message")
+MODELS = ["dbc", pytest.param("repulsive", marks=REPULSIVE_OPEN)]
 
 
-def known_for_repulsive(model):
-    if model == "repulsive":
-        pytest.xfail("known, open in issue 2: with Monaghan-Kos walls the kernel-truncated column along "
-                     "each side wall lacks vertical pressure support and slides down at ~0.2 m/s (peak "
-                     "0.6 m/s, worst layer 18%); see the README's 'Known limitations'")
+@pytest.fixture(scope="module")
+def still_runs():
+    cache = {}
+
+    def get(model):
+        if model not in cache:
+            cache[model] = run_still_water(model)
+        return cache[model]
+    return get
 
 
 @pytest.mark.slow
-def test_hydrostatic_pressure(still):
+@pytest.mark.parametrize("model", MODELS)
+def test_hydrostatic_pressure(still_runs, model):
     # 3% of rho0 g d, per layer, below the top three layers (the issue's criterion)
-    model, r = still
-    worst = np.max(np.abs(r["errs"]))
-    if worst >= 0.03:
-        known_for_repulsive(model)
-    assert worst < 0.03, (model, worst)
+    r = still_runs(model)
+    worst = float(np.max(np.abs(r["errs"])))
+    assert worst < 0.03, f"{model}: worst layer pressure error {worst:.3f} of rho0 g d (bound 0.03)"
 
 
 @pytest.mark.slow
-def test_peak_speed_small(still):
+@pytest.mark.parametrize("model", MODELS)
+def test_peak_speed_small(still_runs, model):
     # peak speed over the 2 s under 2% of sqrt(gH) (the issue's criterion)
-    model, r = still
-    if r["peak"] >= 0.02 * np.sqrt(G * H):
-        known_for_repulsive(model)
-    assert r["peak"] < 0.02 * np.sqrt(G * H), (model, r["peak"])
+    r = still_runs(model)
+    bound = 0.02 * np.sqrt(G * H)
+    assert r["peak"] < bound, f"{model}: peak speed {r['peak']:.3f} m/s (bound {bound:.3f})"
 
 
 @pytest.mark.slow
-def test_repulsive_pressure_bounded(still):
+def test_repulsive_pressure_bounded(still_runs):
     # While the 3% criterion is open for Monaghan-Kos walls (today's worst layer ~20-24%), this
     # keeps a regression that breaks the hydrostatic balance outright from passing unnoticed.
-    model, r = still
-    if model != "repulsive":
-        pytest.skip("the DBC bound is the 3% test above")
-    assert np.max(np.abs(r["errs"])) < 0.35, np.max(np.abs(r["errs"]))
+    worst = float(np.max(np.abs(still_runs("repulsive")["errs"])))
+    assert worst < 0.35, f"repulsive: worst layer pressure error {worst:.3f} (regression bound 0.35)"
 
 
 @pytest.mark.slow
-def test_no_particle_leaves_tank(still):
+@pytest.mark.parametrize("model", ["dbc", "repulsive"])
+def test_no_particle_leaves_tank(still_runs, model):
     # the wall particle lines (first DBC layer, repulsive wall) are dx/2 outside the faces
-    model, r = still
+    r = still_runs(model)
     half = 0.5 * DX
     assert r["x"].min() > -half and r["x"].max() < r["length"] + half and r["z"].min() > -half, model

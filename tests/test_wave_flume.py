@@ -1,7 +1,14 @@
 """Generated waves against first-order wavemaker theory on the small test flume
-(cases/test_flume.toml, H/dx = 6): after ramp-in, the wave height one wavelength
-from the paddle within 10% of the target and the period within 2% (the issue's
-bounds), for a piston and a flap."""
+(cases/test_flume.toml): after ramp-in, the wave height one wavelength from the
+paddle within 10% of the target and the period within 2% (the issue's bounds), for
+a piston and a flap.
+
+The suite runs it at H/dx = 4 (the coarsest the validator accepts without a warning)
+with a one-period ramp and two and a half periods of record, which keeps each run to
+about two minutes on a slow 2-core machine; the measured height at H/dx = 3, 4 and 6
+is flat at 0.93-0.94 H (benchmarks/RESULTS.md), so the coarser run tests the same
+thing. The full-length H/dx = 6 run is `python -m benchmarks.wave_flume --case
+cases/test_flume.toml`."""
 import math
 
 import h5py
@@ -17,7 +24,9 @@ from conftest import ROOT
 @pytest.mark.slow
 @pytest.mark.parametrize("paddle", ["piston", "flap"])
 def test_wave_height_and_period_one_wavelength_out(paddle, tmp_path):
-    case = load_case(ROOT / "cases" / "test_flume.toml", [f'wavemaker.type="{paddle}"', "output.progress=false"])
+    case = load_case(ROOT / "cases" / "test_flume.toml", [
+        f'wavemaker.type="{paddle}"', "resolution.dx=0.0075", "wavemaker.ramp_periods=1", "time.t_end=4.6",
+        "output.progress=false", "output.snapshot_every=2.3"])
     res = run_case(case, tmp_path / f"{paddle}.h5")
     H, T, L, h = case.wave_height, case.wavemaker.period, case.wavelength, case.still_water_level
     kh = 2 * math.pi / L * h
@@ -29,6 +38,6 @@ def test_wave_height_and_period_one_wavelength_out(paddle, tmp_path):
     # from one period after the fully ramped wave arrives (linear group speed) to the end
     t0 = case.wavemaker.ramp_periods * T + x / cg + T
     s = zero_crossing_stats(t[t >= t0], eta[t >= t0])
-    assert s.count >= 2
+    assert s.count >= 2, s
     assert abs(s.height / H - 1) <= 0.10, (paddle, s.height, H)
     assert abs(s.period / T - 1) <= 0.02, (paddle, s.period, T)

@@ -127,10 +127,12 @@ class Simulation:
         return ((f[:, L.FX] >= self.rp[L.R_XMIN]) & (f[:, L.FX] <= self.rp[L.R_XMAX])
                 & (f[:, L.FZ] >= self.rp[L.R_ZMIN]) & (f[:, L.FZ] <= self.rp[L.R_ZMAX]))
 
-    def rates(self) -> dict[str, np.ndarray]:
-        """Every rate at the current state, in the original particle order."""
+    def rates(self, xsph: bool = True) -> dict[str, np.ndarray]:
+        """Every rate at the current state, in the original particle order. xsph=False
+        runs the loop variant without the XSPH sums (the stepper's evaluation at n+1/2);
+        its xsph_x, xsph_z are then zero."""
         ax, az, drho, xsx, xsz, drhob, bforce = _core.sph_rates(
-            self.fluid_state(), self.boundary_state(), self.bodies, self.rp, self.ip)
+            self.fluid_state(), self.boundary_state(), self.bodies, self.rp, self.ip, 1 if xsph else 0)
         return dict(ax=ax, az=az, drho=drho, xsph_x=xsx, xsph_z=xsz, drho_boundary=drhob, body_force=bforce)
 
     def failure_message(self, report: StepReport) -> str:
