@@ -3,12 +3,15 @@
 ! the interactions module, so that the pair loops can inline and vectorise them.
   elemental real(dp) function gaussian_w(q) result(w)
     real(dp), intent(in) :: q
-    w = merge(exp(-q * q), 0.0_dp, q < 2.0_dp)
+    real(dp), parameter :: E_MINUS_4 = exp(-4.0_dp)
+    ! exp(-q^2) minus its tangent in q^2 at q = 2: w(2) = w'(2) = 0
+    w = merge(exp(-q * q) - E_MINUS_4 * (5.0_dp - q * q), 0.0_dp, q < 2.0_dp)
   end function gaussian_w
 
   elemental real(dp) function gaussian_f(q) result(f)
     real(dp), intent(in) :: q
-    f = merge(-2.0_dp * exp(-q * q), 0.0_dp, q < 2.0_dp)
+    real(dp), parameter :: E_MINUS_4 = exp(-4.0_dp)
+    f = merge(-2.0_dp * (exp(-q * q) - E_MINUS_4), 0.0_dp, q < 2.0_dp)
   end function gaussian_f
 
   elemental real(dp) function cubic_w(q) result(w)

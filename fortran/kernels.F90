@@ -7,9 +7,13 @@
 !> The shapes are branch-free (merge/max) so the compiler can vectorise the
 !> loops that call them; each returns exactly 0 for q >= 2.
 !>
-!> The Gaussian is truncated at q = 2, where it keeps only 1 - exp(-4) = 0.98168
-!> of its mass. We renormalise alpha_D by 1/(1 - exp(-4)) so that it integrates
-!> to one like the other two; the shape (and so the gradient) is unchanged.
+!> The Gaussian is made compact at q = 2 by subtracting the tangent of exp(-q^2)
+!> there (as a function of q^2): w = exp(-q^2) - e^-4 (5 - q^2), so that both w and
+!> w' vanish at q = 2. Merely cutting it would leave a jump in W (e^-4 of its peak)
+!> and in W', which costs the lattice first moment 7% (sum V x dW/dx = -0.93, so
+!> pressure gradients 7% weak) and keeps still water restless; this form gives
+!> -1 within 1.3% for h >= 1.41 dx. alpha_D = 1 / (pi h^2 (1 - 13 e^-4)) makes
+!> int W = 1 (docs/equations.md, "Kernels").
 module kernels
   use kinds, only: dp, pi
   implicit none
@@ -19,7 +23,8 @@ module kernels
   public :: gaussian_w, gaussian_f, cubic_w, cubic_f, wendland_w, wendland_f
 
   integer, parameter :: KERNEL_GAUSSIAN = 1, KERNEL_CUBIC = 2, KERNEL_WENDLAND = 3
-  real(dp), parameter :: GAUSSIAN_TRUNCATED_MASS = 1.0_dp - exp(-4.0_dp)
+  !> int over the plane of exp(-q^2) - e^-4 (5 - q^2), q < 2, divided by pi h^2
+  real(dp), parameter :: GAUSSIAN_COMPACT_MASS = 1.0_dp - 13.0_dp * exp(-4.0_dp)
 
 contains
 
@@ -29,7 +34,7 @@ contains
     real(dp), intent(in) :: h
     select case (kernel)
     case (KERNEL_GAUSSIAN)
-      alpha = 1.0_dp / (pi * h * h * GAUSSIAN_TRUNCATED_MASS)
+      alpha = 1.0_dp / (pi * h * h * GAUSSIAN_COMPACT_MASS)
     case (KERNEL_CUBIC)
       alpha = 10.0_dp / (7.0_dp * pi * h * h)
     case (KERNEL_WENDLAND)

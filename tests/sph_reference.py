@@ -10,9 +10,11 @@ from sphflume import layout as L
 def kernel(name: str, q: np.ndarray, h: float):
     """W and F = W'(r)/r written from the docs/equations.md table (full formulas, no shape/scale split)."""
     if name == "gaussian":
-        ad = 1.0 / (np.pi * h * h) / (1.0 - np.exp(-4.0))
-        w = ad * np.exp(-q * q)
-        dw = ad * (-2.0 * q) * np.exp(-q * q)
+        # the compact Gaussian: exp(-q^2) - e^-4 (5 - q^2), zero with zero slope at q = 2
+        e4 = np.exp(-4.0)
+        ad = 1.0 / (np.pi * h * h) / (1.0 - 13.0 * e4)
+        w = ad * (np.exp(-q * q) - e4 * (5.0 - q * q))
+        dw = ad * (-2.0 * q) * (np.exp(-q * q) - e4)
     elif name == "cubic":
         ad = 10.0 / (7.0 * np.pi * h * h)
         w = ad * np.where(q <= 1, 1 - 1.5 * q ** 2 + 0.75 * q ** 3, 0.25 * (2 - q) ** 3)

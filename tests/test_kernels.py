@@ -22,7 +22,7 @@ def test_lattice_partition_of_unity(kernel, coef_h):
     # sum_b (m_b/rho_b) W_ab = dx^2 sum_b W_ab for an interior particle: within 1% (the issue's
     # figure) for h >= 1.41 dx. At the SPHysics default h = 1.30 dx (coef_h = 0.92) the Wendland
     # lattice sum is 1.0104, a property of the kernel at that h/dx, so there the bound is 1.5%.
-    # The truncated Gaussian is renormalised by 1/(1 - e^-4) in the core, so it too sums to ~1.
+    # The compact Gaussian (exp(-q^2) - e^-4 (5 - q^2)) is normalised to int W = 1 as well.
     h = coef_h * np.sqrt(2.0) * DX
     x, z = lattice_offsets()
     w, _ = _core.sph_kernel(KERNELS[kernel], h, np.hypot(x, z))
@@ -39,12 +39,33 @@ def test_lattice_gradient_sums_to_zero(kernel):
     gx, gz = DX * DX * np.sum(f * -x), DX * DX * np.sum(f * -z)
     one_term = DX * DX * np.max(np.abs(f * np.hypot(x, z)))
     assert abs(gx) < 1e-12 * one_term * len(x) and abs(gz) < 1e-12 * one_term * len(x)
-    # and the first moment: sum V x_ab dW/dx = -1 (the gradient of a linear field is exact).
-    # At h = 1.3 dx the lattice gives -0.97 for cubic/Wendland; the Gaussian, cut at q = 2,
-    # loses its tail (its continuous moment is 1 - 5e^-4 = 0.908 before renormalisation) and
-    # gives -0.935. Bounds: 5%, and 7% for the Gaussian.
+
+
+@pytest.mark.parametrize("kernel", list(KERNELS))
+@pytest.mark.parametrize("coef_h", [1.0, 1.2, 1.4])
+def test_lattice_first_moment(kernel, coef_h):
+    # sum_b V_b x_ab dW/dx = -1 makes the SPH gradient of a linear field exact (pressure
+    # gradients of the right size). Its continuum value is exactly -1 for a kernel that
+    # vanishes at its support's edge; the lattice sum departs from it by a few tenths of a
+    # percent to 1.6% (cubic at h = 1.41 dx) for h = 1.41-1.98 dx: bound 2% for all three.
+    # (Below, at h = 1.3 dx, Wendland's own lattice sum is -0.974.) The Gaussian merely cut
+    # at q = 2 would give -0.93 here whatever h: its jump at the edge is the missing term.
+    h = coef_h * np.sqrt(2.0) * DX
+    x, z = lattice_offsets(8)
+    _, f = _core.sph_kernel(KERNELS[kernel], h, np.hypot(x, z))
     m = DX * DX * np.sum(f * x * x)
-    assert abs(m + 1.0) < (0.07 if kernel == "gaussian" else 0.05), m
+    assert abs(m + 1.0) < 0.02, f"{kernel}, h = {h / DX:.2f} dx: first moment {m:.4f}"
+
+
+def test_gaussian_vanishes_smoothly_at_the_edge():
+    # the compact Gaussian: W and dW/dr both -> 0 as q -> 2 (no jump for a neighbour
+    # crossing the support), and it stays within 5 e^-4 of exp(-q^2) times alpha_D
+    h = 1.0
+    q = np.array([0.0, 1.0, 1.999999, 2.0])
+    w, f = _core.sph_kernel(KERNELS["gaussian"], h, q * h)
+    alpha = 1.0 / (np.pi * (1.0 - 13.0 * np.exp(-4.0)))
+    assert abs(w[2]) < 1e-5 * w[0] and abs(f[2]) < 1e-5 * abs(f[1])
+    assert np.all(np.abs(w[:3] / alpha - np.exp(-q[:3] ** 2)) <= 5 * np.exp(-4.0) + 1e-12)
 
 
 @pytest.mark.parametrize("kernel", list(KERNELS))
