@@ -76,7 +76,7 @@ py.extension_module('_core',
 # it the Python package still builds and 'sphflume solve' explains what is missing.
 hdf5_dep = dependency('hdf5', language : 'fortran', required : false)
 if hdf5_dep.found()
-  executable('sphflume-solve', ['fortran/h5io.f90', 'fortran/standalone.f90'],
+  executable('sphflume-solve', ['fortran/process.f90', 'fortran/h5io.f90', 'fortran/standalone.f90'],
     link_with : core_lib,
     dependencies : [hdf5_dep, openmp_dep],
     install : true,
@@ -103,6 +103,7 @@ py.install_sources(
     'python/sphflume/wave_analysis.py',
     'python/sphflume/cli.py',
     'python/sphflume/body_analysis.py',
+    'python/sphflume/runfile.py',
     'python/sphflume/standalone.py',
     'python/sphflume/stability.py',
   ),

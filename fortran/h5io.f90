@@ -8,6 +8,7 @@
 module h5io
   use hdf5
   use kinds, only: dp
+  use process, only: exit_process
   use iso_fortran_env, only: real32, error_unit
   implicit none
   private
@@ -21,6 +22,8 @@ contains
     integer :: err
     call h5open_f(err)
     call check(err, 'opening the HDF5 library')
+    ! no HDF5 error-stack dumps on stderr: every failure is reported as one line by check()
+    call h5eset_auto_f(0, err)
   end subroutine h5_start
 
   subroutine h5_stop()
@@ -33,7 +36,7 @@ contains
     character(*), intent(in) :: what
     if (err < 0) then
       write (error_unit, '(a)') 'sphflume-solve: HDF5 error while ' // what
-      error stop 4
+      call exit_process(4)
     end if
   end subroutine check
 
@@ -223,7 +226,7 @@ contains
     if (d(1) /= size(vals)) then
       write (error_unit, '(a, i0, a, i0)') 'sphflume-solve: ' // path // ' has rows of ', d(1), &
         ' values, not ', size(vals)
-      error stop 4
+      call exit_process(4)
     end if
     call h5dset_extent_f(dset, [d(1), d(2) + 1], err)
     call check(err, 'extending ' // path)

@@ -12,6 +12,37 @@
 !> restores the last checkpoint and cuts every record back to it, so a killed run
 !> continues as if it had never stopped. Exit status: 0 done, 2 bad arguments,
 !> 3 numerical failure (the last good state is the last snapshot), 4 I/O error.
+!> SIGINT and SIGTERM only raise a flag here; the run loop reads it between advance()
+!> calls and stops at a record boundary with a checkpoint (the process's one piece of
+!> global state: a signal handler has nowhere else to put it).
+module solver_signals
+  use iso_c_binding, only: c_int, c_funptr, c_funloc
+  implicit none
+  private
+  public :: install_stop_handlers, stop_signal
+  integer(c_int), parameter :: SIGINT = 2, SIGTERM = 15
+  integer(c_int), volatile, save :: stop_signal = 0
+  interface
+    function c_signal(signum, handler) bind(C, name='signal') result(previous)
+      import :: c_int, c_funptr
+      integer(c_int), value :: signum
+      type(c_funptr), value :: handler
+      type(c_funptr) :: previous
+    end function c_signal
+  end interface
+contains
+  subroutine on_stop_signal(signum) bind(C)
+    integer(c_int), value :: signum
+    stop_signal = signum
+  end subroutine on_stop_signal
+
+  subroutine install_stop_handlers()
+    type(c_funptr) :: previous
+    previous = c_signal(SIGINT, c_funloc(on_stop_signal))
+    previous = c_signal(SIGTERM, c_funloc(on_stop_signal))
+  end subroutine install_stop_handlers
+end module solver_signals
+
 program sphflume_solve
   use hdf5
   use iso_fortran_env, only: real32, error_unit, output_unit
@@ -22,6 +53,8 @@ program sphflume_solve
   use eos, only: tait_b, tait_pressure
   use diagnostics, only: surface_elevation, fluid_energies
   use h5io
+  use solver_signals, only: install_stop_handlers, stop_signal
+  use process, only: exit_process
   implicit none
 
   integer, parameter :: MAX_STEPS = 200000
@@ -60,9 +93,11 @@ program sphflume_solve
   wall_ckpt = 0
   progress_next = 0.1_dp
   call write_attr_string(file, 'status', 'running')
+  call install_stop_handlers()
 
   ! the same loop as python/sphflume/run.py, so both call advance() with the same targets
   do while (t < t_end)
+    if (stop_signal /= 0) call stop_on_signal()
     target = min(next_snap, next_sample, merge(next_gauge, t_end, has_gauges), &
                  merge(next_body, t_end, has_bodies), t_end)
     t0 = t
@@ -77,7 +112,7 @@ program sphflume_solve
       call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
       write (error_unit, '(a)') 'simulation failed: ' // trim(failure_message())
       call finish_file()
-      error stop 3
+      call exit_process(3)
     end if
     if (t >= next_sample - eps) then
       call write_sample()
@@ -109,6 +144,7 @@ program sphflume_solve
   call write_attr_real(file, 'steps', real(step, dp))
   call write_attr_string(file, 'solver', 'sphflume-solve')
   call finish_file()
+  call remove_checkpoint()   ! a completed run needs none; a failed or interrupted one keeps it
   if (.not. quiet) write (output_unit, '(a, i0, a, f0.1, a)') 'wrote ' // trim(run_path) // ' (', step, &
     ' steps, ', wall_seconds(), ' s wall)'
 
@@ -152,10 +188,34 @@ contains
     ckpt_path = trim(run_path) // '.checkpoint'
   end subroutine parse_arguments
 
+  !> After SIGINT/SIGTERM, at a record boundary: checkpoint first (so that --resume
+  !> continues bit for bit), then the state as a last snapshot, status "interrupted",
+  !> exit 128 + signal number (the shell's convention).
+  subroutine stop_on_signal()
+    character(len=160) :: msg
+    integer :: code
+    code = int(stop_signal)
+    call write_checkpoint()
+    call write_snapshot()
+    write (msg, '(a, a, a, es12.6, a)') 'interrupted by ', trim(merge('SIGINT ', 'SIGTERM', code == 2)), ' at t = ', t, ' s'
+    call write_attr_string(file, 'status', 'interrupted')
+    call write_attr_string(file, 'message', trim(msg))
+    call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
+    call finish_file()
+    write (error_unit, '(a)') 'stopped: ' // trim(msg) // '; continue it with --resume'
+    call exit_process(128 + code)
+  end subroutine stop_on_signal
+
+  subroutine remove_checkpoint()
+    integer :: u, ios
+    open (newunit=u, file=trim(ckpt_path), status='old', iostat=ios)
+    if (ios == 0) close (u, status='delete')
+  end subroutine remove_checkpoint
+
   subroutine usage_error(msg)
     character(*), intent(in) :: msg
     write (error_unit, '(a)') 'error: ' // msg
-    error stop 2
+    call exit_process(2)
   end subroutine usage_error
 
   real(dp) function wall_seconds()
@@ -446,7 +506,7 @@ contains
     call rename(trim(tmp), trim(ckpt_path), ios)
     if (ios /= 0) then
       write (error_unit, '(a)') 'sphflume-solve: cannot rename ' // trim(tmp) // ' to ' // trim(ckpt_path)
-      error stop 4
+      call exit_process(4)
     end if
   end subroutine write_checkpoint
 

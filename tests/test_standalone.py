@@ -121,13 +121,18 @@ def test_killed_run_resumes_to_the_same_state(tmp_path):
 @needs_solver
 def test_solver_rejects_bad_arguments(tmp_path):
     # a missing file and a run file that was not prepared: exit status 2 and a message
+    # exactly one line, no Fortran "Error termination" backtrace
     p = solve(tmp_path / "missing.h5", stderr=subprocess.PIPE, text=True)
     _, err = p.communicate()
     assert p.returncode == 2 and "cannot open" in err
+    assert len(err.strip().splitlines()) == 1 and "Backtrace" not in err, err
     plain = run_case(small_case(0.05), tmp_path / "plain.h5", progress=False).path
     p = solve(plain, stderr=subprocess.PIPE, text=True)
     _, err = p.communicate()
     assert p.returncode == 2 and "sphflume prepare" in err
+    assert len(err.strip().splitlines()) == 1 and "Backtrace" not in err, err
+    p = subprocess.run([str(SOLVER), "--no-such-option"], capture_output=True, text=True)
+    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and "Backtrace" not in p.stderr
 
 
 def test_python_run_killed_and_resumed(tmp_path):
@@ -162,7 +167,7 @@ def test_solver_resumes_a_python_checkpoint(tmp_path):
     # the python driver runs the same file from t = 0 with a checkpoint after every snapshot,
     # then we roll the file back to its fourth snapshot's checkpoint by stopping early
     half = small_case(0.4)
-    run_case(half, tmp_path / "first.h5", progress=False, checkpoint_every=0.0)
+    run_case(half, tmp_path / "first.h5", progress=False, checkpoint_every=0.0, keep_checkpoint=True)
     ck = tmp_path / "first.h5.checkpoint"
     assert ck.exists()
     import shutil
@@ -181,3 +186,69 @@ def test_solver_resumes_a_python_checkpoint(tmp_path):
             np.testing.assert_allclose(b[name], a[name], rtol=1e-12, err_msg=name)
         else:
             np.testing.assert_array_equal(b[name], a[name], err_msg=name)
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory):
+    """The reference records of the 1.2 s case, from each driver."""
+    d = tmp_path_factory.mktemp("whole")
+    py = run_case(small_case(1.2), d / "python.h5", progress=False).path
+    out = {"python": records(py)}
+    if SOLVER is not None:
+        prepared = prepare_case(small_case(1.2), d / "solver.h5")
+        assert solve(prepared).wait() == 0
+        out["solver"] = records(prepared)
+    return out
+
+
+def stop_mid_run(proc: subprocess.Popen, run_file: Path, sig: int) -> None:
+    """Send sig once the run has written its second checkpoint (mid-run), then wait."""
+    ckpt = run_file.with_name(run_file.name + ".checkpoint")
+    first, deadline = None, time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if ckpt.exists():
+            first = first or ckpt.stat().st_mtime_ns
+            if ckpt.stat().st_mtime_ns != first:
+                break
+        time.sleep(0.02)
+    assert proc.poll() is None, "the run ended before it could be stopped; lengthen the case"
+    proc.send_signal(sig)
+    proc.wait(timeout=120)
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize("driver", ["python", "solver"])
+def test_signal_stops_cleanly_and_resumes_bit_for_bit(uninterrupted, tmp_path, driver, sig):
+    # SIGINT / SIGTERM mid-run: exit 128 + signal, one "stopped:" line, status
+    # "interrupted", a checkpoint kept; --resume then gives every record of the
+    # uninterrupted run, bit for bit (energies of the solver to round-off as above)
+    import sys
+    if driver == "solver":
+        needs_solver(lambda: None)()   # fails (or skips when built without HDF5 on purpose)
+    run = tmp_path / "stopped.h5"
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
+    if driver == "python":
+        cmd = [sys.executable, "-m", "sphflume", "run", str(ROOT / "cases" / "floating_breakwater.toml"),
+               "--no-progress", *[a for o in OVERRIDES + ["time.t_end=1.2"] for a in ("--set", o)],
+               "-o", str(run), "--checkpoint-every", "0"]
+        resume = cmd[:-2] + ["--resume"]
+    else:
+        prepare_case(small_case(1.2), run)
+        cmd = [str(SOLVER), str(run), "--quiet", "--checkpoint-every", "0"]
+        resume = [str(SOLVER), str(run), "--quiet", "--resume"]
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    stop_mid_run(proc, run, sig)
+    err = proc.stderr.read()
+    assert proc.returncode == 128 + sig, (proc.returncode, err)
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("warning: ")]
+    assert len(lines) == 1 and lines[0].startswith("stopped: interrupted by " + signal.Signals(sig).name), err
+    assert read_status(run) == "interrupted"
+    assert run.with_name(run.name + ".checkpoint").exists()
+    res = subprocess.run(resume, env=env, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert read_status(run) == "completed"
+    assert not run.with_name(run.name + ".checkpoint").exists()   # a completed run removes it
+    a, b = uninterrupted[driver], records(run)
+    assert set(a) == set(b)
+    for name in a:
+        np.testing.assert_array_equal(b[name], a[name], err_msg=name)

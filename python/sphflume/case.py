@@ -641,6 +641,9 @@ def load_case(path: str | Path, overrides: list[str] | None = None) -> Case:
         text = path.read_text()
     except OSError as exc:
         raise CaseError(f"case file {str(path)!r}: cannot be read ({exc.strerror})") from None
+    except UnicodeDecodeError:
+        raise CaseError(f"case file {str(path)!r}: not a text file (a case is UTF-8 TOML; a run file goes to "
+                        "'sphflume plot' or 'sphflume analyse')") from None
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

@@ -11,7 +11,8 @@
 
 Exit status: 0 success, 2 invalid input (the message names the field and the
 value), 3 the simulation failed numerically (the file keeps every snapshot up to
-the last good state)."""
+the last good state), 130 / 143 stopped by SIGINT / SIGTERM (status "interrupted",
+a checkpoint: continue with --resume)."""
 from __future__ import annotations
 
 import argparse
@@ -100,6 +101,19 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _writable(directory: Path, field: str) -> None:
+    """The directory an output goes to exists (or can be made) and can be written."""
+    from .errors import CaseError
+    d = directory if str(directory) else Path(".")
+    probe = d
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir():
+        raise CaseError(f"{field}: {str(d)!r} is not a directory")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise CaseError(f"{field}: cannot write in {str(probe)!r} (permission denied)")
+
+
 def _plot(run_file: Path, field: str, count: int, incident: Path | None = None) -> list[Path]:
     from .plots import plot_body_fields, plot_energy, plot_gauges, plot_heave, plot_snapshots, plot_wave_at_body
     stem = run_file.with_suffix("")
@@ -151,6 +165,7 @@ def _run_kernels(args: argparse.Namespace) -> int:
     from .run import run_case
     kernels = [k.strip() for k in args.kernels.split(",") if k.strip()]
     outdir = Path(args.output_dir)
+    _writable(outdir, "--output-dir")
     runs = []
     for kern in kernels:
         case = load_case(args.case, _overrides(args) + [f'physics.kernel="{kern}"'])
@@ -158,6 +173,9 @@ def _run_kernels(args: argparse.Namespace) -> int:
             print(f"warning: {w}", file=sys.stderr)
         out = outdir / f"{case.case.name}_{kern}.h5"
         if out.exists() and not args.overwrite:
+            from .runfile import check_run_file
+            if str(check_run_file(out, "--output-dir")["status"]) != "completed":
+                raise CaseError(f"--output-dir: {str(out)!r} exists but did not complete; pass --overwrite to rerun it")
             print(f"{out}: exists, reused (pass --overwrite to rerun)")
         else:
             print(f"running {case.case.name} with the {kern} kernel -> {out}")
@@ -177,21 +195,27 @@ def _run_kernels(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    if getattr(args, "threads", None):
+    if getattr(args, "threads", None) is not None:
         if args.threads < 1:
             print(f"error: --threads: must be >= 1, got {args.threads}", file=sys.stderr)
             return EXIT_INPUT
         os.environ["OMP_NUM_THREADS"] = str(args.threads)  # before the core is loaded
-    from .errors import CaseError, SimulationError
+    from .errors import CaseError, RunInterrupted, SimulationError
 
     try:
+        from .runfile import check_run_file, status_note
         if args.command == "plot":
             run_file = Path(args.run_file)
-            if not run_file.is_file():
-                raise CaseError(f"run_file: {str(run_file)!r} does not exist")
+            attrs = check_run_file(run_file)
             incident = Path(args.incident) if args.incident else None
-            if incident is not None and not incident.is_file():
-                raise CaseError(f"--incident: {str(incident)!r} does not exist")
+            if incident is not None:
+                check_run_file(incident, "--incident")
+            if args.count < 1:
+                raise CaseError(f"--count: must be >= 1, got {args.count}")
+            _writable(run_file.parent, "run_file")
+            note = status_note(attrs, run_file)
+            if note:
+                print(f"note: {note}", file=sys.stderr)
             for out in _plot(run_file, args.field, args.count, incident):
                 print(out)
             return 0
@@ -200,24 +224,30 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "analyse":
             run_file = Path(args.run_file)
             incident = Path(args.incident) if args.incident else None
-            for p in (run_file, incident):
-                if p is not None and not p.is_file():
-                    raise CaseError(f"{'run_file' if p is run_file else '--incident'}: {str(p)!r} does not exist")
+            attrs = check_run_file(run_file)
+            if incident is not None:
+                check_run_file(incident, "--incident")
             import h5py
-            try:
-                with h5py.File(run_file, "r") as f:
-                    has_body = "bodies" in f and len(f["bodies"]) > 0 and "wave_height" in f.attrs
-            except OSError:
-                raise CaseError(f"run_file: {str(run_file)!r} is not an HDF5 run file") from None
+            with h5py.File(run_file, "r") as f:
+                has_body = "bodies" in f and len(f["bodies"]) > 0 and "wave_height" in f.attrs
             if not has_body:
                 raise CaseError(f"run_file: {str(run_file)!r} has no floating body in waves to analyse")
+            note = status_note(attrs, run_file)
+            if note:
+                print(f"note: {note}", file=sys.stderr)
             _print_body_summary(run_file, incident)
             return 0
         if args.command == "solve":
             from .standalone import read_status, run_solver
             run_file = Path(args.run_file)
-            if not run_file.is_file():
+            if not run_file.exists():
                 raise CaseError(f"run_file: {str(run_file)!r} does not exist (write it with 'sphflume prepare')")
+            attrs = check_run_file(run_file, need_solver_input=True)
+            if args.checkpoint_every is not None and args.checkpoint_every < 0:
+                raise CaseError(f"--checkpoint-every: must be >= 0 seconds, got {args.checkpoint_every:g}")
+            if str(attrs["status"]) == "completed" and not args.resume:
+                raise CaseError(f"run_file: {str(run_file)!r} has already completed (prepare it again to rerun)")
+            _writable(run_file.parent, "run_file")
             code = run_solver(run_file, resume=args.resume, checkpoint_every=args.checkpoint_every,
                               threads=args.threads)
             if code == 0:
@@ -234,6 +264,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{args.case}: valid ({case.case.name}; h = {case.h:.4g} m, c0 = {case.c0:.4g} m/s)")
             return 0
         out = Path(args.output) if args.output else Path("runs") / f"{case.case.name}.h5"
+        _writable(out.parent, "--output")
         resume = getattr(args, "resume", False)
         if resume and args.overwrite:
             raise CaseError("--resume and --overwrite: choose one (continue the run, or start it again)")
@@ -276,6 +307,9 @@ def main(argv: list[str] | None = None) -> int:
     except SimulationError as exc:
         print(f"simulation failed: {exc}", file=sys.stderr)
         return EXIT_NUMERICS
+    except RunInterrupted as exc:
+        print(f"stopped: {exc}", file=sys.stderr)
+        return 128 + exc.signum   # the shell's convention for a process ended by a signal
 
 
 if __name__ == "__main__":

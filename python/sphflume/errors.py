@@ -11,3 +11,12 @@ class SimulationError(RuntimeError):
     def __init__(self, message: str, time: float | None = None):
         super().__init__(message)
         self.time = time
+
+
+class RunInterrupted(RuntimeError):
+    """A run stopped on SIGINT or SIGTERM; the file says "interrupted" and a checkpoint
+    lets --resume continue it."""
+
+    def __init__(self, message: str, signum: int):
+        super().__init__(message)
+        self.signum = signum

@@ -2,7 +2,8 @@
 opens directly. This module is the one place that knows the layout
 (documented in the README, "Output layout").
 
-    /                       attrs: case_toml, sphflume_version, h, c0, particle_mass, dx,
+    /                       attrs: layout_version (runfile.LAYOUT_VERSION), case_toml, sphflume_version,
+                                   h, c0, particle_mass, dx,
                                    n_fluid, n_boundary, kernel, viscosity, boundary_model,
                                    status, message
     /particles/kind         [N] int8   0 fluid, 1 wall
@@ -30,6 +31,7 @@ from . import __version__
 from . import layout as L
 from .case import Case
 from .core import Simulation
+from .runfile import LAYOUT_VERSION
 
 SNAPSHOT_FIELDS = ("x", "z", "u", "w", "rho", "p")
 SERIES_FIELDS = ("time", "kinetic", "potential", "elastic", "total", "front_x", "top_z")
@@ -70,7 +72,8 @@ class RunWriter:
         nf, nb = sim.fluid.shape[0], sim.boundary.shape[0]
         self.n = nf + nb
         f.attrs.update(dict(
-            case_toml=case.to_toml(), sphflume_version=__version__, h=case.h, c0=case.c0,
+            layout_version=LAYOUT_VERSION, case_toml=case.to_toml(), sphflume_version=__version__,
+            h=case.h, c0=case.c0,
             particle_mass=case.particle_mass, dx=case.resolution.dx, n_fluid=nf, n_boundary=nb,
             kernel=case.physics.kernel, viscosity=case.physics.viscosity,
             boundary_model=case.boundary.model, still_water_level=case.still_water_level,

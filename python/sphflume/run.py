@@ -1,18 +1,19 @@
 """The driver: builds the scene, calls the Fortran stepper in chunks between
 output times, writes snapshots and samples, shows progress, and stops cleanly
-(keeping everything written so far) when the numerics fail."""
+(keeping everything written so far) when the numerics fail or on SIGINT/SIGTERM."""
 from __future__ import annotations
 
 import math
+import signal
 import sys
+import threading
 import time as wallclock
 from dataclasses import dataclass
 from pathlib import Path
 
 from .case import Case
 from .core import Simulation
-from .errors import SimulationError
-from .errors import CaseError
+from .errors import CaseError, RunInterrupted, SimulationError
 from .output import RunWriter, checkpoint_path, read_checkpoint, write_checkpoint
 from .scene import build_scene
 
@@ -69,12 +70,35 @@ class Progress:
             self.stream.flush()
 
 
+class _StopRequest:
+    """SIGINT/SIGTERM set a flag that the run loop reads between advance() calls, so a
+    run stops at a record boundary with a checkpoint, never half-way through a record."""
+
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self._previous: dict[int, object] = {}
+
+    def __call__(self, signum: int, frame) -> None:
+        self.signum = signum
+
+    def install(self) -> None:
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self)
+
+    def restore(self) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+        self._previous.clear()
+
+
 def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: bool = False,
-             checkpoint_every: float = 60.0) -> RunResult:
+             checkpoint_every: float = 60.0, keep_checkpoint: bool = False) -> RunResult:
     """Run a case into `out`. After a snapshot, once checkpoint_every wall seconds have
     passed (0 = every snapshot), the full state goes to OUT.checkpoint; resume=True
     continues from it (written by this driver or by sphflume-solve), cutting every
-    record back to the checkpoint, so the result equals an uninterrupted run."""
+    record back to the checkpoint, so the result equals an uninterrupted run. A run that
+    completes removes its checkpoint unless keep_checkpoint."""
     sim = Simulation(build_scene(case))
     out = Path(out)
     snap_dt, sample_dt, gauge_dt = case.output.snapshot_every, case.output.sample_every, case.output.gauge_every
@@ -103,8 +127,21 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: 
     bar = Progress(t_end, show)
     start = wallclock.perf_counter()
     last_checkpoint = start
+    stop = _StopRequest()
     try:
+        stop.install()
         while sim.t < t_end:
+            if stop.signum is not None:
+                # at a record boundary: everything for the last target is written, so the
+                # checkpoint (taken before the extra snapshot) resumes bit for bit
+                write_checkpoint(writer, sim, (next_snap, next_sample, next_gauge, next_body),
+                                 wall_before + wallclock.perf_counter() - start)
+                writer.snapshot(sim)
+                name = signal.Signals(stop.signum).name
+                message = f"interrupted by {name} at t = {sim.t:.6g} s"
+                writer.finish("interrupted", message)
+                bar.close()
+                raise RunInterrupted(f"{message}; continue it with --resume", stop.signum)
             target = min(next_snap, next_sample, next_gauge if has_gauges else t_end,
                          next_body if has_bodies else t_end, t_end)
             t0 = sim.t
@@ -137,12 +174,16 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: 
                                      wall_before + now - start)
                     last_checkpoint = now
             bar.update(sim.t, sim.step, sim.dt)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # only when the handler could not be installed (not the main thread)
         writer.snapshot(sim)
         writer.finish("interrupted", f"interrupted at t = {sim.t:.6g} s")
         bar.close()
         raise
+    finally:
+        stop.restore()
     wall = wallclock.perf_counter() - start + wall_before
     bar.close()
     writer.finish("completed", wall_seconds=wall, steps=sim.step)
+    if not keep_checkpoint:  # a completed run needs none; a failed or interrupted one keeps it
+        checkpoint_path(out).unlink(missing_ok=True)
     return RunResult(out, sim.step, wall, sim.fluid.shape[0], sim.boundary.shape[0])

@@ -6,7 +6,9 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import subprocess
+import threading
 from pathlib import Path
 
 import h5py
@@ -73,7 +75,22 @@ def run_solver(run_file: str | Path, resume: bool = False, checkpoint_every: flo
     env = dict(os.environ)
     if threads:
         env["OMP_NUM_THREADS"] = str(threads)
-    return subprocess.call(cmd, env=env)
+    proc = subprocess.Popen(cmd, env=env)
+    # SIGINT from the terminal reaches the solver too (same process group); SIGTERM sent to
+    # this wrapper is passed on. Either way the solver stops at a record boundary with a
+    # checkpoint, and this waits for it to finish writing.
+    previous = {}
+    if threading.current_thread() is threading.main_thread():
+        def forward(signum, frame):
+            if signum == signal.SIGTERM and proc.poll() is None:
+                proc.send_signal(signum)
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            previous[sig] = signal.signal(sig, forward)
+    try:
+        return proc.wait()
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 def read_status(run_file: str | Path) -> str:

@@ -1,0 +1,71 @@
+"""Checks on a run file before any command reads it: that it is there, is HDF5, is a
+sphflume run of the layout this version reads, and is not cut short. Every failure
+is a CaseError naming the input (the CLI prints it on one line and exits 2)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import h5py
+
+from .errors import CaseError
+
+# The run-file layout (output.py's docstring and the README's "Output layout"). Raise it
+# whenever a reader of an older file would misread a new one.
+LAYOUT_VERSION = 1
+
+# statuses a run file can carry ("prepared": written by 'sphflume prepare', not yet solved)
+STATUSES = ("running", "completed", "failed", "interrupted", "prepared")
+
+
+def check_run_file(path: str | Path, field: str = "run_file", need_solver_input: bool = False) -> dict:
+    """Validate a run file and return its root attributes (status, message, ...).
+    need_solver_input: it must hold the standalone solver's /solver group (from 'prepare')."""
+    path = Path(path)
+    label = f"{field}: {str(path)!r}"
+    if not path.exists():
+        raise CaseError(f"{label} does not exist")
+    if not path.is_file():
+        raise CaseError(f"{label} is not a file")
+    try:
+        is_hdf5 = h5py.is_hdf5(path)
+    except OSError as exc:
+        raise CaseError(f"{label} cannot be read ({exc})") from None
+    if not is_hdf5:
+        raise CaseError(f"{label} is not an HDF5 file (expected a run file written by 'sphflume run' or "
+                        "'sphflume prepare')")
+    try:
+        with h5py.File(path, "r") as f:
+            attrs = {k: f.attrs[k] for k in f.attrs}
+            groups = set(f.keys())
+            n_snap = f["snapshots/time"].shape[0] if "snapshots/time" in f else None
+    except OSError as exc:
+        raise CaseError(f"{label} cannot be opened as HDF5 (truncated or damaged? {exc})") from None
+    if "case_toml" not in attrs or "particles" not in groups or n_snap is None:
+        raise CaseError(f"{label} is an HDF5 file but not a sphflume run (no case_toml, /particles or /snapshots)")
+    version = attrs.get("layout_version")
+    if version is None:
+        raise CaseError(f"{label} was written before run files carried a layout version (this sphflume reads "
+                        f"layout {LAYOUT_VERSION}); run the case again")
+    if int(version) != LAYOUT_VERSION:
+        newer = "a newer" if int(version) > LAYOUT_VERSION else "an older"
+        raise CaseError(f"{label} has layout version {int(version)}, from {newer} sphflume (this one reads "
+                        f"layout {LAYOUT_VERSION})")
+    status = str(attrs.get("status", ""))
+    if status not in STATUSES:
+        raise CaseError(f"{label} has an unknown status {status!r}")
+    if need_solver_input and "solver" not in groups:
+        raise CaseError(f"{label} holds no solver input (/solver); write it with 'sphflume prepare'")
+    if n_snap == 0:
+        raise CaseError(f"{label} holds no snapshot (the run stopped before its first record)")
+    attrs["n_snapshots"] = n_snap
+    return attrs
+
+
+def status_note(attrs: dict, path: str | Path) -> str | None:
+    """A one-line note for a run that did not complete (None when it did)."""
+    status = str(attrs.get("status", ""))
+    if status == "completed":
+        return None
+    message = str(attrs.get("message", "")).strip()
+    return (f"{path}: the run is {status!r}" + (f" ({message})" if message else "")
+            + f"; using the {attrs['n_snapshots']} snapshot(s) it holds")

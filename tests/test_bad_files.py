@@ -1,0 +1,169 @@
+"""Bad input to every command that reads a file other than a case, or takes options:
+generated corrupt, truncated and foreign files (hypothesis), run files of another
+layout version, paths that are not files, and impossible option values. Each must
+give exit status 2, exactly one message line ("error: ...") naming the input, no
+traceback, and leave the directory as it was (nothing created or changed).
+The case-file path has its own suite (test_bad_input.py)."""
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import io
+import shutil
+import tempfile
+from pathlib import Path
+
+import h5py
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from sphflume.cli import main
+from sphflume.run import run_case
+
+from conftest import ROOT, make_case
+
+RUN_COMMANDS = [["plot"], ["analyse"], ["solve"]]
+
+
+@pytest.fixture(scope="module")
+def good_run(tmp_path_factory) -> Path:
+    """A real, completed (tiny) run file to corrupt."""
+    d = tmp_path_factory.mktemp("good")
+    case = make_case(tank={"length": 0.3, "height": 0.3}, water=[{"width": 0.3, "height": 0.1}],
+                     time={"t_end": 0.004}, output={"snapshot_every": 0.002, "progress": False})
+    return run_case(case, d / "good.h5", progress=False).path
+
+
+def run_cli(argv: list[str]) -> tuple[int, str]:
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        code = main(argv)
+    return code, err.getvalue()
+
+
+def tree(d: Path) -> dict:
+    return {p.name: hashlib.sha1(p.read_bytes()).hexdigest() for p in d.iterdir() if p.is_file()}
+
+
+def assert_rejected(argv: list[str], d: Path, names: str) -> str:
+    before = tree(d)
+    code, err = run_cli(argv)
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2, (argv, err)
+    assert len(lines) == 1 and lines[0].startswith("error: "), (argv, err)
+    assert "Traceback" not in err
+    assert names in lines[0], (names, lines[0])
+    assert tree(d) == before, f"{argv}: files changed"
+    return lines[0]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                  HealthCheck.function_scoped_fixture])
+@given(command=st.sampled_from(RUN_COMMANDS + [["check"], ["run"], ["prepare"], ["kernels"]]),
+       content=st.one_of(st.binary(max_size=300), st.just(b"\x89HDF\r\n\x1a\n" + b"\0" * 40)))
+def test_garbage_file_rejected(command, content):
+    # random bytes, or an HDF5 signature with nothing behind it, given as a run file or a case
+    with tempfile.TemporaryDirectory() as d:
+        d = Path(d)
+        p = d / ("x.h5" if command in RUN_COMMANDS else "x.toml")
+        p.write_bytes(content)
+        argv = command + [str(p)] + (["-o", str(d / "out.h5")] if command[0] in ("run", "prepare") else []) \
+            + (["-o", str(d / "k")] if command[0] == "kernels" else [])
+        before = tree(d)
+        code, err = run_cli(argv)
+        lines = [ln for ln in err.splitlines() if ln.strip()]
+        if command in RUN_COMMANDS or code != 0:  # (some short byte strings are valid, empty TOML: then a field)
+            assert code == 2, (argv, content, err)
+            assert len(lines) == 1 and lines[0].startswith("error: ") and "Traceback" not in err, err
+        assert tree(d) == before and not (d / "out.h5").exists() and not (d / "k").exists()
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                  HealthCheck.function_scoped_fixture])
+@given(command=st.sampled_from(RUN_COMMANDS), fraction=st.floats(0.0, 0.95))
+def test_truncated_run_file_rejected(good_run, command, fraction):
+    # a run file cut short at any point (a disk that filled up, a copy interrupted)
+    with tempfile.TemporaryDirectory() as d:
+        d = Path(d)
+        data = good_run.read_bytes()
+        p = d / "cut.h5"
+        p.write_bytes(data[: int(fraction * len(data))])
+        assert_rejected(command + [str(p)], d, "run_file")
+
+
+@pytest.mark.parametrize("command", RUN_COMMANDS)
+@pytest.mark.parametrize("variant", ["foreign_hdf5", "toml", "missing", "directory", "old_layout",
+                                     "new_layout", "no_snapshots"])
+def test_wrong_run_file_rejected(good_run, command, variant, tmp_path):
+    p = tmp_path / "x.h5"
+    if variant == "foreign_hdf5":
+        with h5py.File(p, "w") as f:
+            f["data"] = [1, 2, 3]
+    elif variant == "toml":
+        p = tmp_path / "case.toml"
+        shutil.copy(ROOT / "cases" / "dam_break.toml", p)
+    elif variant == "directory":
+        p.mkdir()
+    elif variant in ("old_layout", "new_layout"):
+        shutil.copy(good_run, p)
+        with h5py.File(p, "r+") as f:
+            if variant == "old_layout":
+                del f.attrs["layout_version"]
+            else:
+                f.attrs["layout_version"] = 99
+    elif variant == "no_snapshots":
+        shutil.copy(good_run, p)
+        with h5py.File(p, "r+") as f:
+            f["snapshots/time"].resize(0, axis=0)
+    msg = assert_rejected(command + [str(p)], tmp_path, "run_file")
+    if variant == "new_layout":
+        assert "99" in msg and "newer" in msg
+
+
+def test_analyse_without_body_and_solve_without_solver_input(good_run, tmp_path):
+    p = tmp_path / "good.h5"
+    shutil.copy(good_run, p)
+    assert "no floating body" in assert_rejected(["analyse", str(p)], tmp_path, "run_file")
+    assert "prepare" in assert_rejected(["solve", str(p)], tmp_path, "run_file")
+
+
+@pytest.mark.parametrize("argv,names", [
+    (["run", "CASE", "--threads", "0"], "--threads"),
+    (["run", "CASE", "--threads", "-3"], "--threads"),
+    (["solve", "RUN", "--threads", "0"], "--threads"),
+    (["run", "CASE", "--checkpoint-every", "-1"], "--checkpoint-every"),
+    (["run", "CASE", "--set", "physics.no_such_field=1"], "physics.no_such_field"),
+    (["check", "CASE", "--set", "nosection.x=1"], "nosection"),
+    (["run", "CASE", "-o", "FILE/out.h5"], "--output"),
+    (["prepare", "CASE", "-o", "FILE/out.h5"], "--output"),
+    (["kernels", "CASE", "-o", "FILE/k"], "--output-dir"),
+    (["kernels", "CASE", "--kernels", ",", "-o", "DIR/k"], "--kernels"),
+    (["kernels", "CASE", "--kernels", "spline", "-o", "DIR/k"], "physics.kernel"),
+    (["plot", "RUN", "--count", "0"], "--count"),
+    (["run", "CASE", "--incident", "DIR/none.h5", "-o", "DIR/o.h5"], "--incident"),
+    (["analyse", "RUN", "--incident", "CASE"], "--incident"),
+])
+def test_bad_option_rejected(good_run, tmp_path, argv, names):
+    case = tmp_path / "case.toml"
+    shutil.copy(ROOT / "cases" / "dam_break.toml", case)
+    run = tmp_path / "run.h5"
+    shutil.copy(good_run, run)
+    blocker = tmp_path / "blocker"
+    blocker.write_text("a file where a directory should be")
+    subs = {"CASE": str(case), "RUN": str(run), "FILE": str(blocker), "DIR": str(tmp_path)}
+    argv = [next((a.replace(k, v) for k, v in subs.items() if a.startswith(k)), a) for a in argv]
+    assert_rejected(argv, tmp_path, names)
+
+
+def test_failed_run_is_plotted_with_a_note(good_run, tmp_path, capsys):
+    # a run that failed: plot what is there, and say so (exit 0)
+    p = tmp_path / "failed.h5"
+    shutil.copy(good_run, p)
+    with h5py.File(p, "r+") as f:
+        f.attrs["status"] = "failed"
+        f.attrs["message"] = "non-finite values: particle 3"
+    assert main(["plot", str(p), "--count", "1"]) == 0
+    err = capsys.readouterr().err
+    assert "failed" in err and "non-finite values" in err
+    assert (tmp_path / "failed_snapshots_p.png").exists()
