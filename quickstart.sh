@@ -39,7 +39,7 @@ case "$mode" in
   setup)
     echo "sphflume is installed in .venv (activate with: source .venv/bin/activate)" ;;
   test)
-    exec $VPY -m pytest -q ;;
+    exec $VPY -m pytest -q --durations=15 ;;
   run)
     mkdir -p runs
     # The main job: the paper's pile-supported floating breakwater at the coarse default resolution

@@ -43,11 +43,16 @@ def test_water_outside_tank():
         case_from_dict(raw)
 
 
-def test_defaults_follow_physics_md():
+def test_defaults():
+    # SPHysics's settings (XSPH 0.5, Shepard every 30, CFL 0.2, k = 20 as in the paper), except
+    # h = 1.2 sqrt(2) dx: SPHysics's 0.92 does not hold still water with Wendland (a warning)
     case = case_from_dict(base_case_dict())
     assert case.physics.kernel == "wendland" and case.physics.xsph == 0.5
     assert case.physics.shepard_every == 30 and case.time.cfl == 0.2 and case.boundary.k_perp == 20
-    assert case.h == pytest.approx(0.92 * 2 ** 0.5 * 0.02)
+    assert case.h == pytest.approx(1.2 * 2 ** 0.5 * 0.02)
+    assert not any("coef_h" in w for w in case.warnings)
+    low = case_from_dict(base_case_dict(resolution={"dx": 0.02, "coef_h": 0.92}))
+    assert any(w.startswith("resolution.coef_h: 0.92") for w in low.warnings), low.warnings
     assert case.c0 == pytest.approx(10 * (9.81 * 1.0) ** 0.5)
 
 

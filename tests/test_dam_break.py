@@ -1,5 +1,13 @@
 """Dam break (cases/dam_break.toml, dx = a/50, Wendland): the surge front against
-Koshizuka & Oka (1996), and the energy balance of a dissipative flow."""
+Koshizuka & Oka (1996), and the energy balance of a dissipative flow.
+
+What the front test is: a regression test of the shipped case's settings, not a
+validation. Its alpha = 0.3 is SPHysics's own dam-break value, and the error against
+the experiment grows under refinement at fixed alpha (0.052 at a/25, 0.133 at a/50,
+0.197 at a/100, 0.230 at a/200: benchmarks/RESULTS.md), so a pass here says the code
+still gives what it gave with this much numerical viscosity, not that it converges to
+the experiment. The convergence test (front at a/100 against a/200) and a resolution
+study with dissipation not tuned to this experiment are open (issue 12, item 4)."""
 import h5py
 import numpy as np
 import pytest
@@ -23,11 +31,13 @@ def dam_break_run(tmp_path_factory):
 
 
 @pytest.mark.slow
-def test_surge_front_rms(dam_break_run, reference_front_csv):
-    # The issue's bound: RMS error in Z of at most 0.15 for T <= 3.3, no time shift, with the
-    # case as shipped (Wendland, a/50, alpha = 0.3, h = 1.7 dx); measured 0.133. The
-    # reference's last point (Z = 4.13) lies beyond the 4a wall and costs about 0.04 of it.
-    assert front_rms_error(dam_break_run, reference_front_csv, A, T_MAX) <= 0.15
+def test_surge_front_regression_at_sphysics_alpha(dam_break_run, reference_front_csv):
+    """Regression at the shipped settings (Wendland, a/50, alpha = 0.3 as SPHysics's case,
+    h = 1.7 dx): RMS error in Z at most 0.15 for T <= 3.3, no time shift (the first issue's
+    bound); measured 0.133. The reference's last point (Z = 4.13) lies beyond the 4a wall
+    and costs about 0.04 of it."""
+    rms = front_rms_error(dam_break_run, reference_front_csv, A, T_MAX)
+    assert rms <= 0.15, f"front RMS error {rms:.3f} (bound 0.15)"
 
 
 @pytest.mark.slow

@@ -4,8 +4,9 @@ paddle within 10% of the target and the period within 2% (the issue's bounds), f
 a piston and a flap.
 
 The suite runs it at H/dx = 4 (the coarsest the validator accepts without a warning)
-with a one-period ramp and two and a half periods of record, which keeps each run to
-about two minutes on a slow 2-core machine; the measured height at H/dx = 3, 4 and 6
+with a one-period ramp, two and a half periods of record and the flume shortened to
+1.9 m (the damping zone, one wavelength, then starts 0.26 m behind the gauge; its
+reflection is ~2.5%), which keeps each run to about two minutes on a slow 2-core machine; the measured height at H/dx = 3, 4 and 6
 is flat at 0.93-0.94 H (benchmarks/RESULTS.md), so the coarser run tests the same
 thing. The full-length H/dx = 6 run is `python -m benchmarks.wave_flume --case
 cases/test_flume.toml`."""
@@ -26,6 +27,7 @@ from conftest import ROOT
 def test_wave_height_and_period_one_wavelength_out(paddle, tmp_path):
     case = load_case(ROOT / "cases" / "test_flume.toml", [
         f'wavemaker.type="{paddle}"', "resolution.dx=0.0075", "wavemaker.ramp_periods=1", "time.t_end=4.6",
+        "tank.length=1.9", "water[0].width=1.9",
         "output.progress=false", "output.snapshot_every=2.3"])
     res = run_case(case, tmp_path / f"{paddle}.h5")
     H, T, L, h = case.wave_height, case.wavemaker.period, case.wavelength, case.still_water_level

@@ -113,7 +113,9 @@ def lattice_count(length: float, dx: float) -> int:
 @dataclass(kw_only=True)
 class Resolution:
     dx: float = _spec(dataclasses.MISSING, float, "initial particle spacing [m]", gt=0.0)
-    coef_h: float = _spec(0.92, float, "h = coef_h * sqrt(2) * dx", gt=0.5, le=2.0)
+    # 1.2 (h = 1.7 dx): holds still water on the square start lattice with Wendland and cubic;
+    # SPHysics's 0.92 (h = 1.3 dx) does not with Wendland (python -m benchmarks.smoothing_length)
+    coef_h: float = _spec(1.2, float, "h = coef_h * sqrt(2) * dx", gt=0.5, le=2.0)
 
 
 @dataclass(kw_only=True)
@@ -378,9 +380,15 @@ class Case:
             self.warnings.append(f"time.cfl: {tm.cfl:g} is above the tested 0.1-0.5; beyond ~0.5 dt is set by "
                                  "the neighbour-cell skin limit instead, so a larger CFL does not speed the run up")
         if ph.kernel == "gaussian":
-            self.warnings.append("physics.kernel: the Gaussian truncated at q = 2 jumps there, which keeps still "
-                                 "water restless (peak 0.17 m/s against 0.009 m/s with Wendland, 1 m deep, "
-                                 "h = 1.7 dx) and damps waves; \"wendland\" or \"cubic\" are the validated kernels")
+            self.warnings.append("physics.kernel: the Gaussian keeps still water restless (1 m deep, 2 s: peak "
+                                 "speed 2.0-2.9% of sqrt(gH) and worst layer pressure 3-5% off hydrostatic, "
+                                 "against 0.3-1.1% and 2.5-2.9% with Wendland); \"wendland\" or \"cubic\" are "
+                                 "the validated kernels")
+        if ph.kernel == "wendland" and self.resolution.coef_h < 1.0:
+            self.warnings.append(f"resolution.coef_h: {self.resolution.coef_h:g} (h = "
+                                 f"{self.resolution.coef_h * math.sqrt(2):.2f} dx) is below 1.0; with the Wendland "
+                                 "kernel the square start lattice goes unstable at h = 1.3 dx (still water 1 m deep: "
+                                 "peak speed 5.3% of sqrt(gH) in 2 s); 1.0-1.2 hold it (the default is 1.2)")
         if self.boundary.model == "repulsive":
             self.warnings.append("boundary.model: Monaghan-Kos walls do not hold still water hydrostatic next to "
                                  "side walls (worst layer ~20%) and are not energy-conserving (+7% of the released "

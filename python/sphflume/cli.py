@@ -78,6 +78,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_case_args(pr)
     pr.add_argument("-o", "--output", help="run file (default: runs/<case name>.h5)")
     pr.add_argument("--overwrite", action="store_true", help="replace an existing file")
+    pr.add_argument("--companion", action="store_true",
+                    help="also prepare RUN_incident.h5, the same flume without the bodies (solve both, then "
+                         "'sphflume analyse RUN.h5 --incident RUN_incident.h5')")
     so = sub.add_parser("solve", help="run a prepared RUN.h5 with the standalone solver")
     so.add_argument("run_file", help="a RUN.h5 written by 'sphflume prepare'")
     so.add_argument("--resume", action="store_true", help="continue from RUN.h5.checkpoint after an interruption")
@@ -274,8 +277,16 @@ def main(argv: list[str] | None = None) -> int:
             raise CaseError(f"output: {str(out)!r} exists; pass --overwrite to replace it or --resume to continue it")
         if args.command == "prepare":
             from .standalone import prepare_case
+            twin = case.companion() if args.companion else None   # validated before anything is written
+            incident = out.with_name(out.stem + "_incident.h5")
+            if twin is not None and incident.exists() and not args.overwrite:
+                raise CaseError(f"--companion: {str(incident)!r} exists; pass --overwrite to replace it")
             prepare_case(case, out)
             print(f"wrote {out}; run it with: sphflume solve {out}  (or sphflume-solve {out})")
+            if twin is not None:
+                prepare_case(twin, incident)
+                print(f"wrote {incident} (the flume without the bodies); solve it too, then: "
+                      f"sphflume analyse {out} --incident {incident}")
             return 0
         from .run import run_case
         if args.checkpoint_every < 0:

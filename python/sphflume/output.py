@@ -6,7 +6,7 @@ opens directly. This module is the one place that knows the layout
                                    h, c0, particle_mass, dx,
                                    n_fluid, n_boundary, kernel, viscosity, boundary_model,
                                    status, message
-    /particles/kind         [N] int8   0 fluid, 1 wall
+    /particles/kind         [N] int8   0 fluid, 1 wall, 2 paddle, 3 floating body
     /particles/zero         [N] float32 zeros (the XDMF y coordinate)
     /snapshots/time         [S]
     /snapshots/{x,z,u,w,rho,p}  [S, N] float32, fluid first, then boundary particles
