@@ -58,38 +58,49 @@ def assert_rejected(argv: list[str], d: Path, names: str) -> str:
     return lines[0]
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow,
-                                                                  HealthCheck.function_scoped_fixture])
-@given(command=st.sampled_from(RUN_COMMANDS + [["check"], ["run"], ["prepare"], ["kernels"]]),
-       content=st.one_of(st.binary(max_size=300), st.just(b"\x89HDF\r\n\x1a\n" + b"\0" * 40)))
-def test_garbage_file_rejected(command, content):
-    # random bytes, or an HDF5 signature with nothing behind it, given as a run file or a case
-    with tempfile.TemporaryDirectory() as d:
-        d = Path(d)
-        p = d / ("x.h5" if command in RUN_COMMANDS else "x.toml")
-        p.write_bytes(content)
-        argv = command + [str(p)] + (["-o", str(d / "out.h5")] if command[0] in ("run", "prepare") else []) \
-            + (["-o", str(d / "k")] if command[0] == "kernels" else [])
-        before = tree(d)
-        code, err = run_cli(argv)
-        lines = [ln for ln in err.splitlines() if ln.strip()]
-        if command in RUN_COMMANDS or code != 0:  # (some short byte strings are valid, empty TOML: then a field)
+ALL_COMMANDS = ["run", "check", "prepare", "kernels", "plot", "analyse", "solve"]
+GARBAGE_EXAMPLES = 25     # per command
+TRUNCATION_EXAMPLES = 20  # per command that reads a run file
+
+
+@pytest.mark.parametrize("command", ALL_COMMANDS)
+def test_garbage_file_rejected(command):
+    # random bytes, or an HDF5 signature with nothing behind it, given as the command's input file
+    @settings(max_examples=GARBAGE_EXAMPLES, deadline=None, suppress_health_check=[HealthCheck.too_slow],
+              database=None)
+    @given(content=st.one_of(st.binary(max_size=300), st.just(b"\x89HDF\r\n\x1a\n" + b"\0" * 40)))
+    def check(content):
+        with tempfile.TemporaryDirectory() as d:
+            d = Path(d)
+            reads_run = [command] in RUN_COMMANDS
+            p = d / ("x.h5" if reads_run else "x.toml")
+            p.write_bytes(content)
+            argv = [command, str(p)] + (["-o", str(d / "out.h5")] if command in ("run", "prepare") else []) \
+                + (["-o", str(d / "k")] if command == "kernels" else [])
+            before = tree(d)
+            code, err = run_cli(argv)
+            lines = [ln for ln in err.splitlines() if ln.strip()]
+            # (a few short byte strings are valid TOML, e.g. empty: then the message names a missing field)
             assert code == 2, (argv, content, err)
             assert len(lines) == 1 and lines[0].startswith("error: ") and "Traceback" not in err, err
-        assert tree(d) == before and not (d / "out.h5").exists() and not (d / "k").exists()
+            assert tree(d) == before and not (d / "out.h5").exists() and not (d / "k").exists()
+    check()
 
 
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow,
-                                                                  HealthCheck.function_scoped_fixture])
-@given(command=st.sampled_from(RUN_COMMANDS), fraction=st.floats(0.0, 0.95))
-def test_truncated_run_file_rejected(good_run, command, fraction):
+@pytest.mark.parametrize("command", [c[0] for c in RUN_COMMANDS])
+def test_truncated_run_file_rejected(good_run, command):
     # a run file cut short at any point (a disk that filled up, a copy interrupted)
-    with tempfile.TemporaryDirectory() as d:
-        d = Path(d)
-        data = good_run.read_bytes()
-        p = d / "cut.h5"
-        p.write_bytes(data[: int(fraction * len(data))])
-        assert_rejected(command + [str(p)], d, "run_file")
+    @settings(max_examples=TRUNCATION_EXAMPLES, deadline=None, suppress_health_check=[HealthCheck.too_slow],
+              database=None)
+    @given(fraction=st.floats(0.0, 0.95))
+    def check(fraction):
+        with tempfile.TemporaryDirectory() as d:
+            d = Path(d)
+            data = good_run.read_bytes()
+            p = d / "cut.h5"
+            p.write_bytes(data[: int(fraction * len(data))])
+            assert_rejected([command, str(p)], d, "run_file")
+    check()
 
 
 @pytest.mark.parametrize("command", RUN_COMMANDS)
