@@ -178,3 +178,16 @@ def test_failed_run_is_plotted_with_a_note(good_run, tmp_path, capsys):
     err = capsys.readouterr().err
     assert "failed" in err and "non-finite values" in err
     assert (tmp_path / "failed_snapshots_p.png").exists()
+
+
+def test_solver_written_status_is_read(good_run, tmp_path):
+    # the standalone solver stores its status as a fixed-length byte string
+    import numpy as np
+    from sphflume.runfile import check_run_file
+    p = tmp_path / "solver.h5"
+    shutil.copy(good_run, p)
+    with h5py.File(p, "r+") as f:
+        f.attrs["status"] = np.bytes_(b"interrupted")
+        f.attrs["message"] = np.bytes_(b"interrupted by SIGTERM")
+    attrs = check_run_file(p)
+    assert attrs["status"] == "interrupted" and attrs["message"] == "interrupted by SIGTERM"

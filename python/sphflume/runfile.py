@@ -35,7 +35,8 @@ def check_run_file(path: str | Path, field: str = "run_file", need_solver_input:
                         "'sphflume prepare')")
     try:
         with h5py.File(path, "r") as f:
-            attrs = {k: f.attrs[k] for k in f.attrs}
+            # the standalone solver writes fixed-length strings, which h5py gives as bytes
+            attrs = {k: (v.decode(errors="replace") if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
             groups = set(f.keys())
             n_snap = f["snapshots/time"].shape[0] if "snapshots/time" in f else None
     except OSError as exc:
