@@ -65,10 +65,12 @@ def test_overrides_and_round_trip():
     assert again.to_toml() == case.to_toml()
 
 
-@pytest.mark.parametrize("name", ["dam_break", "dam_break_paper", "still_water", "piston_flume", "flap_flume",
-                                  "test_flume", "wave_flume_paper"])
+@pytest.mark.parametrize("name", sorted(p.stem for p in (ROOT / "cases").glob("*.toml")))
 def test_shipped_cases_are_valid(name):
-    load_case(ROOT / "cases" / f"{name}.toml")
+    # every case in cases/ loads and its scene builds (no particle outside the tank)
+    from sphflume.scene import build_scene
+    case = load_case(ROOT / "cases" / f"{name}.toml", ["resolution.dx=0.05"])  # coarse: the build only
+    build_scene(case)
 
 
 def test_cli_exit_status_2_and_message(tmp_path, capsys):
