@@ -519,17 +519,18 @@ contains
     end do
   end subroutine damp_velocities
 
-  !> Index of the last particle with a non-finite rate, 0 if all are finite.
+  !> Index of the first particle with a non-finite rate, 0 if all are finite.
   integer function first_nonfinite(n, ax, az, drho) result(bad)
     integer, intent(in) :: n
     real(dp), intent(in) :: ax(n), az(n), drho(n)
     integer :: a
-    bad = 0
-    !$omp parallel do schedule(static) reduction(max:bad)
+    bad = huge(0)
+    !$omp parallel do schedule(static) reduction(min:bad)
     do a = 1, n
       if (.not. (abs(ax(a)) <= huge(1.0_dp) .and. abs(az(a)) <= huge(1.0_dp) &
-                 .and. abs(drho(a)) <= huge(1.0_dp))) bad = max(bad, a)
+                 .and. abs(drho(a)) <= huge(1.0_dp))) bad = min(bad, a)
     end do
+    if (bad == huge(0)) bad = 0
   end function first_nonfinite
 
   !> p/rho^2, sound speed and Monaghan's tensile coefficient for each particle.

@@ -239,7 +239,7 @@ class Body:
         r = self.corner_radius
         return self.width * self.height - (4.0 - math.pi) * r * r
 
-    def body_mass(self, rho0: float) -> float:
+    def body_mass(self) -> float:
         return self.mass if self.mass is not None else self.density * self.area
 
 

@@ -220,7 +220,7 @@ def archimedes_draft(b: Body, rho0: float) -> float:
     """Draft at which the displaced water weighs what the body does (upright)."""
     X, Z, dA = _box_samples(b)
     depth = np.sort(Z + 0.5 * b.height)          # height of each area sample above the bottom
-    need = b.body_mass(rho0) / rho0 / dA            # samples to submerge
+    need = b.body_mass() / rho0 / dA            # samples to submerge
     if need >= depth.size:
         return b.height                              # it sinks; the validator reports it
     return float(depth[int(need)])
@@ -228,7 +228,7 @@ def archimedes_draft(b: Body, rho0: float) -> float:
 
 def body_state_row(case: Case, b: Body) -> np.ndarray:
     row = np.zeros(L.N_BODY_COLS)
-    mass = b.body_mass(case.physics.rho0)
+    mass = b.body_mass()
     X, Z, dA = _box_samples(b)
     row[L.YX], row[L.YZ] = b.x, case.body_centre_z(b)
     row[L.YMASS] = mass
