@@ -61,8 +61,9 @@ def records(path):
     return out
 
 
-def kill_mid_run(proc: subprocess.Popen, run_file: Path) -> None:
-    """SIGKILL a run once it has written its second checkpoint, i.e. mid-run."""
+def signal_mid_run(proc: subprocess.Popen, run_file: Path, sig: int = signal.SIGKILL) -> None:
+    """Send sig (default SIGKILL) once the run has written its second checkpoint, i.e.
+    mid-run, then wait for the process to end."""
     ckpt = run_file.with_name(run_file.name + ".checkpoint")
     first, deadline = None, time.time() + 120
     while time.time() < deadline and proc.poll() is None:
@@ -71,9 +72,9 @@ def kill_mid_run(proc: subprocess.Popen, run_file: Path) -> None:
             if ckpt.stat().st_mtime_ns != first:
                 break
         time.sleep(0.02)
-    assert proc.poll() is None, "the run ended before it could be killed; lengthen the case"
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    assert proc.poll() is None, "the run ended before it could be stopped; lengthen the case"
+    proc.send_signal(sig)
+    proc.wait(timeout=120)
 
 
 def solve(path, *extra, **popen):
@@ -106,7 +107,7 @@ def test_killed_run_resumes_to_the_same_state(tmp_path):
     assert solve(whole).wait() == 0
     killed = prepare_case(case, tmp_path / "killed.h5")
     proc = solve(killed, "--checkpoint-every", "0")
-    kill_mid_run(proc, killed)
+    signal_mid_run(proc, killed)
     # what was written before the kill is readable
     with h5py.File(killed, "r") as f:
         n_before = f["snapshots/time"].shape[0]
@@ -147,7 +148,7 @@ def test_python_run_killed_and_resumed(tmp_path):
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
     cmd = [sys.executable, "-m", "sphflume", "run", *case_args, "-o", str(killed), "--checkpoint-every", "0"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    kill_mid_run(proc, killed)
+    signal_mid_run(proc, killed)
     with h5py.File(killed, "r") as f:
         assert f["snapshots/time"].shape[0] >= 2
     res = subprocess.run(cmd[:-2] + ["--resume"], env=env, capture_output=True, text=True)
@@ -201,21 +202,6 @@ def uninterrupted(tmp_path_factory):
     return out
 
 
-def stop_mid_run(proc: subprocess.Popen, run_file: Path, sig: int) -> None:
-    """Send sig once the run has written its second checkpoint (mid-run), then wait."""
-    ckpt = run_file.with_name(run_file.name + ".checkpoint")
-    first, deadline = None, time.time() + 120
-    while time.time() < deadline and proc.poll() is None:
-        if ckpt.exists():
-            first = first or ckpt.stat().st_mtime_ns
-            if ckpt.stat().st_mtime_ns != first:
-                break
-        time.sleep(0.02)
-    assert proc.poll() is None, "the run ended before it could be stopped; lengthen the case"
-    proc.send_signal(sig)
-    proc.wait(timeout=120)
-
-
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
 @pytest.mark.parametrize("driver", ["python", "solver"])
 def test_signal_stops_cleanly_and_resumes_bit_for_bit(uninterrupted, tmp_path, driver, sig):
@@ -237,7 +223,7 @@ def test_signal_stops_cleanly_and_resumes_bit_for_bit(uninterrupted, tmp_path, d
         cmd = [str(SOLVER), str(run), "--quiet", "--checkpoint-every", "0"]
         resume = [str(SOLVER), str(run), "--quiet", "--resume"]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    stop_mid_run(proc, run, sig)
+    signal_mid_run(proc, run, sig)
     err = proc.stderr.read()
     assert proc.returncode == 128 + sig, (proc.returncode, err)
     lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("warning: ")]
