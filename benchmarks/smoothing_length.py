@@ -6,7 +6,10 @@ still-water test's 2% of sqrt(gH) and the worst layer pressure error against its
 validator's warning for smaller values.
 
     python -m benchmarks.smoothing_length [--dx 0.02] [--coef-h 0.92 1.0 1.1 1.2 1.4]
-        [--kernels wendland cubic]"""
+        [--kernels wendland cubic]
+    python -m benchmarks.smoothing_length --moments
+        the compiled kernels' lattice sums instead (no run): sum V W (partition of unity,
+        1) and the first moment sum V x dW/dx (-1 for an exact linear gradient)"""
 from __future__ import annotations
 
 import argparse
@@ -45,12 +48,34 @@ def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0) -> di
                 worst=float(np.max(np.abs(errs))), wall=time.perf_counter() - t0, failed=failed)
 
 
+def lattice_moments(coef_hs: list[float]) -> None:
+    from sphflume import _core
+    from sphflume.layout import KERNELS
+    dx = 1.0
+    i = np.arange(-8, 9)
+    X, Z = np.meshgrid(i * dx, i * dx)
+    x, z = X.ravel(), Z.ravel()
+    print("| kernel | " + " | ".join(f"h = {c * np.sqrt(2):.2f} dx" for c in coef_hs) + " |")
+    print("|---|" + "---|" * len(coef_hs))
+    for name in KERNELS:
+        cells = []
+        for c in coef_hs:
+            w, f = _core.sph_kernel(KERNELS[name], c * np.sqrt(2) * dx, np.hypot(x, z))
+            cells.append(f"{dx * dx * w.sum():.4f} / {dx * dx * np.sum(f * x * x):.4f}")
+        print(f"| {name} | " + " | ".join(cells) + " |")
+    print("(each cell: sum V W / sum V x dW/dx on the square lattice)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, default=0.02)
     ap.add_argument("--coef-h", type=float, nargs="+", default=[0.92, 1.0, 1.1, 1.2, 1.4])
     ap.add_argument("--kernels", nargs="+", default=["wendland", "cubic"])
+    ap.add_argument("--moments", action="store_true", help="print the kernels' lattice sums and stop")
     args = ap.parse_args()
+    if args.moments:
+        lattice_moments(args.coef_h)
+        return
     print(f"still water 1 m deep, dx = {args.dx:g}, DBC, alpha = 0.1, 2 s; bounds: peak < 0.02 sqrt(gH), "
           "worst layer < 0.03")
     print("| kernel | coef_h | h/dx | peak speed / sqrt(gH) | worst layer error | holds | wall [s] |")
