@@ -104,6 +104,7 @@ py.install_sources(
     'python/sphflume/cli.py',
     'python/sphflume/body_analysis.py',
     'python/sphflume/runfile.py',
+    'python/sphflume/sweep.py',
     'python/sphflume/standalone.py',
     'python/sphflume/stability.py',
   ),

@@ -8,6 +8,7 @@
     sphflume solve RUN.h5 [--resume]                      run it with sphflume-solve (no Python at run time)
     sphflume kernels CASE.toml [-o DIR] [--dx DX] [...]   the case with each kernel, records overlaid
     sphflume check CASE.toml [overrides]
+    sphflume sweep CASE.toml --vary FIELD=V1,V2,... [--vary ...]   cases on Dask, summary.csv/h5
 
 Exit status: 0 success, 2 invalid input (the message names the field and the
 value), 3 the simulation failed numerically (the file keeps every snapshot up to
@@ -95,6 +96,17 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--kernels", default="gaussian,cubic,wendland", help="comma-separated kernels to run")
     k.add_argument("--overwrite", action="store_true", help="replace existing runs (default: reuse them)")
     k.add_argument("--no-progress", action="store_true", help="no progress bar")
+    sw = sub.add_parser("sweep", help="the cross product of --vary values, each case run on Dask; summary.csv/h5")
+    _add_case_args(sw)
+    sw.add_argument("--vary", action="append", metavar="FIELD=V1,V2,...|start:stop:count", default=[],
+                    help="a case field and its values (repeat for a cross product), e.g. "
+                         "--vary wavemaker.period=0.6:1.4:9 --vary body[0].corner_radius=0,0.02")
+    sw.add_argument("-o", "--output-dir", help="directory for the runs and the summary (default: runs/sweep_<case>)")
+    sw.add_argument("--workers", type=int, help="Dask workers on this machine (default: cores used once)")
+    sw.add_argument("--threads", type=int, help="OpenMP threads per run (default: cores / workers)")
+    sw.add_argument("--scheduler", metavar="ADDRESS", help="submit to an existing Dask scheduler (e.g. one "
+                    "started by dask-jobqueue on a SLURM/PBS cluster) instead of a LocalCluster")
+    sw.add_argument("--dry-run", action="store_true", help="validate and list the cases, run nothing")
     pl = sub.add_parser("plot", help="draw snapshots and energy history of a run file as PNG")
     pl.add_argument("run_file", help="an OUT.h5 written by 'sphflume run'")
     pl.add_argument("--field", choices=("p", "speed"), default="p", help="colour particles by this")
@@ -161,6 +173,28 @@ def _print_body_summary(run_file: Path, incident: Path | None = None) -> None:
               f"({p.x:.3f}, {p.z:.3f}) m: {p.where}")
 
 
+def _run_sweep(args: argparse.Namespace) -> int:
+    from .errors import CaseError
+    from .sweep import build_sweep, run_sweep
+    if args.workers is not None and args.workers < 1:
+        raise CaseError(f"--workers: must be >= 1, got {args.workers}")
+    if args.scheduler and (args.workers or args.threads):
+        raise CaseError("--scheduler with --workers/--threads: the cluster's own workers run the cases")
+    from .case import load_case
+    name = load_case(args.case, _overrides(args)).case.name
+    outdir = Path(args.output_dir) if args.output_dir else Path("runs") / f"sweep_{name}"
+    _writable(outdir, "--output-dir")
+    sweep = build_sweep(args.case, args.vary, _overrides(args), outdir)   # every case validated first
+    for sc in sweep.cases:
+        print(f"  {sc.name}: {', '.join(f'{k}={v}' for k, v in sc.values.items())}")
+    if args.dry_run:
+        print(f"{len(sweep.cases)} cases + {len(sweep.companions)} companion runs valid; nothing run (--dry-run)")
+        return 0
+    rows = run_sweep(sweep, workers=args.workers, threads=args.threads, scheduler=args.scheduler)
+    failed = [r for r in rows if r["status"] != "completed"]
+    return EXIT_NUMERICS if failed else 0
+
+
 def _run_kernels(args: argparse.Namespace) -> int:
     from .case import load_case
     from .errors import CaseError
@@ -224,6 +258,8 @@ def main(argv: list[str] | None = None) -> int:
             return 0
         if args.command == "kernels":
             return _run_kernels(args)
+        if args.command == "sweep":
+            return _run_sweep(args)
         if args.command == "analyse":
             run_file = Path(args.run_file)
             incident = Path(args.incident) if args.incident else None
