@@ -67,7 +67,7 @@ def parse_vary(spec: str) -> tuple[str, list[str]]:
             raise CaseError(f"--vary {spec!r}: start:stop:count needs two numbers and a whole count") from None
         if n < 1 or not (math.isfinite(a) and math.isfinite(b)):
             raise CaseError(f"--vary {spec!r}: count must be >= 1 and start, stop finite")
-        return key, [repr(float(v)) for v in np.linspace(a, b, n)]
+        return key, [f"{float(v):.12g}" for v in np.linspace(a, b, n)]
     values = [v.strip() for v in text.split(",")]
     if any(not v for v in values):
         raise CaseError(f"--vary {spec!r}: an empty value")
