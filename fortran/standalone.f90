@@ -72,7 +72,7 @@ program sphflume_solve
   integer, allocatable :: fid(:), bid(:), ip(:), body_row(:)
   character(len=128), allocatable :: gauge_names(:), body_names(:)
   real(dp) :: t, dt, t_end, snap_dt, sample_dt, gauge_dt, body_dt, next_snap, next_sample, next_gauge, next_body
-  real(dp) :: target, t0, eps, info(NINFO), wall_start, wall_ckpt, progress_next
+  real(dp) :: target, t0, eps, info(NINFO), wall_start, wall_ckpt, progress_next, t_resume
   integer(8) :: clock0, clock_rate, clock_now
   logical :: has_gauges, has_bodies
 
@@ -84,14 +84,18 @@ program sphflume_solve
     call usage_error(trim(run_path) // ' has no /solver group (write it with: sphflume prepare)')
   call h5gopen_f(file, 'solver', solver, err)
   call read_solver_input()
+  wall_start = 0   ! the wall time already spent: restored from a checkpoint on --resume
   if (resume) call restore_checkpoint()
 
   allocate (dtlog(MAX_STEPS))
   eps = 1.0e-12_dp * max(1.0_dp, t_end)
   call system_clock(clock0, clock_rate)
-  wall_start = 0
-  wall_ckpt = 0
+  wall_ckpt = wall_start
+  t_resume = t
   progress_next = 0.1_dp
+  do while (progress_next <= t / t_end + 1.0e-12_dp)
+    progress_next = progress_next + 0.1_dp
+  end do
   call write_attr_string(file, 'status', 'running')
   call install_stop_handlers()
 
@@ -397,8 +401,9 @@ contains
     real(dp) :: el, eta
     if (quiet) return
     if (t / t_end + 1.0e-12_dp < progress_next .and. t < t_end) return
-    el = wall_seconds()
-    eta = merge(el * (t_end - t) / max(t, 1.0e-30_dp), 0.0_dp, t > 0)
+    ! from the rate since this process started (a resumed run's earlier rate may differ)
+    el = wall_seconds() - wall_start
+    eta = merge(el * (t_end - t) / max(t - t_resume, 1.0e-30_dp), 0.0_dp, t > t_resume)
     write (output_unit, '(f6.1, a, es11.4, a, es11.4, a, i0, a, es9.2, a, f0.0, a)') 100 * t / t_end, &
       '%  t = ', t, ' / ', t_end, ' s  steps ', step, '  dt ', dt, '  ETA ', eta, ' s'
     flush (output_unit)

@@ -112,8 +112,12 @@ def test_killed_run_resumes_to_the_same_state(tmp_path):
     with h5py.File(killed, "r") as f:
         n_before = f["snapshots/time"].shape[0]
     assert n_before >= 2
+    with h5py.File(killed.with_name(killed.name + ".checkpoint"), "r") as ck:
+        wall_before = float(ck["clock"][-1])
     assert solve(killed, "--resume").wait() == 0
     assert read_status(killed) == "completed"
+    with h5py.File(killed, "r") as f:   # the wall time spent before the kill is counted
+        assert float(f.attrs["wall_seconds"]) >= wall_before > 0
     a, b = records(whole), records(killed)
     for name in a:
         np.testing.assert_array_equal(b[name], a[name], err_msg=name)

@@ -41,8 +41,8 @@ def _first_records(writer: RunWriter, sim: Simulation) -> None:
 class Progress:
     """One-line progress bar with ETA on a terminal; a line per 10% otherwise."""
 
-    def __init__(self, t_end: float, enabled: bool, stream=sys.stderr):
-        self.t_end, self.enabled, self.stream = t_end, enabled, stream
+    def __init__(self, t_end: float, enabled: bool, stream=sys.stderr, t_start: float = 0.0):
+        self.t_end, self.enabled, self.stream, self.t_start = t_end, enabled, stream, t_start
         self.start = wallclock.perf_counter()
         self.tty = enabled and hasattr(stream, "isatty") and stream.isatty()
         self.last_decile = -1
@@ -52,7 +52,9 @@ class Progress:
             return
         frac = min(max(t / self.t_end, 0.0), 1.0)
         el = wallclock.perf_counter() - self.start
-        eta = el * (1 - frac) / frac if frac > 0 else math.nan
+        # from the rate since this run (or resume) started
+        done = t - self.t_start
+        eta = el * (self.t_end - t) / done if done > 0 else math.nan
         eta_s = "--:--" if not math.isfinite(eta) else f"{int(eta) // 60:d}:{int(eta) % 60:02d}"
         bar = "#" * int(30 * frac) + "-" * (30 - int(30 * frac))
         line = f"[{bar}] {100 * frac:5.1f}%  t = {t:.4g}/{self.t_end:.4g} s  steps {steps}  dt {dt:.2e}  ETA {eta_s}"
@@ -124,7 +126,7 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: 
         _first_records(writer, sim)
     t_end = case.time.t_end
     show = case.output.progress if progress is None else progress
-    bar = Progress(t_end, show)
+    bar = Progress(t_end, show, t_start=sim.t)
     start = wallclock.perf_counter()
     last_checkpoint = start
     stop = _StopRequest()
