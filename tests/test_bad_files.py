@@ -191,3 +191,14 @@ def test_solver_written_status_is_read(good_run, tmp_path):
         f.attrs["message"] = np.bytes_(b"interrupted by SIGTERM")
     attrs = check_run_file(p)
     assert attrs["status"] == "interrupted" and attrs["message"] == "interrupted by SIGTERM"
+
+
+def test_resume_of_a_completed_run_is_refused(good_run, tmp_path):
+    # a completed run has no checkpoint any more: --resume must not start it again from t = 0
+    p = tmp_path / "done.h5"
+    shutil.copy(good_run, p)
+    case = tmp_path / "case.toml"
+    with h5py.File(p) as f:
+        case.write_text(f.attrs["case_toml"])
+    msg = assert_rejected(["run", str(case), "-o", str(p), "--resume"], tmp_path, "--resume")
+    assert "already completed" in msg

@@ -284,8 +284,9 @@ def main(argv: list[str] | None = None) -> int:
             attrs = check_run_file(run_file, need_solver_input=True)
             if args.checkpoint_every is not None and args.checkpoint_every < 0:
                 raise CaseError(f"--checkpoint-every: must be >= 0 seconds, got {args.checkpoint_every:g}")
-            if str(attrs["status"]) == "completed" and not args.resume:
-                raise CaseError(f"run_file: {str(run_file)!r} has already completed (prepare it again to rerun)")
+            if str(attrs["status"]) == "completed":
+                raise CaseError(f"run_file: {str(run_file)!r} has already completed; nothing to "
+                                f"{'resume' if args.resume else 'run'} (prepare it again to rerun)")
             _writable(run_file.parent, "run_file")
             code = run_solver(run_file, resume=args.resume, checkpoint_every=args.checkpoint_every,
                               threads=args.threads)
@@ -309,6 +310,10 @@ def main(argv: list[str] | None = None) -> int:
             raise CaseError("--resume and --overwrite: choose one (continue the run, or start it again)")
         if resume and not out.exists():
             raise CaseError(f"--resume: {str(out)!r} does not exist; there is nothing to resume")
+        if resume:
+            from .runfile import check_run_file
+            if check_run_file(out, "--output")["status"] == "completed":
+                raise CaseError(f"--resume: {str(out)!r} has already completed; there is nothing to resume")
         if out.exists() and not args.overwrite and not resume:
             raise CaseError(f"output: {str(out)!r} exists; pass --overwrite to replace it or --resume to continue it")
         if args.command == "prepare":
