@@ -24,7 +24,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from .case import Case, load_case, parse_override
+from .case import load_case, parse_override
 from .errors import CaseError
 
 SUMMARY_FIELDS = ("index", "name", "status", "message", "values", "wave_period", "wave_height", "kh",
@@ -39,8 +39,7 @@ class SweepCase:
     values: dict[str, str]            # field -> value as given on the command line
     overrides: list[str]              # base overrides + the varied values
     run_file: Path
-    companion_key: str | None = None  # cases sharing it share a companion run
-    companion_file: Path | None = None
+    companion_file: Path | None = None   # shared by the cases that differ only in body fields
 
 
 @dataclass
@@ -103,7 +102,7 @@ def build_sweep(case_file: str | Path, varies: list[str], base: list[str], outdi
             key = json.dumps([o for o in overrides if not _is_body_field(o.split("=", 1)[0])])
             if key not in sweep.companions:
                 sweep.companions[key] = (json.loads(key), outdir / f"{stem}_incident_{len(sweep.companions):03d}.h5")
-            sc.companion_key, sc.companion_file = key, sweep.companions[key][1]
+            sc.companion_file = sweep.companions[key][1]
         sweep.cases.append(sc)
     return sweep
 
