@@ -1,9 +1,10 @@
 """Active absorption at the paddle: the incident wave near the paddle while a
 reflection comes back, with and without `wavemaker.absorbing`.
 
-    python -m benchmarks.absorbing_paddle wall [--dx 0.01]
+    python -m benchmarks.absorbing_paddle wall [--dx 0.01] [--length 1.5] [--t-end 8.4]
         the test flume (h = 0.15 m, T = 0.8 s, H = 0.03 m) with a reflecting far wall
-        at 2.25 m instead of its damping zone, 10 s; the suite runs the absorbing half
+        at 1.5 m instead of its damping zone, 8.4 s; the suite runs the absorbing half
+        (session 5's table: --length 2.25 --t-end 10)
     python -m benchmarks.absorbing_paddle box [--dx 0.02] [--periods 20]
         issue 11's check: the breakwater flume with the box fixed (dof = "none") 2 m from
         the flap, reflecting the waves for 20 periods; incident height at one
@@ -26,14 +27,16 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "out"
 
 
-def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, start: float) -> list[tuple]:
+def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, start: float,
+                step: float | None = None) -> list[tuple]:
+    """Incident and reflected height over two-period windows starting every `step` (T)."""
     from sphflume.wave_analysis import reflection_two_gauges
     from sphflume.waves import wavenumber
     with h5py.File(path) as f:
         x1, x2 = f["gauges"][g1].attrs["x"], f["gauges"][g2].attrs["x"]
         t, e1, e2 = f["gauges"][g1]["time"][:], f["gauges"][g1]["eta"][:], f["gauges"][g2]["eta"][:]
     rows = []
-    for lo in np.arange(start, t[-1] - 2 * T + 1e-9, T):
+    for lo in np.arange(start, t[-1] - 2 * T + 1e-9, step or T):
         s = (t >= lo) & (t < lo + 2 * T)
         a_i, a_r, _ = reflection_two_gauges(t[s], e1[s], e2[s], x2 - x1, wavenumber(T, depth), T)
         rows.append((float(lo), 2 * a_i / H, 2 * a_r / H))
@@ -41,7 +44,7 @@ def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, 
 
 
 def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, float]], tag: str, start: float,
-             paddles: tuple[bool, ...] = (False, True)):
+             paddles: tuple[bool, ...] = (False, True), step_periods: float = 1.0):
     """Run the plain and/or absorbing paddle (each may run in its own process; the
     wall time is stored in the run file), then tabulate whichever files exist."""
     from sphflume.case import Gauge, load_case
@@ -69,7 +72,8 @@ def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, flo
         if not complete:
             continue
         T, depth, H = case.wavemaker.period, case.still_water_level, case.wave_height
-        results[absorbing] = (split_table(out, extra_gauges[0][0], extra_gauges[1][0], H, T, depth, start), wall)
+        results[absorbing] = (split_table(out, extra_gauges[0][0], extra_gauges[1][0], H, T, depth, start,
+                                          step_periods * T), wall)
     if len(results) < 2:
         print(f"results so far: {sorted(results)} (False = plain, True = absorbing); run the other paddle too")
         return
@@ -85,6 +89,8 @@ def main() -> None:
     ap.add_argument("which", choices=("wall", "box"))
     ap.add_argument("--dx", type=float)
     ap.add_argument("--periods", type=float, default=20.0)
+    ap.add_argument("--length", type=float, default=1.5, help="wall: flume length, m")
+    ap.add_argument("--t-end", type=float, default=8.4, help="wall: simulated time, s")
     ap.add_argument("--paddle", choices=("plain", "absorbing", "both", "none"), default="both",
                     help="which paddle to run now (two processes with OMP_NUM_THREADS=1 use both cores "
                          "better than one after the other); 'none' only tabulates existing runs")
@@ -92,8 +98,10 @@ def main() -> None:
     paddles = {"plain": (False,), "absorbing": (True,), "both": (False, True), "none": ()}[args.paddle]
     if args.which == "wall":
         dx = args.dx or 0.01
-        run_pair([f"resolution.dx={dx}", 'absorber.type="none"', "time.t_end=10.0"],
-                 ROOT / "cases" / "test_flume.toml", [("g1", 0.5), ("g2", 0.65)], "wall", 2.0, paddles)
+        run_pair([f"resolution.dx={dx}", 'absorber.type="none"', f"time.t_end={args.t_end}",
+                  f"tank.length={args.length}", f"water[0].width={args.length}"],
+                 ROOT / "cases" / "test_flume.toml", [("g1", 0.5), ("g2", 0.65)], f"wall_{args.length:g}", 2.4, paddles,
+                 step_periods=0.5)
     else:
         dx = args.dx or 0.02
         t_end = 2 * 0.87 + args.periods * 0.87

@@ -46,12 +46,17 @@ def test_shallow_water_limit_is_the_riemann_absorber():
     assert co["two_cos_kd"] == pytest.approx(2.0)
 
 
+FLUME = 1.5     # m, the far wall: the wall's wave is back at the paddle at ~4 s (c_g = 0.75 m/s)
+T_END = 8.4     # s: two two-period windows after the paddle's re-reflection has reached the gauges
+
+
 def incident_heights(absorbing: bool, tmp_path):
-    """Test flume (h = 0.15 m, T = 0.8 s, H = 0.03 m) at dx = 0.01 with a reflecting
-    far wall instead of the damping zone; incident height from the two-gauge split at
-    0.5 and 0.65 m in successive two-period windows."""
+    """Test flume (h = 0.15 m, T = 0.8 s, H = 0.03 m) at dx = 0.01, shortened to 1.5 m
+    with a reflecting far wall instead of the damping zone; incident height from the
+    two-gauge split at 0.5 and 0.65 m in two-period windows every half period."""
     case = load_case(ROOT / "cases" / "test_flume.toml", [
-        "output.progress=false", "resolution.dx=0.01", 'absorber.type="none"', "time.t_end=10.0",
+        "output.progress=false", "resolution.dx=0.01", 'absorber.type="none"', f"time.t_end={T_END}",
+        f"tank.length={FLUME}", f"water[0].width={FLUME}",
         f"wavemaker.absorbing={'true' if absorbing else 'false'}", 'gauge[0].name="g1"', "gauge[0].x=0.5"])
     case.gauges.append(Gauge(name="g2", x=0.65))
     out = run_case(case, tmp_path / f"absorbing_{absorbing}.h5", progress=False).path
@@ -60,7 +65,7 @@ def incident_heights(absorbing: bool, tmp_path):
         t, e1, e2 = f["gauges/g1/time"][:], f["gauges/g1/eta"][:], f["gauges/g2/eta"][:]
     k = waves.wavenumber(T, h)
     rows = []
-    for lo in np.arange(2.0, 10.0 - 2 * T + 1e-9, T):
+    for lo in np.arange(2.4, T_END - 2 * T + 1e-9, T / 2):
         s = (t >= lo) & (t < lo + 2 * T)
         a_i, a_r, _ = reflection_two_gauges(t[s], e1[s], e2[s], 0.15, k, T)
         rows.append((lo, 2 * a_i / H, 2 * a_r / H))
@@ -69,18 +74,20 @@ def incident_heights(absorbing: bool, tmp_path):
 
 @pytest.mark.slow
 def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
-    """The reflection off the far wall is back at the gauges from ~6 s. Before it, the
-    incident height is that of the paddle (0.93-0.95 H at this H/dx = 3). After it, an
-    absorbing paddle keeps the incident wave within 10% of that (measured: 0.878-0.894 H
-    in the windows checked here, 6% below the 0.936 H before); a plain paddle re-reflects
-    the wall's wave and the incident height swings to 0.50-0.70 H
-    (python -m benchmarks.absorbing_paddle wall runs both). 10% is the
+    """Linear group speed 0.75 m/s: the ramped wave (2 periods) is at the gauges by
+    ~2.4 s, off the wall at 2 s, back at the paddle at 4 s and, re-reflected by a
+    plain paddle, at the gauges from ~4.7 s. "Before" is the windows that end by 4.7 s
+    (incident height that of the paddle); "after" the windows from 5.6 s on. An
+    absorbing paddle keeps the incident wave within 10% of "before"; a plain paddle
+    re-reflects the wall's wave and the incident height swings away from it
+    (`python -m benchmarks.absorbing_paddle wall` runs both; measured, before / after:
+    absorbing 0.999-1.003 / 1.045-1.063 H, plain 0.984-0.988 / 0.533-0.623 H). 10% is the
     absorber's first-order error at the gauge gap (the correction's own near field is
     left out) plus the split's noise on two periods."""
     rows = incident_heights(True, tmp_path)
-    before = [h for lo, h, _ in rows if lo + 1.6 <= 5.2]
-    after = [h for lo, h, _ in rows if lo >= 7.5]
-    assert before and after
+    before = [h for lo, h, _ in rows if lo + 1.6 <= 4.7]
+    after = [h for lo, h, _ in rows if lo >= 5.6]
+    assert len(before) >= 2 and len(after) >= 2, rows
     ref = float(np.mean(before))
-    assert min(after) >= 0.9 * ref, (ref, after)
-    assert max(after) <= 1.1 * ref, (ref, after)
+    assert min(after) >= 0.9 * ref, (ref, rows)
+    assert max(after) <= 1.1 * ref, (ref, rows)

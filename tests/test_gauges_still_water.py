@@ -8,9 +8,9 @@ the filled one (case.still_water_level), so the reading must not carry the half-
 offset. Criterion (issue 11): |eta| <= 0.05 dx at every gauge at every sample. Measured
 with DBC (python -m benchmarks.still_water_gauges): 0.045 / 0.039 / 0.035 dx at
 dx = 0.02 / 0.01 / 0.005 for both depths (the residual is the lattice settling under the
-hydrostatic start); Monaghan-Kos walls 1.04-1.34 dx (1.15-1.17 dx at dx = 0.005). The finest dx
-runs the non-whole depth with DBC only, to keep the suite short (Monaghan-Kos walls,
-a strict xfail here at the coarser two, are in the benchmark's table).
+hydrostatic start); Monaghan-Kos walls 1.04-1.34 dx (1.15-1.17 dx at dx = 0.005). The suite
+runs dx = 0.02 and 0.01; dx = 0.005 (43 s on a slow 2-core machine, the same criterion
+at a finer lattice) is in the benchmark's table only, to keep the suite in its budget.
 """
 import pytest
 
@@ -35,7 +35,7 @@ def still_water_case(dx: float, depth: float, model: str):
 
 
 CASES = [(dx, depth, model) for model in ("dbc", "repulsive") for dx in (0.02, 0.01)
-         for depth in (0.2, 0.2075)] + [(0.005, 0.2075, "dbc")]
+         for depth in (0.2, 0.2075)]
 
 
 @pytest.mark.slow
