@@ -58,7 +58,7 @@ def assert_rejected(argv: list[str], d: Path, names: str) -> str:
     return lines[0]
 
 
-ALL_COMMANDS = ["run", "check", "prepare", "kernels", "plot", "analyse", "solve"]
+ALL_COMMANDS = ["run", "check", "prepare", "kernels", "sweep", "plot", "analyse", "solve"]
 GARBAGE_EXAMPLES = 25     # per command
 TRUNCATION_EXAMPLES = 20  # per command that reads a run file
 
@@ -76,7 +76,8 @@ def test_garbage_file_rejected(command):
             p = d / ("x.h5" if reads_run else "x.toml")
             p.write_bytes(content)
             argv = [command, str(p)] + (["-o", str(d / "out.h5")] if command in ("run", "prepare") else []) \
-                + (["-o", str(d / "k")] if command == "kernels" else [])
+                + (["-o", str(d / "k")] if command == "kernels" else []) \
+                + (["--vary", "physics.alpha=0.1,0.2", "-o", str(d / "k")] if command == "sweep" else [])
             before = tree(d)
             code, err = run_cli(argv)
             lines = [ln for ln in err.splitlines() if ln.strip()]
@@ -154,6 +155,15 @@ def test_analyse_without_body_and_solve_without_solver_input(good_run, tmp_path)
     (["plot", "RUN", "--count", "0"], "--count"),
     (["run", "CASE", "--incident", "DIR/none.h5", "-o", "DIR/o.h5"], "--incident"),
     (["analyse", "RUN", "--incident", "CASE"], "--incident"),
+    (["sweep", "CASE", "-o", "DIR/s"], "--vary"),
+    (["sweep", "CASE", "--vary", "physics.alphax=0.1,0.2", "-o", "DIR/s"], "physics.alphax"),
+    (["sweep", "CASE", "--vary", "physics.alpha=a,b", "-o", "DIR/s"], "physics.alpha"),
+    (["sweep", "CASE", "--vary", "physics.alpha=-1,0.1", "-o", "DIR/s"], "physics.alpha"),
+    (["sweep", "CASE", "--vary", "physics.alpha=0.1:0.2:0", "-o", "DIR/s"], "--vary"),
+    (["sweep", "CASE", "--vary", "physics.alpha", "-o", "DIR/s"], "--vary"),
+    (["sweep", "CASE", "--vary", "physics.alpha=0.1", "--workers", "0", "-o", "DIR/s"], "--workers"),
+    (["sweep", "CASE", "--vary", "physics.alpha=0.1", "--threads", "0", "-o", "DIR/s"], "--threads"),
+    (["sweep", "CASE", "--vary", "physics.alpha=0.1", "-o", "FILE/s"], "--output"),
 ])
 def test_bad_option_rejected(good_run, tmp_path, argv, names):
     case = tmp_path / "case.toml"
