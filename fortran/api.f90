@@ -168,3 +168,17 @@ subroutine sph_surface_elevation(n, x, z, vol, xg, h, kernel, swl, dz, eta)
   active = .true.
   eta = surface_elevation(n, x, z, vol, active, xg, h, kernel, swl, dz)
 end subroutine sph_surface_elevation
+
+!> The density the case's filter (Shepard or MLS) gives each fluid particle at this state.
+subroutine sph_density_filter(nf, fs, nb, bs, nrp, rp, nip, ip, rho_new)
+  use kinds, only: dp
+  use params, only: NRP_ => NRP, NIP_ => NIP
+  use stepper, only: filtered_density
+  implicit none
+  integer, intent(in) :: nf, nb, nrp, nip
+  real(dp), intent(in) :: fs(nf, 5), bs(nb, 15), rp(nrp)
+  integer, intent(in) :: ip(nip)
+  real(dp), intent(out) :: rho_new(nf)
+  if (nrp /= NRP_ .or. nip /= NIP_) error stop 'sph_density_filter: parameter layout differs between Python and Fortran'
+  call filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
+end subroutine sph_density_filter

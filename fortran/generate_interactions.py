@@ -14,6 +14,7 @@ XSPH = [(0, "plain"), (1, "xsph")]
 DELTA = [(0, "nodiff"), (1, "delta")]
 # kernel gradient correction is offered with repulsive walls, where truncated kernels need it
 KGC = {"dbc": [(0, "std")], "rep": [(0, "std"), (1, "kgc")]}
+FILTERS = [("shepard", "FILTER_SHEPARD"), ("mls", "FILTER_MLS")]
 
 HEAD = """!> The particle-pair loops, one specialised routine per kernel, viscosity,
 !> boundary model, XSPH on/off and density diffusion on/off, stamped out by the C preprocessor from the
@@ -24,13 +25,13 @@ HEAD = """!> The particle-pair loops, one specialised routine per kernel, viscos
 module interactions
   use kinds, only: dp
   use kernels, only: kernel_alpha, KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
-  use params, only: sim_params
+  use params, only: sim_params, FILTER_SHEPARD, FILTER_MLS
   use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS, HALF_ROWS
   use walls, only: repulsive_magnitude
   !$ use omp_lib, only: omp_get_thread_num, omp_get_num_threads
   implicit none
   private
-  public :: NACC, compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, compute_body_forces
+  public :: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, compute_body_forces
 
 #define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz
 #define KGC_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, l11, l12, l22
@@ -44,6 +45,9 @@ module interactions
   !> the symmetric sweeps split the particles into at most MAX_BLOCKS blocks to balance the
   !> threads; a particle's fixed cost counts as PARTICLE_COST candidate pairs
   integer, parameter :: MAX_BLOCKS = 4096, PARTICLE_COST = 8
+  !> the MLS filter falls back to Shepard where det A / (A11 A22 A33) is below this
+  !> (A close to singular: a particle with too few or collinear neighbours)
+  real(dp), parameter :: MLS_MIN_RATIO = 1.0e-3_dp
 
 contains
 
@@ -109,7 +113,8 @@ def main() -> None:
     end select
   end subroutine compute_kgc
 
-  subroutine compute_shepard(SHEPARD_ARGS)
+  !> Density re-initialisation by the filter in prm (Shepard or MLS) into rho_new(1:nact).
+  subroutine compute_density_filter(SHEPARD_ARGS)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nact, nf, nb
@@ -117,15 +122,16 @@ def main() -> None:
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
     real(dp), intent(in), dimension(nb) :: xb, zb, rhob
     real(dp), intent(out) :: rho_new(nf)
-    select case (prm%kernel * 10 + prm%boundary)""")
-    for name, kid, _ in KERNELS:
-        for bi, bname in BCS:
-            out.append(f"    case ({kid} * 10 + {bi})")
-            out.append(f"      call shepard_{name}_{bname}(SHEPARD_ARGS)")
+    select case (prm%filter * 100 + prm%kernel * 10 + prm%boundary)""")
+    for fname, fid in FILTERS:
+        for name, kid, _ in KERNELS:
+            for bi, bname in BCS:
+                out.append(f"    case ({fid} * 100 + {kid} * 10 + {bi})")
+                out.append(f"      call {fname}_{name}_{bname}(SHEPARD_ARGS)")
     out.append("""    case default
-      error stop 'interactions: unknown kernel/boundary combination'
+      error stop 'interactions: unknown density filter/kernel/boundary combination'
     end select
-  end subroutine compute_shepard
+  end subroutine compute_density_filter
 
   subroutine compute_boundary_continuity(BCONT_ARGS)
     type(grid_t), intent(in) :: g
@@ -185,8 +191,9 @@ def main() -> None:
                             out += [f"#undef {fl}" for fl in flags + ["MAIN_NAME", "SWEEP_NAME"]]
         for _, bc in BCS:
             out += [f"#define BC_{bc.upper()}", f"#define SHEPARD_NAME shepard_{name}_{bc}",
-                    '#include "shepard.inc"', f"#define KGC_NAME kgc_{name}_{bc}", '#include "kgc.inc"',
-                    f"#undef BC_{bc.upper()}", "#undef SHEPARD_NAME", "#undef KGC_NAME"]
+                    '#include "shepard.inc"', f"#define MLS_NAME mls_{name}_{bc}", '#include "mls.inc"',
+                    f"#define KGC_NAME kgc_{name}_{bc}", '#include "kgc.inc"',
+                    f"#undef BC_{bc.upper()}", "#undef SHEPARD_NAME", "#undef MLS_NAME", "#undef KGC_NAME"]
         for _, v in VISC:
             for _, bc in BCS:
                 flags = [f"VISC_{v.upper()}", f"BC_{bc.upper()}"]

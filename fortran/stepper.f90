@@ -2,7 +2,7 @@
 !> (docs/equations.md "Time stepping"), many steps per call.
 !>
 !> One step:
-!>   1. sort fluid by cell at r^n; Shepard filter when due;
+!>   1. sort fluid by cell at r^n; density filter (Shepard or MLS) when due;
 !>   2. rates at n: a^n, drho^n, XSPH correction; dt from the Monaghan-Kos force
 !>      and viscous limits of these rates;
 !>   3. half step: r^{n+1/2} = r^n + dt/2 (v^n + xsph^n), v^{n+1/2} = v^n + dt/2 a^n,
@@ -28,14 +28,14 @@ module stepper
   use walls, only: dbc_clamp_density
   use paddle, only: PADDLE_NONE, paddle_state, paddle_displacement
   use diagnostics, only: line_surface
-  use interactions, only: NACC, compute_rates, compute_shepard, compute_boundary_continuity, compute_kgc, &
+  use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
   !$ use omp_lib, only: omp_get_max_threads
   use bodies, only: NBODY_COLS, YX, YTH, YU, YOM, YSURGE, YPITCH, YFX, rigid_particle, sum_body_forces, &
                     body_accelerations
   implicit none
   private
-  public :: advance, sort_boundary, evaluate_rates
+  public :: advance, sort_boundary, evaluate_rates, filtered_density
   public :: NF_COLS, NB_COLS, NINFO, NPS
   public :: STATUS_DONE, STATUS_MAX_STEPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
 
@@ -171,7 +171,7 @@ contains
       end if
 
       if (prm%shepard_every > 0 .and. step > 0 .and. mod(step, max(prm%shepard_every, 1)) == 0) then
-        call compute_shepard(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
+        call compute_density_filter(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
                              bs(:, BX), bs(:, BZ), bs(:, BRHO), cstb, nf, nb, rhoh)
         fs(1:nact, FRHO) = rhoh(1:nact)
         info(INFO_SHEPARD) = info(INFO_SHEPARD) + 1
@@ -476,6 +476,40 @@ contains
     xsx(fid(1:nact)) = w(1:nact, 5)
     xsz(fid(1:nact)) = w(1:nact, 6)
   end subroutine evaluate_rates
+
+  !> The density the case's filter (Shepard or MLS, whatever its period) would give
+  !> each fluid particle at this state, in the caller's particle order; a particle
+  !> outside the domain keeps its density.
+  subroutine filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
+    integer, intent(in) :: nf, nb
+    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP)
+    integer, intent(in) :: ip(NIP)
+    real(dp), intent(out) :: rho_new(nf)
+    type(sim_params) :: prm
+    type(grid_t) :: g
+    real(dp), allocatable :: f(:, :), b(:, :), scratch(:), rho_sorted(:)
+    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:), sfill(:)
+    integer :: k, nact, i
+    prm = params_from_arrays(rp, ip)
+    g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
+    allocate (f, source=fs)
+    allocate (b, source=bs)
+    allocate (fid(nf), bid(nb), cellf(nf), cellb(nb), order(nf), scratch(max(nf, 1)), rho_sorted(nf))
+    allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1), sfill(0:g%ncell + 1))
+    fid = [(i, i = 1, nf)]
+    bid = [(i, i = 1, nb)]
+    call sort_boundary(g, nb, b, bid, cellb, cstb, sfill)
+    call sort_by_cell(g, nf, f(:, FX), f(:, FZ), cellf, cstf, order)
+    do k = 1, NF_COLS
+      call permute_real(nf, order, f(:, k), scratch)
+    end do
+    call permute_int(nf, order, fid)
+    nact = cstf(g%ncell) - 1
+    rho_sorted = f(:, FRHO)
+    call compute_density_filter(g, prm, nact, f(:, FX), f(:, FZ), f(:, FRHO), cellf, cstf, b(:, BX), b(:, BZ), &
+                                b(:, BRHO), cstb, nf, nb, rho_sorted)
+    rho_new(fid) = rho_sorted
+  end subroutine filtered_density
 
   !> Place every moving boundary particle at time t; vmax gets their largest speed.
   subroutine move_boundary(prm, nb, bs, t, xc, uc, vmax)

@@ -154,3 +154,32 @@ def repulsive(fluid, boundary, rp, c_fluid, ip_kernel):
     fx += np.sum(t * (u[:, None] - bu[None, :]), axis=1)
     fz += np.sum(t * (w[:, None] - bw[None, :]), axis=1)
     return fx, fz
+
+
+def density_filter(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, kernel_name: str, bc: str,
+                   method: str) -> np.ndarray:
+    """Shepard (rho_a = sum W / sum W/rho_b) or MLS (rho_a = sum rho_b V_b W^MLS_ab with
+    W^MLS = (beta . (1, x_ab, z_ab)) W, beta = A^-1 e_1, A = sum V_b W (1, x, z)(1, x, z)^T)
+    over fluid neighbours and, with DBC, boundary neighbours; brute force, with the
+    moment matrix solved by numpy, not by cofactors."""
+    h, m = rp[L.R_H], rp[L.R_MASS]
+    x, z, rho = fluid[:, L.FX], fluid[:, L.FZ], fluid[:, L.FRHO]
+    if bc == "dbc":
+        X, Z, R = (np.concatenate(v) for v in ((x, boundary[:, L.BX]), (z, boundary[:, L.BZ]),
+                                               (rho, boundary[:, L.BRHO])))
+    else:
+        X, Z, R = x, z, rho
+    dx = x[:, None] - X[None, :]
+    dz = z[:, None] - Z[None, :]
+    Wk, _ = kernel(kernel_name, np.sqrt(dx ** 2 + dz ** 2) / h, h)
+    V = m / R[None, :]
+    shepard = np.sum(m * Wk, axis=1) / np.sum(V * Wk, axis=1)
+    if method == "shepard":
+        return shepard
+    out = np.empty(len(x))
+    for a in range(len(x)):
+        P = np.stack([np.ones_like(dx[a]), dx[a], dz[a]])          # (3, n)
+        A = (P * (V[0] * Wk[a])) @ P.T
+        beta = np.linalg.solve(A, [1.0, 0.0, 0.0])
+        out[a] = np.sum(m * (beta @ P) * Wk[a])
+    return out

@@ -212,3 +212,16 @@ def test_resume_of_a_completed_run_is_refused(good_run, tmp_path):
         case.write_text(f.attrs["case_toml"])
     msg = assert_rejected(["run", str(case), "-o", str(p), "--resume"], tmp_path, "--resume")
     assert "already completed" in msg
+
+
+def test_layout_1_is_read_but_not_solved(good_run, tmp_path):
+    # layout 2 only added the density-filter slot to /solver/ip: a layout-1 run's records
+    # are still read (plot), but its solver input is refused with the remedy
+    p = tmp_path / "old.h5"
+    shutil.copy(good_run, p)
+    with h5py.File(p, "r+") as f:
+        f.attrs["layout_version"] = 1
+    code, err = run_cli(["plot", str(p)])
+    assert code == 0, err
+    msg = assert_rejected(["solve", str(p)], tmp_path, "run_file")
+    assert "prepare it again" in msg, msg

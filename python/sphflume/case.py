@@ -131,7 +131,10 @@ class Physics:
     kernel_correction: bool = _spec(
         False, bool, "kernel gradient correction (Bonet & Lok 1999, SPHysics's KGC); repulsive walls only",
         )
-    shepard_every: int = _spec(30, int, "Shepard density filter every N steps (0 = off)", ge=0, le=100000)
+    shepard_every: int = _spec(30, int, "the density filter's period in steps (0 = off)", ge=0, le=100000)
+    density_filter: str = _spec(
+        "shepard", str, "density re-initialisation every shepard_every steps: zeroth-order Shepard, "
+        "first-order MLS (Colagrossi & Landrini 2003), or none", choices=("shepard", "mls", "none"))
     rho0: float = _spec(1000.0, float, "reference density [kg/m^3]", gt=0.0)
     coef_sound: float = _spec(10.0, float, "c0 = coef_sound * sqrt(g * still-water depth)", gt=0.0, le=1000.0)
     gamma: float = _spec(7.0, float, "Tait exponent", gt=1.0, le=20.0)

@@ -135,6 +135,11 @@ class Simulation:
             self.fluid_state(), self.boundary_state(), self.bodies, self.rp, self.ip, 1 if xsph else 0)
         return dict(ax=ax, az=az, drho=drho, xsph_x=xsx, xsph_z=xsz, drho_boundary=drhob, body_force=bforce)
 
+    def filtered_density(self) -> np.ndarray:
+        """The density the case's filter (physics.density_filter) would give each fluid
+        particle at the current state, in the original particle order; nothing is changed."""
+        return _core.sph_density_filter(self.fluid_state(), self.boundary_state(), self.rp, self.ip)
+
     def failure_message(self, report: StepReport) -> str:
         info = report.info
         what = STATUS_TEXT.get(report.status, f"status {report.status}")

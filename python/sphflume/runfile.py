@@ -11,7 +11,10 @@ from .errors import CaseError
 
 # The run-file layout (output.py's docstring and the README's "Output layout"). Raise it
 # whenever a reader of an older file would misread a new one.
-LAYOUT_VERSION = 1
+# 2: /solver/ip gained the density-filter slot; the records are as in 1, so readers take
+# both (READABLE_LAYOUTS) and only the solver's input needs the current layout.
+LAYOUT_VERSION = 2
+READABLE_LAYOUTS = (1, 2)
 
 # statuses a run file can carry ("prepared": written by 'sphflume prepare', not yet solved)
 STATUSES = ("running", "completed", "failed", "interrupted", "prepared")
@@ -47,10 +50,12 @@ def check_run_file(path: str | Path, field: str = "run_file", need_solver_input:
     if version is None:
         raise CaseError(f"{label} was written before run files carried a layout version (this sphflume reads "
                         f"layout {LAYOUT_VERSION}); run the case again")
-    if int(version) != LAYOUT_VERSION:
+    if int(version) not in READABLE_LAYOUTS or (need_solver_input and int(version) != LAYOUT_VERSION):
         newer = "a newer" if int(version) > LAYOUT_VERSION else "an older"
-        raise CaseError(f"{label} has layout version {int(version)}, from {newer} sphflume (this one reads "
-                        f"layout {LAYOUT_VERSION})")
+        what = "solves" if need_solver_input else "reads"
+        layouts = LAYOUT_VERSION if need_solver_input else " and ".join(map(str, READABLE_LAYOUTS))
+        raise CaseError(f"{label} has layout version {int(version)}, from {newer} sphflume (this one {what} "
+                        f"layout {layouts})" + ("; prepare it again" if int(version) < LAYOUT_VERSION else ""))
     status = str(attrs.get("status", ""))
     if status not in STATUSES:
         raise CaseError(f"{label} has an unknown status {status!r}")
