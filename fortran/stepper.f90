@@ -103,7 +103,7 @@ contains
     integer :: nwork
     integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
-    logical :: dbc, clipped, moving, paddles, floating, absorbing
+    logical :: dbc, clipped, moving, paddles, floating, absorbing, wall_update
     real(dp) :: vpaddle
 
     prm = params_from_arrays(rp, ip)
@@ -177,7 +177,9 @@ contains
         info(INFO_SHEPARD) = info(INFO_SHEPARD) + 1
       end if
 
-      ! 2. rates at n
+      ! 2. rates at n; DBC wall densities advance on every dbc_every-th step only (Hughes &
+      ! Graham 2010, SPHysics's ndt_DBCPerform), else they stay as they are
+      wall_update = dbc .and. mod(step, prm%dbc_every) == 0
       call particle_terms(prm, nact, fs(:, FRHO), pof, csf, tnf)
       call particle_terms(prm, nb, bs(:, BRHO), pob, csb, tnb)
       if (prm%kgc /= 0) call compute_kgc(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
@@ -186,9 +188,9 @@ contains
                          pof, csf, tnf, cellf, cstf, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), bs(:, BRHO), &
                          pob, csb, tnb, bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, &
                          hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
-      if (dbc) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
-                                                cellb, fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), cstf, &
-                                                nf, drhob)
+      if (wall_update) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), &
+                                                        bs(:, BW), cellb, fs(:, FX), fs(:, FZ), fs(:, FU), &
+                                                        fs(:, FW), cstf, nf, drhob)
       if (first_nonfinite(nact, ax, az, drho) > 0) then
         call report_nonfinite(first_nonfinite(nact, ax, az, drho))
         exit
@@ -241,7 +243,7 @@ contains
         ys(:, YU:YOM) = ys(:, YU:YOM) + half * yacc(1:nbody, :)
       end if
       if (moving) call place_moving(t + half, ps(PS_XC) + half * ps(PS_UC))
-      if (dbc) then
+      if (wall_update) then
         do k = 1, nb
           rhobh(k) = dbc_clamp_density(bs(k, BRHO) + half * drhob(k), prm%rho0)
         end do
@@ -257,8 +259,8 @@ contains
                          bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), rhobh, pob, csb, tnb, &
                          bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, hrows, hfirst, &
                          hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
-      if (dbc) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
-                                                cellb, xh, zh, uh, wh, cstf, nf, drhob)
+      if (wall_update) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), &
+                                                        bs(:, BW), cellb, xh, zh, uh, wh, cstf, nf, drhob)
       if (first_nonfinite(nact, ax, az, drho) > 0) then
         if (floating) ys(:, YX:YOM) = yn
         call report_nonfinite(first_nonfinite(nact, ax, az, drho))
@@ -276,7 +278,7 @@ contains
         e = -drho(a) / rhoh(a)
         fs(a, FRHO) = fs(a, FRHO) * (2.0_dp - e * dt_step) / (2.0_dp + e * dt_step)
       end do
-      if (dbc) then
+      if (wall_update) then
         do k = 1, nb
           e = -drhob(k) / rhobh(k)
           bs(k, BRHO) = dbc_clamp_density(bs(k, BRHO) * (2.0_dp - e * dt_step) / (2.0_dp + e * dt_step), &

@@ -48,3 +48,41 @@ def test_force_grows_toward_the_wall_and_vanishes_beyond_2h():
     forces = [probe_force_along_floor(xs, f * case.h)[1][0] for f in (0.2, 0.6, 1.2, 1.8, 2.05)]
     assert all(a > b for a, b in zip(forces[:-2], forces[1:-1]))
     assert forces[-1] == 0.0
+
+
+def test_staggered_dbc_layout_is_two_offset_rows_outside_the_faces():
+    # boundary.dbc_layout = "staggered" (SPHysics 2D's box): rows dx/2 and dx outside each
+    # face, the outer one shifted by dx/2 along it; nothing inside the tank
+    case = make_case(tank={"length": 0.4, "height": 0.3}, water=[{"width": 0.4, "height": 0.2}],
+                     boundary={"dbc_layout": "staggered"})
+    dx = case.resolution.dx
+    b = build_scene(case).boundary
+    x, z = b[:, L.BX], b[:, L.BZ]
+    floor = (z < 0) & (x > 2 * dx) & (x < 0.4 - 2 * dx)
+    assert sorted(set(np.round(z[floor] / dx, 9))) == [-1.0, -0.5]
+    for depth, phase in ((-0.5, 0.5), (-1.0, 0.0)):          # x/dx mod 1 of each floor row
+        row = floor & np.isclose(z, depth * dx)
+        assert np.allclose(np.mod(x[row] / dx - phase + 0.5, 1.0), 0.5)
+        assert np.allclose(np.diff(np.sort(x[row])), dx)
+    left = (x < 0) & (z > 2 * dx)
+    assert sorted(set(np.round(x[left] / dx, 9))) == [-1.0, -0.5]
+    inside = (x > 0) & (x < 0.4) & (z > 0)
+    assert not inside.any()
+
+
+def test_dbc_update_every_n_steps_changes_wall_densities_only_on_those_steps():
+    # boundary.dbc_update_every = N (Hughes & Graham 2010): the wall densities advance on
+    # steps 0, N, 2N, ... and are left exactly as they are on the others; N = 1 is the
+    # plain DBC (every step). A small dam break, one step per call.
+    def wall_history(every: int, steps: int = 12):
+        case = make_case(tank={"length": 0.4, "height": 0.4}, water=[{"width": 0.2, "height": 0.3}],
+                         boundary={"dbc_update_every": every})
+        sim = Simulation(build_scene(case))
+        rho = [sim.boundary[:, L.BRHO].copy()]
+        for _ in range(steps):
+            sim.advance(1.0, max_steps=1)
+            rho.append(sim.boundary[:, L.BRHO].copy())
+        return [not np.array_equal(a, b) for a, b in zip(rho[:-1], rho[1:])]
+    changed = wall_history(4)
+    assert changed == [k % 4 == 0 for k in range(12)], changed
+    assert all(wall_history(1))

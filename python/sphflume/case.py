@@ -148,7 +148,13 @@ class Physics:
 class Boundary:
     model: str = _spec("dbc", str, "wall model: dynamic boundary particles or Monaghan-Kos repulsive",
                        choices=("dbc", "repulsive"))
-    layers: int = _spec(3, int, "DBC: layers of wall particles", ge=1, le=10)
+    layers: int = _spec(3, int, "DBC: layers of wall particles (lattice layout)", ge=1, le=10)
+    dbc_layout: str = _spec("lattice", str, "DBC tank walls: 'lattice' (layers rows at dx, continuing the "
+                            "fluid lattice) or 'staggered' (SPHysics 2D: two rows dx/2 apart, offset dx/2)",
+                            choices=("lattice", "staggered"))
+    dbc_update_every: int = _spec(1, int, "DBC: wall densities advance only every N steps (Hughes & Graham "
+                                  "2010; SPHysics's ndt_DBCPerform, 15 in its cases); 1 = every step",
+                                  ge=1, le=1000)
     spacing: float = _spec(0.5, float, "repulsive: wall-particle spacing as a fraction of dx", gt=0.0, le=2.0)
     k_perp: float = _spec(20.0, float, "repulsive: k of eps(u_perp) (paper: 20, SPHysics code: 40)",
                           ge=0.0, le=1000.0)

@@ -10,8 +10,9 @@ R_ABSORB_GAIN, R_ABSORB_CU, R_ABSORB_CX, R_ABSORB_TWO_COS, R_ABSORB_GAP, R_ABSOR
 N_REAL = 40
 
 # integer parameters (ip)
-I_KERNEL, I_VISC, I_BC, I_XSPH, I_SHEPARD, I_MAX_OUT, I_TENSILE, I_KGC, I_PADDLE, I_ABSORB, I_FILTER = range(11)
-N_INT = 11
+(I_KERNEL, I_VISC, I_BC, I_XSPH, I_SHEPARD, I_MAX_OUT, I_TENSILE, I_KGC, I_PADDLE, I_ABSORB, I_FILTER,
+ I_DBC_EVERY) = range(12)
+N_INT = 12
 PADDLE_TYPES = {"none": 0, "piston": 1, "flap": 2, "flap_offset": 2}
 
 KERNELS = {"gaussian": 1, "cubic": 2, "wendland": 3}

@@ -82,20 +82,27 @@ def _floor_behind_paddle(case: Case) -> int:
 
 
 def tank_dbc(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """DBC wall particles and, for each, whether it belongs to the left wall (the paddle)."""
-    dx, n = case.resolution.dx, case.boundary.layers
+    """DBC wall particles and, for each, whether it belongs to the left wall (the paddle).
+    "lattice": `layers` rows at spacing dx, continuing the fluid lattice. "staggered"
+    (SPHysics 2D's box): two rows dx/2 apart, dx/2 and dx outside the face, the outer
+    one shifted by dx/2 along the wall (twice the wall particles per unit area)."""
+    dx = case.resolution.dx
     Lx, Hz = case.tank.length, case.tank.height
     nx = int(round(Lx / dx))
     extra = _floor_behind_paddle(case)
+    if case.boundary.dbc_layout == "staggered":
+        rows = [(0.5 * dx, 0.0), (1.0 * dx, 0.5 * dx)]     # (distance outside the face, shift along it)
+    else:
+        rows = [((k + 0.5) * dx, 0.0) for k in range(case.boundary.layers)]
+    n = len(rows)   # floor rows reach n columns past each side wall (the corners)
     xs, zs, left = [], [], []
-    for k in range(n):
-        off = (k + 0.5) * dx
+    for off, shift in rows:
         # floor row k spans the corners too
-        xf = (np.arange(-n - extra, nx + n) + 0.5) * dx
+        xf = (np.arange(-n - extra, nx + n) + 0.5) * dx + shift
         xs.append(xf)
         zs.append(np.full_like(xf, -off))
         left.append(np.zeros(xf.size, bool))
-        zw = (np.arange(int(round(Hz / dx))) + 0.5) * dx
+        zw = (np.arange(int(round(Hz / dx))) + 0.5) * dx + shift
         xs += [np.full_like(zw, -off), np.full_like(zw, nx * dx + off)]
         zs += [zw, zw]
         left += [np.ones(zw.size, bool), np.zeros(zw.size, bool)]
@@ -399,6 +406,7 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
     ip[L.I_XSPH] = 1 if ph.xsph > 0 else 0
     ip[L.I_SHEPARD] = 0 if ph.density_filter == "none" else ph.shepard_every
     ip[L.I_FILTER] = L.DENSITY_FILTERS.get(ph.density_filter, L.DENSITY_FILTERS["shepard"])
+    ip[L.I_DBC_EVERY] = case.boundary.dbc_update_every
     ip[L.I_MAX_OUT] = int(case.time.max_out_fraction * fluid.shape[0])
     ip[L.I_TENSILE] = 1 if ph.kernel == "cubic" else 0
     ip[L.I_KGC] = 1 if ph.kernel_correction else 0

@@ -1,0 +1,92 @@
+"""Issue 18's diagnosis: which difference between SPHysics 2D's dam break and ours
+moves the surge front. Settings of the side-by-side comparison (h = 1.3 dx, i.e.
+resolution.coef_h = 0.92; c0 = 10 sqrt(g 2a) = 44.3 m/s; alpha = 0.3; XSPH 0.5;
+CFL 0.2; density filter every 30 steps), one row per isolated change, at each dx:
+
+    python -m benchmarks.dam_break_diagnosis [--dx 0.02 0.01] [--rows base mls none ...]
+        [--kernel wendland] [--threads N]
+
+Rows: base (Shepard), mls (the first-order filter, SPHysics's i_densityFilter = 2),
+none (no filter), cubic (the cubic spline instead of Wendland), walls (SPHysics's
+staggered DBC rows, boundary.dbc_layout = "staggered"), hg15 (wall densities advanced
+on every 15th step only, Hughes & Graham 2010, SPHysics's ndt_DBCPerform = 15),
+walls+hg15 (SPHysics's walls), mls+walls+hg15 (its filter and walls). Front RMS error in
+Z = x_front/a against Koshizuka & Oka (1996) for T <= 3.3, the share of the released
+potential energy lost to numerical dissipation by then, and the wall time;
+runs go to benchmarks/out/diagnosis/, and a row already run is read, not rerun."""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+REFERENCE = ROOT / "tests" / "reference" / "dambreak_front_koshizuka_oka_1996.csv"
+OUT = ROOT / "benchmarks" / "out" / "diagnosis"
+BASE = ["resolution.coef_h=0.92", "physics.coef_sound=10", "physics.alpha=0.3", "physics.xsph=0.5",
+        "time.cfl=0.2", "physics.shepard_every=30", 'physics.density_filter="shepard"',
+        "output.progress=false", "output.snapshot_every=0.1"]
+ROWS = {
+    "base": [],
+    "mls": ['physics.density_filter="mls"'],
+    "none": ['physics.density_filter="none"'],
+    "cubic": ['physics.kernel="cubic"'],
+    "walls": ['boundary.dbc_layout="staggered"'],
+    "mls+walls": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"'],
+    "hg15": ["boundary.dbc_update_every=15"],
+    "walls+hg15": ['boundary.dbc_layout="staggered"', "boundary.dbc_update_every=15"],
+    "mls+walls+hg15": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"',
+                       "boundary.dbc_update_every=15"],
+}
+
+
+def main() -> None:
+    from sphflume.case import load_case
+    from sphflume.diagnostics import front_rms_error
+    from sphflume.run import run_case
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dx", type=float, nargs="+", default=[0.02, 0.01])
+    ap.add_argument("--rows", nargs="+", default=list(ROWS), choices=list(ROWS))
+    ap.add_argument("--kernel", default="wendland", choices=("wendland", "cubic", "gaussian"))
+    args = ap.parse_args()
+    OUT.mkdir(parents=True, exist_ok=True)
+    t_end = 3.3 / np.sqrt(2 * 9.81) + 0.01
+    print("| row | dx | fluid N | front RMS(Z), T <= 3.3 | energy dissipated / potential released | wall [s] |")
+    print("|---|---|---|---|---|---|")
+    for dx in args.dx:
+        for row in args.rows:
+            case = load_case(ROOT / "cases" / "dam_break.toml",
+                             BASE + [f'physics.kernel="{args.kernel}"', f"resolution.dx={dx}",
+                                     f"time.t_end={t_end}"] + ROWS[row])
+            out = OUT / f"dam_break_{args.kernel}_{row}_{dx:g}.h5"
+            done = False
+            if out.exists():
+                with h5py.File(out, "r") as f:
+                    done = f.attrs.get("status") == "completed" and "benchmark_wall_s" in f.attrs
+            if not done:
+                t0 = time.perf_counter()
+                run_case(case, out, progress=False)
+                with h5py.File(out, "a") as f:
+                    f.attrs["benchmark_wall_s"] = time.perf_counter() - t0
+            with h5py.File(out, "r") as f:
+                wall = float(f.attrs["benchmark_wall_s"])
+                total, pot = f["series/total"][:], f["series/potential"][:]
+            # numerical friction: the share of the potential energy released by T = 3.3 that
+            # is no longer in the flow (kinetic + potential + elastic); inviscid flow keeps it all
+            lost = (total[0] - total[-1]) / (pot[0] - pot[-1])
+            rms = front_rms_error(out, REFERENCE, 1.0, 3.3)
+            print(f"| {row} | a/{1 / dx:.0f} | {case_fluid(case)} | {rms:.3f} | {lost:.3f} | {wall:.0f} |",
+                  flush=True)
+
+
+def case_fluid(case) -> int:
+    from sphflume.scene import build_scene
+    return int(build_scene(case).fluid.shape[0])
+
+
+if __name__ == "__main__":
+    main()
