@@ -10,7 +10,8 @@ Rows: base (Shepard), mls (the first-order filter, SPHysics's i_densityFilter = 
 none (no filter), cubic (the cubic spline instead of Wendland), walls (SPHysics's
 staggered DBC rows, boundary.dbc_layout = "staggered"), hg15 (wall densities advanced
 on every 15th step only, Hughes & Graham 2010, SPHysics's ndt_DBCPerform = 15),
-walls+hg15 (SPHysics's walls), mls+walls+hg15 (its filter and walls). Front RMS error in
+walls+hg15 (SPHysics's walls), mls+walls+hg15 (its filter and walls), pc (its
+predictor-corrector time stepping). Front RMS error in
 Z = x_front/a against Koshizuka & Oka (1996) for T <= 3.3, the share of the released
 potential energy lost to numerical dissipation by then, and the wall time;
 runs go to benchmarks/out/diagnosis/, and a row already run is read, not rerun."""
@@ -36,6 +37,7 @@ ROWS = {
     "cubic": ['physics.kernel="cubic"'],
     "walls": ['boundary.dbc_layout="staggered"'],
     "mls+walls": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"'],
+    "pc": ['time.scheme="predictor_corrector"'],
     "hg15": ["boundary.dbc_update_every=15"],
     "walls+hg15": ['boundary.dbc_layout="staggered"', "boundary.dbc_update_every=15"],
     "mls+walls+hg15": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"',

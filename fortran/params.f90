@@ -8,9 +8,9 @@ module params
   private
   public :: sim_params, params_from_arrays
   public :: NRP, NIP
-  public :: VISC_ARTIFICIAL, VISC_LAMINAR, BC_DBC, BC_REPULSIVE, FILTER_SHEPARD, FILTER_MLS
+  public :: VISC_ARTIFICIAL, VISC_LAMINAR, BC_DBC, BC_REPULSIVE, FILTER_SHEPARD, FILTER_MLS, SCHEME_SYMPLECTIC, SCHEME_PC
 
-  integer, parameter :: NRP = 40, NIP = 12
+  integer, parameter :: NRP = 40, NIP = 13
   integer, parameter :: VISC_ARTIFICIAL = 1, VISC_LAMINAR = 2
   integer, parameter :: BC_DBC = 1, BC_REPULSIVE = 2
 
@@ -27,9 +27,11 @@ module params
   ! integer parameter indices
   integer, parameter :: I_KERNEL = 1, I_VISC = 2, I_BC = 3, I_XSPH = 4, I_SHEPARD = 5, &
                         I_MAX_OUT = 6, I_TENSILE = 7, I_KGC = 8, I_PADDLE = 9, I_ABSORB = 10, &
-                        I_FILTER = 11, I_DBC_EVERY = 12
+                        I_FILTER = 11, I_DBC_EVERY = 12, I_SCHEME = 13
   ! density filters (ip(I_FILTER)); the period is ip(I_SHEPARD), 0 = off
   integer, parameter :: FILTER_SHEPARD = 1, FILTER_MLS = 2
+  ! time stepping (ip(I_SCHEME))
+  integer, parameter :: SCHEME_SYMPLECTIC = 1, SCHEME_PC = 2
 
   type :: sim_params
     real(dp) :: h, dx, mass, rho0, c0, gamma, b, gx, gz
@@ -40,7 +42,7 @@ module params
     real(dp) :: paddle_stroke, paddle_omega, paddle_ramp, hinge_x, hinge_z, damp_x0, damp_x1, damp_rate
     ! active absorption at the paddle (python/sphflume/waves.py absorption_coefficients)
     real(dp) :: absorb_gain, absorb_cu, absorb_cx, absorb_two_cos, absorb_gap, absorb_tau
-    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb, filter, dbc_every
+    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb, filter, dbc_every, scheme
   end type sim_params
 
 contains
@@ -101,6 +103,7 @@ contains
     prm%absorb = ip(I_ABSORB)
     prm%filter = ip(I_FILTER)
     prm%dbc_every = max(1, ip(I_DBC_EVERY))
+    prm%scheme = ip(I_SCHEME)
     ! only the repulsive-wall loops have a corrected variant
     prm%kgc = merge(ip(I_KGC), 0, prm%boundary == BC_REPULSIVE)
   end function params_from_arrays

@@ -22,7 +22,7 @@
 !> particles out of the domain, stops after the last good step.
 module stepper
   use kinds, only: dp
-  use params, only: sim_params, params_from_arrays, NRP, NIP, BC_DBC
+  use params, only: sim_params, params_from_arrays, NRP, NIP, BC_DBC, SCHEME_PC
   use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density
@@ -252,10 +252,10 @@ contains
         rhobh = bs(:, BRHO)
       end if
 
-      ! 4. rates at n+1/2
+      ! 4. rates at n+1/2 (the predictor-corrector moves particles with the XSPH velocity of n+1/2)
       if (prm%kgc /= 0) call compute_kgc(g, prm, nact, xh, zh, rhoh, cellf, cstf, bs(:, BX), bs(:, BZ), &
                                          rhobh, cstb, nf, nb, l11, l12, l22)
-      call compute_rates(.false., g, prm, nact, xh, zh, uh, wh, rhoh, pof, csf, tnf, cellf, cstf, &
+      call compute_rates(prm%scheme == SCHEME_PC, g, prm, nact, xh, zh, uh, wh, rhoh, pof, csf, tnf, cellf, cstf, &
                          bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), rhobh, pob, csb, tnb, &
                          bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, hrows, hfirst, &
                          hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
@@ -269,16 +269,34 @@ contains
       if (floating) call body_forces(xh, zh, uh, wh, rhoh, rhobh)
 
       ! 5. complete the step
-      !$omp parallel do schedule(static) private(e)
-      do a = 1, nact
-        fs(a, FU) = fs(a, FU) + dt_step * ax(a)
-        fs(a, FW) = fs(a, FW) + dt_step * az(a)
-        fs(a, FX) = xh(a) + half * fs(a, FU)
-        fs(a, FZ) = zh(a) + half * fs(a, FW)
-        e = -drho(a) / rhoh(a)
-        fs(a, FRHO) = fs(a, FRHO) * (2.0_dp - e * dt_step) / (2.0_dp + e * dt_step)
-      end do
-      if (wall_update) then
+      if (prm%scheme == SCHEME_PC) then
+        ! predictor-corrector (Monaghan 1989, SPHysics's default): every quantity advanced by
+        ! dt with its rate at n+1/2, positions with the predicted velocity plus XSPH at n+1/2
+        !$omp parallel do schedule(static)
+        do a = 1, nact
+          fs(a, FX) = fs(a, FX) + dt_step * (uh(a) + xsx(a))
+          fs(a, FZ) = fs(a, FZ) + dt_step * (wh(a) + xsz(a))
+          fs(a, FU) = fs(a, FU) + dt_step * ax(a)
+          fs(a, FW) = fs(a, FW) + dt_step * az(a)
+          fs(a, FRHO) = fs(a, FRHO) + dt_step * drho(a)
+        end do
+        if (wall_update) then
+          do k = 1, nb
+            bs(k, BRHO) = dbc_clamp_density(bs(k, BRHO) + dt_step * drhob(k), prm%rho0)
+          end do
+        end if
+      else
+        !$omp parallel do schedule(static) private(e)
+        do a = 1, nact
+          fs(a, FU) = fs(a, FU) + dt_step * ax(a)
+          fs(a, FW) = fs(a, FW) + dt_step * az(a)
+          fs(a, FX) = xh(a) + half * fs(a, FU)
+          fs(a, FZ) = zh(a) + half * fs(a, FW)
+          e = -drho(a) / rhoh(a)
+          fs(a, FRHO) = fs(a, FRHO) * (2.0_dp - e * dt_step) / (2.0_dp + e * dt_step)
+        end do
+      end if
+      if (wall_update .and. prm%scheme /= SCHEME_PC) then
         do k = 1, nb
           e = -drhob(k) / rhobh(k)
           bs(k, BRHO) = dbc_clamp_density(bs(k, BRHO) * (2.0_dp - e * dt_step) / (2.0_dp + e * dt_step), &

@@ -37,9 +37,13 @@ def test_dam_break_grid_is_stable(kernel, model, shepard):
         assert r.energy_rise < 0.005, r.energy_rise
 
 
-@pytest.mark.parametrize("override", ["time.cfl=0.5", "physics.coef_sound=5.0", "physics.coef_sound=30.0"])
+@pytest.mark.parametrize("override", ["time.cfl=0.5", "physics.coef_sound=5.0", "physics.coef_sound=30.0",
+                                      'time.scheme="predictor_corrector"',
+                                      'physics.density_filter="mls"', "boundary.dbc_update_every=15"])
 def test_dam_break_extremes_are_stable(override):
-    # the ends of the ranges (CFL up to 0.5, coef_sound 5 to 30)
+    # the ends of the ranges (CFL up to 0.5, coef_sound 5 to 30), and the SPHysics
+    # options (predictor-corrector, MLS filter, Hughes-Graham wall update): the energy bound
+    # is the grid's DBC one
     r = stress_run(dam([override, "time.t_end=0.45"], DX), override)
     assert r.stable, r.reason
     assert r.energy_rise < 0.005, r.energy_rise

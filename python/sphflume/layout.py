@@ -11,14 +11,15 @@ N_REAL = 40
 
 # integer parameters (ip)
 (I_KERNEL, I_VISC, I_BC, I_XSPH, I_SHEPARD, I_MAX_OUT, I_TENSILE, I_KGC, I_PADDLE, I_ABSORB, I_FILTER,
- I_DBC_EVERY) = range(12)
-N_INT = 12
+ I_DBC_EVERY, I_SCHEME) = range(13)
+N_INT = 13
 PADDLE_TYPES = {"none": 0, "piston": 1, "flap": 2, "flap_offset": 2}
 
 KERNELS = {"gaussian": 1, "cubic": 2, "wendland": 3}
 VISCOSITIES = {"artificial": 1, "laminar": 2}
 BOUNDARIES = {"dbc": 1, "repulsive": 2}
-DENSITY_FILTERS = {"shepard": 1, "mls": 2}   # "none": period ip[I_SHEPARD] = 0
+DENSITY_FILTERS = {"shepard": 1, "mls": 2}
+SCHEMES = {"symplectic": 1, "predictor_corrector": 2}   # "none": period ip[I_SHEPARD] = 0
 
 # fluid state columns
 FX, FZ, FU, FW, FRHO = range(5)

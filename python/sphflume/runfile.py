@@ -11,7 +11,7 @@ from .errors import CaseError
 
 # The run-file layout (output.py's docstring and the README's "Output layout"). Raise it
 # whenever a reader of an older file would misread a new one.
-# 2: /solver/ip gained the density-filter and DBC-update slots; the records are as in 1, so readers take
+# 2: /solver/ip gained the density-filter, DBC-update and time-scheme slots; the records are as in 1, so readers take
 # both (READABLE_LAYOUTS) and only the solver's input needs the current layout.
 LAYOUT_VERSION = 2
 READABLE_LAYOUTS = (1, 2)

@@ -407,6 +407,7 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
     ip[L.I_SHEPARD] = 0 if ph.density_filter == "none" else ph.shepard_every
     ip[L.I_FILTER] = L.DENSITY_FILTERS.get(ph.density_filter, L.DENSITY_FILTERS["shepard"])
     ip[L.I_DBC_EVERY] = case.boundary.dbc_update_every
+    ip[L.I_SCHEME] = L.SCHEMES[case.time.scheme]
     ip[L.I_MAX_OUT] = int(case.time.max_out_fraction * fluid.shape[0])
     ip[L.I_TENSILE] = 1 if ph.kernel == "cubic" else 0
     ip[L.I_KGC] = 1 if ph.kernel_correction else 0

@@ -1,0 +1,47 @@
+"""The time-stepping schemes (docs/equations.md, "Time stepping"): a lone particle
+in free fall follows the exact parabola under both (each is exact for constant
+acceleration, so any error is a wrong coefficient), and the two schemes agree on
+a dam break to within their O(dt^2) difference."""
+import numpy as np
+import pytest
+
+from sphflume import layout as L
+from sphflume.core import Simulation
+from sphflume.scene import build_scene
+
+from conftest import make_case
+
+
+@pytest.mark.parametrize("scheme", ["symplectic", "predictor_corrector"])
+def test_free_fall_is_exact(scheme):
+    case = make_case(tank={"length": 1.0, "height": 2.0}, water=[{"width": 0.1, "height": 0.1}],
+                     physics={"xsph": 0.5}, time={"scheme": scheme})
+    sc = build_scene(case)
+    # one particle, far from walls and alone (XSPH then has nothing to average)
+    sc.fluid = np.asfortranarray(np.array([[0.5, 1.5, 0.3, 0.0, case.physics.rho0]]))
+    sim = Simulation(sc)
+    x0, z0, u0 = 0.5, 1.5, 0.3
+    sim.advance(0.3)
+    t, g = sim.t, case.physics.gravity
+    f = sim.fluid
+    # round-off over ~300 steps of sums of O(1) numbers
+    assert f[0, L.FX] == pytest.approx(x0 + u0 * t, abs=1e-12)
+    assert f[0, L.FZ] == pytest.approx(z0 - 0.5 * g * t * t, abs=1e-11)
+    assert f[0, L.FW] == pytest.approx(-g * t, abs=1e-11)
+
+
+def test_schemes_agree_on_a_dam_break():
+    # both are second order; at a/25 to t = 0.3 s the surge front of the two agrees
+    # within dx/2 (measured: 0.21 dx, 1.658 against 1.667 m; the front is one particle's
+    # position, so a difference of a whole particle, dx, would be a different flow)
+    def front(scheme):
+        case = make_case(tank={"length": 4.0, "height": 3.0}, water=[{"width": 1.0, "height": 2.0}],
+                         resolution={"dx": 0.04}, physics={"alpha": 0.3}, time={"scheme": scheme})
+        sim = Simulation(build_scene(case))
+        rep = sim.advance(0.3)
+        assert not rep.failed, sim.failure_message(rep)
+        f = sim.fluid
+        return float(f[f[:, L.FZ] < 0.08, L.FX].max())
+    a, b = front("symplectic"), front("predictor_corrector")
+    assert abs(a - b) <= 0.5 * 0.04, (a, b)
+    assert a != b   # the choice reaches the stepper
