@@ -11,7 +11,8 @@ none (no filter), cubic (the cubic spline instead of Wendland), walls (SPHysics'
 staggered DBC rows, boundary.dbc_layout = "staggered"), hg15 (wall densities advanced
 on every 15th step only, Hughes & Graham 2010, SPHysics's ndt_DBCPerform = 15),
 walls+hg15 (SPHysics's walls), mls+walls+hg15 (its filter and walls), pc (its
-predictor-corrector time stepping). Front RMS error in
+predictor-corrector time stepping), float32 (positions rounded to single precision after
+every step, as SPHysics 2D keeps x and z: driven step by step from Python). Front RMS error in
 Z = x_front/a against Koshizuka & Oka (1996) for T <= 3.3, the share of the released
 potential energy lost to numerical dissipation by then, and the wall time;
 runs go to benchmarks/out/diagnosis/, and a row already run is read, not rerun."""
@@ -38,6 +39,7 @@ ROWS = {
     "walls": ['boundary.dbc_layout="staggered"'],
     "mls+walls": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"'],
     "pc": ['time.scheme="predictor_corrector"'],
+    "float32": [],
     "hg15": ["boundary.dbc_update_every=15"],
     "walls+hg15": ['boundary.dbc_layout="staggered"', "boundary.dbc_update_every=15"],
     "mls+walls+hg15": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"',
@@ -69,7 +71,9 @@ def main() -> None:
             if out.exists():
                 with h5py.File(out, "r") as f:
                     done = f.attrs.get("status") == "completed" and "benchmark_wall_s" in f.attrs
-            if not done:
+            if not done and row == "float32":
+                single_precision_positions(case, out)
+            elif not done:
                 t0 = time.perf_counter()
                 run_case(case, out, progress=False)
                 with h5py.File(out, "a") as f:
@@ -83,6 +87,37 @@ def main() -> None:
             rms = front_rms_error(out, REFERENCE, 1.0, 3.3)
             print(f"| {row} | a/{1 / dx:.0f} | {case_fluid(case)} | {rms:.3f} | {lost:.3f} | {wall:.0f} |",
                   flush=True)
+
+
+def single_precision_positions(case, out: Path, sample_every: float = 0.005) -> None:
+    """The case run one step per call, positions rounded to float32 after each step; the
+    front and energies sampled like the run file's series, stored in a small HDF5 file."""
+    from sphflume import layout as L
+    from sphflume.core import Simulation
+    from sphflume.scene import build_scene
+    sim = Simulation(build_scene(case))
+    t0 = time.perf_counter()
+    rows, next_t = [], 0.0
+    while sim.t < case.time.t_end - 1e-12:
+        if sim.t >= next_t - 1e-12:
+            act = sim.active_mask()
+            ke, pe, el = sim.energies()
+            rows.append((sim.t, float(sim.fluid[act, L.FX].max()), ke + pe + el, pe))
+            next_t += sample_every
+        rep = sim.advance(case.time.t_end, max_steps=1)
+        if rep.failed:
+            raise RuntimeError(sim.failure_message(rep))
+        f = sim.fluid
+        f[:, L.FX] = f[:, L.FX].astype(np.float32)
+        f[:, L.FZ] = f[:, L.FZ].astype(np.float32)
+    ke, pe, el = sim.energies()
+    rows.append((sim.t, float(sim.fluid[sim.active_mask(), L.FX].max()), ke + pe + el, pe))
+    a = np.array(rows)
+    with h5py.File(out, "w") as f:
+        for k, name in enumerate(("time", "front_x", "total", "potential")):
+            f[f"series/{name}"] = a[:, k]
+        f.attrs["status"] = "completed"
+        f.attrs["benchmark_wall_s"] = time.perf_counter() - t0
 
 
 def case_fluid(case) -> int:
