@@ -64,7 +64,7 @@
             xi = dxab * txb(k) + dzab * tzb(k)
             uperp = (uf(a) - ub(k)) * nxb(k) + (wf(a) - wb(k)) * nzb(k)
             fm = repulsive_magnitude(psi, xi, dbb(k), zf(a) - prm%swl_z, uperp, csf(a), h, prm%swl_depth, &
-                                     prm%c0, prm%kperp, prm%mk_coef)
+                                     prm%c0, prm%kperp, prm%mk_coef, prm%mk_reach, prm%mk_scaled)
             fk = KF(sqrt(r2) * hinv) * dbb(k) * r2 / (r2 + prm%eta2)
             sx = sx + fm * nxb(k) + wscale * fk * (uf(a) - ub(k))
             sz = sz + fm * nzb(k) + wscale * fk * (wf(a) - wb(k))

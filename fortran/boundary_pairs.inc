@@ -27,11 +27,36 @@
         do b = first(row), last(row)
           dxab = xa - xb(b)
           dzab = za - zb(b)
+          if (dbb(b) <= 0.0_dp) then
+            ! a pressure ghost (docs/equations.md, "Pressure ghosts"): the fluid lattice
+            ! continued behind the wall, at a's pressure extrapolated hydrostatically,
+            ! p_g = p_a - rho0 g.(r_a - r_g), a's density and sound speed and the wall's
+            ! velocity; none above a's free surface (p_g < 0). Pressure (with artificial
+            ! viscosity) and continuity, into the fluid pair sums, as a DBC particle would.
+            pg = poa * rhoa * rhoa - prm%rho0 * (prm%gx * dxab + prm%gz * dzab)
+            if (pg >= 0.0_dp) then
+              r2 = dxab * dxab + dzab * dzab
+              fk = KF(sqrt(r2) * hinv)
+              duab = ua - ub(b)
+              dwab = wa - wb(b)
+              vdr = duab * dxab + dwab * dzab
+              mu = h * vdr / (r2 + eta2)
+              press = poa + pg * rinva * rinva
+#ifdef VISC_ART
+              if (vdr < 0.0_dp) press = press - alpha * ca * mu * rinva
+#endif
+              sax = sax - press * fk * dxab
+              saz = saz - press * fk * dzab
+              sdrho = sdrho + fk * vdr
+              smu = max(smu, abs(mu))
+            end if
+            cycle
+          end if
           psi = dxab * nxb(b) + dzab * nzb(b)
           xi = dxab * txb(b) + dzab * tzb(b)
           uperp = (ua - ub(b)) * nxb(b) + (wa - wb(b)) * nzb(b)
           fm = repulsive_magnitude(psi, xi, dbb(b), za - prm%swl_z, uperp, ca, h, prm%swl_depth, &
-                                   prm%c0, prm%kperp, prm%mk_coef)
+                                   prm%c0, prm%kperp, prm%mk_coef, prm%mk_reach, prm%mk_scaled)
           sfx = sfx + fm * nxb(b)
           sfz = sfz + fm * nzb(b)
           ! wall friction (as SPHysics's visc_wall): nu_w V_k (r.gradW)/(r^2+eta^2) v_ak, V_k = db dx

@@ -26,7 +26,7 @@
     real(dp), intent(out), dimension(nf) :: ax, az, drho, mumax, xsx, xsz
     integer :: a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna
-    real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, wq, wk, l11a, l12a, l22a
+    real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, wq, wk, l11a, l12a, l22a, pg, rinva
     real(dp) :: sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz
     real(dp) :: h, hinv, eta2, alpha, nu4, winv, scale, xscale, dscale, hydro, wscale, psi, xi, uperp, fm
     h = prm%h
@@ -50,10 +50,10 @@
     !$omp private(a, b, row, nrows, first, last, xa, za, ua, wa, rhoa, poa, ca, tna, dxab, dzab, r2, q, fk, gx, gz, &
     !$omp         l11a, l12a, l22a, &
     !$omp         duab, dwab, vdr, mu, press, visc, wq, wk, sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz, &
-    !$omp         psi, xi, uperp, fm)
+    !$omp         psi, xi, uperp, fm, pg, rinva)
     do a = 1, nact
       xa = xf(a); za = zf(a); ua = uf(a); wa = wf(a)
-      rhoa = rhof(a); poa = pof(a); ca = csf(a); tna = tnf(a)
+      rhoa = rhof(a); poa = pof(a); ca = csf(a); tna = tnf(a); rinva = 1.0_dp / rhoa
       l11a = l11(a); l12a = l12(a); l22a = l22(a)
       sax = 0; saz = 0; svx = 0; svz = 0; sdrho = 0; smu = 0; sfx = 0; sfz = 0; sxx = 0; sxz = 0; sdel = 0; swx = 0; swz = 0
       call clipped_ranges(g, cstf, cellf(a), a, xa, za, .false., nrows, first, last)

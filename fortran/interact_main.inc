@@ -155,7 +155,7 @@
     real(dp), intent(inout), dimension(nf) :: ax, az
     integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna, rinva
-    real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, mq, press, visc, wq, wk, cont, tx, tz, dd
+    real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, mq, press, visc, wq, wk, cont, tx, tz, dd, pg
     real(dp) :: rsum, r2e, dinv, rinv2, rsinv
     real(dp) :: sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz
     real(dp) :: h, hinv, eta2, alpha, nu4, winv, hydro, wscale, psi, xi, uperp, fm

@@ -10,7 +10,7 @@ module params
   public :: NRP, NIP
   public :: VISC_ARTIFICIAL, VISC_LAMINAR, BC_DBC, BC_REPULSIVE, FILTER_SHEPARD, FILTER_MLS, SCHEME_SYMPLECTIC, SCHEME_PC
 
-  integer, parameter :: NRP = 40, NIP = 13
+  integer, parameter :: NRP = 40, NIP = 14
   integer, parameter :: VISC_ARTIFICIAL = 1, VISC_LAMINAR = 2
   integer, parameter :: BC_DBC = 1, BC_REPULSIVE = 2
 
@@ -27,7 +27,7 @@ module params
   ! integer parameter indices
   integer, parameter :: I_KERNEL = 1, I_VISC = 2, I_BC = 3, I_XSPH = 4, I_SHEPARD = 5, &
                         I_MAX_OUT = 6, I_TENSILE = 7, I_KGC = 8, I_PADDLE = 9, I_ABSORB = 10, &
-                        I_FILTER = 11, I_DBC_EVERY = 12, I_SCHEME = 13
+                        I_FILTER = 11, I_DBC_EVERY = 12, I_SCHEME = 13, I_WALL_GHOSTS = 14
   ! density filters (ip(I_FILTER)); the period is ip(I_SHEPARD), 0 = off
   integer, parameter :: FILTER_SHEPARD = 1, FILTER_MLS = 2
   ! time stepping (ip(I_SCHEME))
@@ -39,10 +39,12 @@ module params
     real(dp) :: swl_z, swl_depth, kperp, mk_coef
     real(dp) :: xmin, xmax, zmin, zmax, skin
     real(dp) :: dt_min, dt_max, eta2, delta, wall_visc
+    ! Monaghan-Kos force range and depth/speed scaling (walls.f90 repulsive_magnitude)
+    real(dp) :: mk_reach, mk_scaled
     real(dp) :: paddle_stroke, paddle_omega, paddle_ramp, hinge_x, hinge_z, damp_x0, damp_x1, damp_rate
     ! active absorption at the paddle (python/sphflume/waves.py absorption_coefficients)
     real(dp) :: absorb_gain, absorb_cu, absorb_cx, absorb_two_cos, absorb_gap, absorb_tau
-    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb, filter, dbc_every, scheme
+    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb, filter, dbc_every, scheme, wall_ghosts
   end type sim_params
 
 contains
@@ -104,6 +106,11 @@ contains
     prm%filter = ip(I_FILTER)
     prm%dbc_every = max(1, ip(I_DBC_EVERY))
     prm%scheme = ip(I_SCHEME)
+    ! with pressure ghosts the wall force only keeps particles from coming closer than
+    ! their stand-off dx, and depends on position alone
+    prm%wall_ghosts = ip(I_WALL_GHOSTS)
+    prm%mk_reach = merge(prm%dx, 2.0_dp * prm%h, prm%wall_ghosts /= 0)
+    prm%mk_scaled = merge(0.0_dp, 1.0_dp, prm%wall_ghosts /= 0)
     ! only the repulsive-wall loops have a corrected variant
     prm%kgc = merge(ip(I_KGC), 0, prm%boundary == BC_REPULSIVE)
   end function params_from_arrays

@@ -31,11 +31,15 @@ contains
   !>   ci     the fluid particle's speed of sound
   !>   h0     still-water depth; kperp the eps(u_perp) factor (20 in the paper)
   !>   coef   the 0.01 of A = coef * ci**2 / h
-  elemental real(dp) function repulsive_magnitude(psi, xi, db, zrel, uperp, ci, h, h0, c0, kperp, coef) &
-      result(f)
-    real(dp), intent(in) :: psi, xi, db, zrel, uperp, ci, h, h0, c0, kperp, coef
+  !>   reach  the range of the force: 2h for the paper's wall; dx (the fluid's stand-off) when
+  !>          pressure ghosts carry the wall's share of the pressure gradient
+  !>   scaled 1: the paper's factor eps(z) + eps(u_perp); 0: a factor 1 (a force of position
+  !>          only, which conserves energy)
+  elemental real(dp) function repulsive_magnitude(psi, xi, db, zrel, uperp, ci, h, h0, c0, kperp, coef, &
+                                                  reach, scaled) result(f)
+    real(dp), intent(in) :: psi, xi, db, zrel, uperp, ci, h, h0, c0, kperp, coef, reach, scaled
     real(dp) :: q, qe, r, p, eps_z, eps_u, ku, in_reach
-    q = psi / (2.0_dp * h)
+    q = psi / reach
     in_reach = merge(1.0_dp, 0.0_dp, q > Q_BEHIND .and. q < 1.0_dp .and. abs(xi) < db)
     qe = min(max(q, Q_MIN), 1.0_dp)
     r = coef * ci * ci / h * (1.0_dp - qe) / sqrt(qe)
@@ -43,7 +47,7 @@ contains
     eps_z = merge(0.02_dp, merge(abs(zrel / h0) + 0.02_dp, 1.0_dp, zrel >= -h0), zrel >= 0.0_dp)
     ku = abs(kperp * uperp)
     eps_u = merge(0.0_dp, min(ku / c0, 1.0_dp), uperp >= 0.0_dp)
-    f = in_reach * r * p * (eps_z + eps_u)
+    f = in_reach * r * p * (scaled * (eps_z + eps_u) + (1.0_dp - scaled))
   end function repulsive_magnitude
 
   elemental real(dp) function dbc_clamp_density(rho, rho0) result(rc)

@@ -115,17 +115,51 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
         _, Fb = kernel(kernel_name, qb, h)
         drhob = np.sum(m * ((ub[:, None] - u[None, :]) * ddx + (wb[:, None] - w[None, :]) * ddz) * Fb, axis=1)
     else:
-        fx, fz = repulsive(fluid, boundary, rp, c, [ip[L.I_KERNEL]])
+        fx, fz = repulsive(fluid, boundary, rp, c, [ip[L.I_KERNEL]], ghosts=bool(ip[L.I_WALL_GHOSTS]))
         ax += fx
         az += fz
+        if ip[L.I_WALL_GHOSTS]:
+            gax, gaz, gdrho = pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity)
+            ax += gax
+            az += gaz
+            drho += gdrho
     return dict(ax=ax, az=az, drho=drho, xsph_x=xsx, xsph_z=xsz, drho_boundary=drhob)
 
 
 KERNEL_NAMES = {v: k for k, v in L.KERNELS.items()}
 
 
-def repulsive(fluid, boundary, rp, c_fluid, ip_kernel):
-    """Monaghan-Kos force per unit mass on each fluid particle (docs/equations.md, "Walls: repulsive force")."""
+def pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity):
+    """The pressure ghosts' terms (docs/equations.md, "Pressure ghosts"): boundary
+    particles with db = 0 stand for fluid at the neighbour's hydrostatically
+    extrapolated pressure p_g = p_a + rho0 g.(r_g - r_a) (none where p_g < 0), with
+    its density and sound speed and the wall's velocity, in the pressure, artificial
+    viscosity and continuity sums."""
+    h, m, rho0, alpha = rp[L.R_H], rp[L.R_MASS], rp[L.R_RHO0], rp[L.R_ALPHA]
+    eta2 = rp[L.R_ETA2] * h * h
+    g = boundary[:, L.BDB] <= 0
+    x, z, u, w, rho = (fluid[:, k] for k in (L.FX, L.FZ, L.FU, L.FW, L.FRHO))
+    gx_, gz_, gu, gw = (boundary[g, k] for k in (L.BX, L.BZ, L.BU, L.BW))
+    dx = x[:, None] - gx_[None, :]
+    dz = z[:, None] - gz_[None, :]
+    r2 = dx ** 2 + dz ** 2
+    _, F = kernel(kernel_name, np.sqrt(r2) / h, h)
+    pg = p[:, None] + rho0 * (rp[L.R_GX] * (gx_[None, :] - x[:, None]) + rp[L.R_GZ] * (gz_[None, :] - z[:, None]))
+    on = pg >= 0
+    vdr = (u[:, None] - gu[None, :]) * dx + (w[:, None] - gw[None, :]) * dz
+    press = (p[:, None] + pg) / rho[:, None] ** 2
+    if viscosity == "artificial":
+        mu = h * vdr / (r2 + eta2)
+        press = press + np.where(vdr < 0, -alpha * c[:, None] * mu / rho[:, None], 0.0)
+    ax = -np.sum(np.where(on, m * press * F * dx, 0.0), axis=1)
+    az = -np.sum(np.where(on, m * press * F * dz, 0.0), axis=1)
+    drho = np.sum(np.where(on, m * F * vdr, 0.0), axis=1)
+    return ax, az, drho
+
+
+def repulsive(fluid, boundary, rp, c_fluid, ip_kernel, ghosts=False):
+    """Monaghan-Kos force per unit mass on each fluid particle (docs/equations.md, "Walls: repulsive force");
+    with pressure ghosts its range is dx and its factor 1. Pressure ghosts (db = 0) feel none of it."""
     h, c0, h0 = rp[L.R_H], rp[L.R_C0], rp[L.R_SWL_DEPTH]
     k, coef = rp[L.R_KPERP], rp[L.R_MK_COEF]
     x, z, u, w = (fluid[:, i] for i in (L.FX, L.FZ, L.FU, L.FW))
@@ -135,16 +169,17 @@ def repulsive(fluid, boundary, rp, c_fluid, ip_kernel):
     dz = z[:, None] - bz[None, :]
     psi = dx * nx + dz * nz
     xi = dx * tx + dz * tz
-    q = psi / (2 * h)
+    q = psi / (rp[L.R_DX] if ghosts else 2 * h)
     reach = (q > -0.25) & (q < 1) & (np.abs(xi) < db)
     qe = np.clip(q, 0.02, 1.0)
     R = coef * c_fluid[:, None] ** 2 / h * (1 - qe) / np.sqrt(qe)
-    P = 0.5 * (1 + np.cos(np.pi * np.minimum(np.abs(xi) / db, 1.0)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        P = 0.5 * (1 + np.cos(np.pi * np.minimum(np.abs(xi) / db, 1.0)))
     zr = (z - rp[L.R_SWL_Z])[:, None] * np.ones_like(psi)
     ez = np.where(zr >= 0, 0.02, np.where(zr >= -h0, np.abs(zr / h0) + 0.02, 1.0))
     up = (u[:, None] - bu[None, :]) * nx + (w[:, None] - bw[None, :]) * nz
     eu = np.where(up >= 0, 0.0, np.minimum(np.abs(k * up) / c0, 1.0))
-    f = np.where(reach, R * P * (ez + eu), 0.0)
+    f = np.where(reach, R * P * (1.0 if ghosts else ez + eu), 0.0)
     fx, fz = np.sum(f * nx, axis=1), np.sum(f * nz, axis=1)
     # wall friction: nu_w V_k (r.gradW)/(r^2 + eta^2) (v_a - v_k), V_k = db dx
     nu_w, eta2 = rp[L.R_WALL_VISC], rp[L.R_ETA2] * h * h

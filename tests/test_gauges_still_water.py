@@ -8,7 +8,8 @@ the filled one (case.still_water_level), so the reading must not carry the half-
 offset. Criterion (issue 11): |eta| <= 0.05 dx at every gauge at every sample. Measured
 with DBC (python -m benchmarks.still_water_gauges): 0.045 / 0.039 / 0.035 dx at
 dx = 0.02 / 0.01 / 0.005 for both depths (the residual is the lattice settling under the
-hydrostatic start); Monaghan-Kos walls 1.04-1.34 dx (1.15-1.17 dx at dx = 0.005). The suite
+hydrostatic start); Monaghan-Kos walls with their pressure ghosts (the default)
+0.032 / 0.038 / 0.047-0.049 dx, the paper's walls without them 1.04-1.34 dx. The suite
 runs dx = 0.02 and 0.01; dx = 0.005 (43 s on a slow 2-core machine, the same criterion
 at a finer lattice) is in the benchmark's table only, to keep the suite in its budget.
 """
@@ -22,9 +23,6 @@ from conftest import make_case
 
 GAUGES = (0.1, 0.15, 0.2)
 BOUND = 0.05   # |eta| / dx, the issue's criterion
-REPULSIVE_XFAIL = pytest.mark.xfail(
-    strict=True, reason="issue 12: Monaghan-Kos walls do not hold still water; the column rises about 1 dx "
-                        "off the repulsive bed (measured |eta| 1.23-1.34 dx at dx = 0.02, 1.04-1.07 dx at 0.01)")
 
 
 def still_water_case(dx: float, depth: float, model: str):
@@ -39,8 +37,7 @@ CASES = [(dx, depth, model) for model in ("dbc", "repulsive") for dx in (0.02, 0
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("dx,depth,model", [
-    pytest.param(*c, marks=REPULSIVE_XFAIL) if c[2] == "repulsive" else c for c in CASES])
+@pytest.mark.parametrize("dx,depth,model", CASES)
 def test_still_water_gauges_read_zero(dx, depth, model):
     case = still_water_case(dx, depth, model)
     rows = round(depth / dx)

@@ -28,13 +28,13 @@ DX = 0.04   # a/25: coarse, so that the grid fits the suite's time budget
 def test_dam_break_grid_is_stable(kernel, model, shepard):
     # every kernel x boundary model x filter on/off: no stop, nobody through a wall,
     # peak speed under 3 sqrt(gH) (the front runs at 2), total energy never more than
-    # 10% of the released potential energy above its start (DBC: ~0.03%; the
-    # Monaghan-Kos force is not conservative: ~7%, see benchmarks/RESULTS.md)
+    # 0.5% of the released potential energy above its start (issue 12's bound; measured:
+    # DBC ~0.03%, Monaghan-Kos walls with pressure ghosts <= 0.005%; the paper's walls,
+    # whose force depends on depth and approach speed, gain ~3.7%: benchmarks/RESULTS.md)
     r = stress_run(dam([f'physics.kernel="{kernel}"', f'boundary.model="{model}"',
                         f"physics.shepard_every={shepard}", "time.t_end=0.45"], DX), "grid")
     assert r.stable, r.reason
-    if model == "dbc":
-        assert r.energy_rise < 0.005, r.energy_rise
+    assert r.energy_rise < 0.005, r.energy_rise
 
 
 @pytest.mark.parametrize("override", ["time.cfl=0.5", "physics.coef_sound=5.0", "physics.coef_sound=30.0",

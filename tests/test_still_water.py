@@ -31,13 +31,11 @@ def run_still_water(model: str):
     return dict(errs=errs, peak=peak, x=f[:, L.FX], z=f[:, L.FZ], length=case.tank.length)
 
 
-# Known, open (issue 12): with Monaghan-Kos walls the kernel-truncated column along each
-# side wall lacks vertical pressure support and slides down (worst layer ~20%, peak ~0.6
-# m/s). Strict: the day the wall holds still water these XPASS and fail the suite, so
-# the mark comes off. The measured figures are in each assertion's message.
-REPULSIVE_OPEN = pytest.mark.xfail(strict=True, reason="Monaghan-Kos walls do not hold still water yet "
-                                   "(issue 12); measured values in the assertion message")
-MODELS = ["dbc", pytest.param("repulsive", marks=REPULSIVE_OPEN)]
+# Monaghan-Kos walls hold still water with their pressure ghosts (boundary.pressure_ghosts,
+# the default): measured worst layer 2.3%, peak 0.027 m/s. The paper's walls without them
+# (pressure_ghosts = false) do not: the kernel-truncated columns along the walls lack
+# pressure support (worst layer 24%, peak 0.68 m/s; benchmarks/RESULTS.md, session 6).
+MODELS = ["dbc", "repulsive"]
 
 
 @pytest.fixture(scope="module")
@@ -67,14 +65,6 @@ def test_peak_speed_small(still_runs, model):
     r = still_runs(model)
     bound = 0.02 * np.sqrt(G * H)
     assert r["peak"] < bound, f"{model}: peak speed {r['peak']:.3f} m/s (bound {bound:.3f})"
-
-
-@pytest.mark.slow
-def test_repulsive_pressure_bounded(still_runs):
-    # While the 3% criterion is open for Monaghan-Kos walls (today's worst layer ~20-24%), this
-    # keeps a regression that breaks the hydrostatic balance outright from passing unnoticed.
-    worst = float(np.max(np.abs(still_runs("repulsive")["errs"])))
-    assert worst < 0.35, f"repulsive: worst layer pressure error {worst:.3f} (regression bound 0.35)"
 
 
 @pytest.mark.slow

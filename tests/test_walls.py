@@ -11,10 +11,11 @@ from conftest import make_case
 
 def probe_force_along_floor(offsets_x, psi, spacing=0.5):
     """Acceleration (minus gravity) of lone fluid particles at height psi above the
-    floor's wall line, at several x; other fluid is removed so only the wall acts."""
+    floor's wall line, at several x; other fluid is removed so only the wall acts.
+    The paper's force (range 2h, no pressure ghosts)."""
     case = make_case(tank={"length": 4.0, "height": 0.5},
                      water=[{"x": 0.0, "z": 0.0, "width": 4.0, "height": 0.4}],
-                     boundary={"model": "repulsive", "spacing": spacing})
+                     boundary={"model": "repulsive", "spacing": spacing, "pressure_ghosts": False})
     scene = build_scene(case)
     floor = scene.boundary[np.isclose(scene.boundary[:, L.BNZ], 1.0)]
     z_line = floor[0, L.BZ]

@@ -155,6 +155,10 @@ class Boundary:
     dbc_update_every: int = _spec(1, int, "DBC: wall densities advance only every N steps (Hughes & Graham "
                                   "2010; SPHysics's ndt_DBCPerform, 15 in its cases); 1 = every step",
                                   ge=1, le=1000)
+    pressure_ghosts: bool = _spec(
+        True, bool, "repulsive: the fluid lattice continued behind the tank walls and paddle at each "
+        "neighbour's hydrostatically extrapolated pressure, so that the kernel cut by the wall is "
+        "completed; the Monaghan-Kos force then only keeps the stand-off dx. false: the paper's walls")
     spacing: float = _spec(0.5, float, "repulsive: wall-particle spacing as a fraction of dx", gt=0.0, le=2.0)
     k_perp: float = _spec(20.0, float, "repulsive: k of eps(u_perp) (paper: 20, SPHysics code: 40)",
                           ge=0.0, le=1000.0)

@@ -11,8 +11,8 @@ N_REAL = 40
 
 # integer parameters (ip)
 (I_KERNEL, I_VISC, I_BC, I_XSPH, I_SHEPARD, I_MAX_OUT, I_TENSILE, I_KGC, I_PADDLE, I_ABSORB, I_FILTER,
- I_DBC_EVERY, I_SCHEME) = range(13)
-N_INT = 13
+ I_DBC_EVERY, I_SCHEME, I_WALL_GHOSTS) = range(14)
+N_INT = 14
 PADDLE_TYPES = {"none": 0, "piston": 1, "flap": 2, "flap_offset": 2}
 
 KERNELS = {"gaussian": 1, "cubic": 2, "wendland": 3}
@@ -50,4 +50,4 @@ STATUS_DONE, STATUS_MAX_STEPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
 N_INFO = 12
 
 # particle kinds in output files
-KIND_FLUID, KIND_WALL, KIND_PADDLE, KIND_BODY = 0, 1, 2, 3
+KIND_FLUID, KIND_WALL, KIND_PADDLE, KIND_BODY, KIND_GHOST = 0, 1, 2, 3, 4

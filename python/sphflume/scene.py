@@ -81,16 +81,19 @@ def _floor_behind_paddle(case: Case) -> int:
     return int(np.ceil(reach / case.resolution.dx)) + 1
 
 
-def tank_dbc(case: Case) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def tank_dbc(case: Case, ghost_rows: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """DBC wall particles and, for each, whether it belongs to the left wall (the paddle).
     "lattice": `layers` rows at spacing dx, continuing the fluid lattice. "staggered"
     (SPHysics 2D's box): two rows dx/2 apart, dx/2 and dx outside the face, the outer
-    one shifted by dx/2 along the wall (twice the wall particles per unit area)."""
+    one shifted by dx/2 along the wall (twice the wall particles per unit area).
+    ghost_rows > 0: that many lattice rows instead (the pressure ghosts of repulsive walls)."""
     dx = case.resolution.dx
     Lx, Hz = case.tank.length, case.tank.height
     nx = int(round(Lx / dx))
     extra = _floor_behind_paddle(case)
-    if case.boundary.dbc_layout == "staggered":
+    if ghost_rows:
+        rows = [((k + 0.5) * dx, 0.0) for k in range(ghost_rows)]
+    elif case.boundary.dbc_layout == "staggered":
         rows = [(0.5 * dx, 0.0), (1.0 * dx, 0.5 * dx)]     # (distance outside the face, shift along it)
     else:
         rows = [((k + 0.5) * dx, 0.0) for k in range(case.boundary.layers)]
@@ -162,6 +165,7 @@ def build_scene(case: Case) -> Scene:
     fluid[:, L.FX], fluid[:, L.FZ] = xf, zf
     fluid[:, L.FRHO] = hydrostatic_density(case, df)
 
+    ghost_rows = slice(0, 0)
     if case.boundary.model == "dbc":
         xb, zb, left = tank_dbc(case)
         boundary = np.zeros((xb.size, L.N_BOUNDARY_COLS), order="F")
@@ -178,6 +182,14 @@ def build_scene(case: Case) -> Scene:
         boundary[:, L.BTX], boundary[:, L.BTZ] = t[:, 0], t[:, 1]
         boundary[:, L.BNX], boundary[:, L.BNZ] = -t[:, 1], t[:, 0]
         boundary[:, L.BDB] = db
+        if case.boundary.pressure_ghosts:
+            # rows out to 2h beyond the first fluid row (dx/2 inside the face); db = 0 marks a ghost
+            xg, zg, gleft = tank_dbc(case, ghost_rows=int(np.ceil(2.0 * case.h / dx - 1e-9)))
+            ghosts = np.zeros((xg.size, L.N_BOUNDARY_COLS), order="F")
+            ghosts[:, L.BX], ghosts[:, L.BZ], ghosts[:, L.BRHO] = xg, zg, ph.rho0
+            ghost_rows = slice(boundary.shape[0], boundary.shape[0] + xg.size)
+            boundary = np.vstack([boundary, ghosts])
+            left = np.r_[left, gleft]
     if case.absorber.type == "beach":
         boundary = np.vstack([boundary, beach_particles(case)])
         left = np.r_[left, np.zeros(len(boundary) - len(left), bool)]
@@ -188,6 +200,7 @@ def build_scene(case: Case) -> Scene:
     if case.wavemaker.type != "none":
         boundary[left, L.BMOVE] = 1.0
         kind[left] = L.KIND_PADDLE
+    kind[ghost_rows] = L.KIND_GHOST
 
     body_rows = []
     for j, b in enumerate(case.bodies):
@@ -408,6 +421,7 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
     ip[L.I_FILTER] = L.DENSITY_FILTERS.get(ph.density_filter, L.DENSITY_FILTERS["shepard"])
     ip[L.I_DBC_EVERY] = case.boundary.dbc_update_every
     ip[L.I_SCHEME] = L.SCHEMES[case.time.scheme]
+    ip[L.I_WALL_GHOSTS] = int(case.boundary.model == "repulsive" and case.boundary.pressure_ghosts)
     ip[L.I_MAX_OUT] = int(case.time.max_out_fraction * fluid.shape[0])
     ip[L.I_TENSILE] = 1 if ph.kernel == "cubic" else 0
     ip[L.I_KGC] = 1 if ph.kernel_correction else 0
