@@ -14,7 +14,7 @@
     real(dp), intent(out) :: fbx(nlist), fbz(nlist)
     integer :: i, k, a, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, wq, sx, sz, h, hinv
-    real(dp) :: winv, scale, wscale, psi, xi, uperp, fm
+    real(dp) :: winv, scale, wscale, psi, xi, uperp, fm, pg
     h = prm%h
     hinv = 1.0_dp / h
     winv = 1.0_dp / KW(prm%dx / h)
@@ -23,7 +23,7 @@
     visc = 0.0_dp; wq = winv; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp; fm = 0.0_dp; mu = 0.0_dp
     !$omp parallel do schedule(static) default(shared) &
     !$omp private(i, k, a, row, first, last, dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, &
-    !$omp         wq, sx, sz, psi, xi, uperp, fm)
+    !$omp         wq, sx, sz, psi, xi, uperp, fm, pg)
     do i = 1, nlist
       k = list(i)
       sx = 0; sz = 0
@@ -60,6 +60,22 @@
             sx = sx - scale * press * gx
             sz = sz - scale * press * gz
 #else
+            if (dbb(k) <= 0.0_dp) then
+              ! a pressure ghost of the body: the reaction of its terms in boundary_pairs.inc
+              pg = pof(a) * rhof(a) * rhof(a) - prm%rho0 * (prm%gx * dxab + prm%gz * dzab)
+              if (pg >= 0.0_dp) then
+                fk = KF(sqrt(r2) * hinv)
+                vdr = (uf(a) - ub(k)) * dxab + (wf(a) - wb(k)) * dzab
+                mu = h * vdr / (r2 + prm%eta2)
+                press = pof(a) + pg / (rhof(a) * rhof(a))
+#ifdef VISC_ART
+                if (vdr < 0.0_dp) press = press - prm%alpha * csf(a) * mu / rhof(a)
+#endif
+                sx = sx - scale * press * fk * dxab
+                sz = sz - scale * press * fk * dzab
+              end if
+              cycle
+            end if
             psi = dxab * nxb(k) + dzab * nzb(k)
             xi = dxab * txb(k) + dzab * tzb(k)
             uperp = (uf(a) - ub(k)) * nxb(k) + (wf(a) - wb(k)) * nzb(k)

@@ -51,13 +51,18 @@ def test_archimedes_draft_of_rounded_box():
 @pytest.mark.parametrize("radius", [0.0, 0.03])
 def test_body_particles_lie_inside_the_outline(model, radius):
     # every body particle sits dx/2 (repulsive: exactly; DBC: at least) inside the outline,
-    # and repulsive normals are unit vectors pointing out of the body
+    # and repulsive normals are unit vectors pointing out of the body; repulsive pressure
+    # ghosts (db = 0) fill the body's lattice from dx/2 to 2h inside
     case = box_case(f'boundary.model="{model}"', f"body[0].corner_radius={radius}")
     b, dx = case.bodies[0], case.resolution.dx
     from sphflume.scene import box_distance
     rows = body_particles(case, b, 1)
     d = box_distance(rows[:, L.BX0], rows[:, L.BZ0], b)
     if model == "repulsive":
+        ghost = rows[:, L.BDB] == 0
+        assert ghost.any() and np.all(d[ghost] <= -0.45 * dx)
+        assert np.all(d[ghost] >= -np.ceil(2 * case.h / dx) * dx - 1e-12)
+        rows, d = rows[~ghost], d[~ghost]
         assert np.allclose(d, -0.5 * dx, atol=1e-12)
         n = rows[:, [L.BNX0, L.BNZ0]]
         assert np.allclose(np.hypot(n[:, 0], n[:, 1]), 1.0)
@@ -84,7 +89,8 @@ def test_action_equals_reaction(kernel, viscosity, model):
                     "body[0].draft=0.02")
     sim = Simulation(build_scene(case))
     weight = sim.bodies[0, L.YMASS] * 9.81
-    not_body = sim.boundary_kind != L.KIND_BODY
+    # every particle that moves with the body: its wall particles and (repulsive) its pressure ghosts
+    not_body = sim.boundary_state()[:, L.BMOVE] < 1.5
     for t in (0.02, 0.05, 0.1):
         rep = sim.advance(t)
         assert not rep.failed, sim.failure_message(rep)
@@ -102,12 +108,12 @@ def test_action_equals_reaction(kernel, viscosity, model):
 
 
 # ---------------------------------------------------------------- buoyancy
-def settle(density: float, start_draft: float, t_end: float = 3.0):
+def settle(density: float, start_draft: float, t_end: float = 3.0, model: str = "dbc"):
     """Release the box at rest at start_draft (on a lattice line, so the first fluid
     row sits dx/2 below it), run t_end, return the draft over the last second,
     measured from the free surface at two gauges away from the box."""
     case = box_case("water[0].height=0.3", f"body[0].density={density}", f"body[0].draft={start_draft}",
-                    f"time.t_end={t_end}")
+                    f"time.t_end={t_end}", f'boundary.model="{model}"')
     b, dx = case.bodies[0], case.resolution.dx
     sim = Simulation(build_scene(case))
     x0, th0 = sim.bodies[0, L.YX], sim.bodies[0, L.YTH]
@@ -129,15 +135,18 @@ def settle(density: float, start_draft: float, t_end: float = 3.0):
                 x=np.array(xs), theta=np.array(ths), x0=x0, theta0=th0)
 
 
-@pytest.fixture(scope="module", params=[(500.0, 0.04), (300.0, 0.02)], ids=["rho500", "rho300"])
+@pytest.fixture(scope="module", params=[(500.0, 0.04, "dbc"), (300.0, 0.02, "dbc"), (500.0, 0.04, "repulsive")],
+                ids=["rho500", "rho300", "rho500-repulsive"])
 def settled(request):
-    density, start = request.param
-    return density, settle(density, start)
+    density, start, model = request.param
+    return density, settle(density, start, model=model)
 
 
 @pytest.mark.slow
 def test_buoyancy_draft_matches_archimedes(settled):
-    # the issue's criterion: the settled draft within 3% of Archimedes' (DBC walls and body)
+    # the issue's criterion: the settled draft within 3% of Archimedes' (DBC walls and body;
+    # Monaghan-Kos walls with pressure ghosts, measured -0.4% at density 500 and -0.7% at 300;
+    # the paper's walls without ghosts float the box at 0.043 m instead of 0.050 m, -14%)
     density, r = settled
     assert r["draft"] == pytest.approx(r["archimedes"], rel=0.03), (density, r["draft"], r["archimedes"])
 

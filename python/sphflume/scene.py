@@ -206,7 +206,7 @@ def build_scene(case: Case) -> Scene:
     for j, b in enumerate(case.bodies):
         parts = body_particles(case, b, j + 1)
         boundary = np.vstack([boundary, parts])
-        kind = np.r_[kind, np.full(len(parts), L.KIND_BODY, np.int8)]
+        kind = np.r_[kind, np.where(parts[:, L.BDB] > 0, L.KIND_BODY, L.KIND_GHOST).astype(np.int8)]
         body_rows.append(body_state_row(case, b))
     boundary = np.asfortranarray(boundary)
     bodies = np.asfortranarray(np.array(body_rows).reshape(-1, L.N_BODY_COLS))
@@ -267,17 +267,16 @@ def body_particles(case: Case, b: Body, index: int) -> np.ndarray:
     lines are dx/2 inside the solid, so the first fluid row sits dx/2 outside it."""
     dx = case.resolution.dx
     if case.boundary.model == "dbc":
-        nx, nz = max(1, int(round(b.width / dx))), max(1, int(round(b.height / dx)))
-        sx, sz = b.width / nx, b.height / nz
-        X, Z = np.meshgrid((np.arange(nx) + 0.5) * sx - 0.5 * b.width, (np.arange(nz) + 0.5) * sz - 0.5 * b.height)
-        X, Z = X.ravel(), Z.ravel()
-        d = box_distance(X, Z, b)
-        sel = (d <= -0.45 * min(sx, sz)) & (d >= -case.boundary.layers * dx)
-        ox, oz = X[sel], Z[sel]
+        ox, oz = _body_lattice(b, dx, case.boundary.layers)
         onx, onz = np.ones_like(ox), np.zeros_like(ox)   # DBC does not use normals
         db = np.full_like(ox, dx)
     else:
         ox, oz, onx, onz, db = _repulsive_outline(b, 0.5 * dx, case.boundary.spacing * dx)
+        if case.boundary.pressure_ghosts:
+            # the body's own lattice 2h deep as pressure ghosts (db = 0), like the tank's
+            gx, gz = _body_lattice(b, dx, int(np.ceil(2.0 * case.h / dx - 1e-9)))
+            ox, oz = np.r_[ox, gx], np.r_[oz, gz]
+            onx, onz, db = np.r_[onx, np.zeros_like(gx)], np.r_[onz, np.zeros_like(gx)], np.r_[db, np.zeros_like(gx)]
     zc = case.body_centre_z(b)
     rows = np.zeros((ox.size, L.N_BOUNDARY_COLS))
     rows[:, L.BX], rows[:, L.BZ] = b.x + ox, zc + oz
@@ -290,6 +289,17 @@ def body_particles(case: Case, b: Body, index: int) -> np.ndarray:
     depth = np.maximum(case.still_water_level - rows[:, L.BZ], 0.0)
     rows[:, L.BRHO] = hydrostatic_density(case, depth) if case.boundary.model == "dbc" else case.physics.rho0
     return rows
+
+
+def _body_lattice(b: Body, dx: float, layers: int) -> tuple[np.ndarray, np.ndarray]:
+    """Body-frame offsets of the body's square lattice points from dx/2 to `layers` dx inside its outline."""
+    nx, nz = max(1, int(round(b.width / dx))), max(1, int(round(b.height / dx)))
+    sx, sz = b.width / nx, b.height / nz
+    X, Z = np.meshgrid((np.arange(nx) + 0.5) * sx - 0.5 * b.width, (np.arange(nz) + 0.5) * sz - 0.5 * b.height)
+    X, Z = X.ravel(), Z.ravel()
+    d = box_distance(X, Z, b)
+    sel = (d <= -0.45 * min(sx, sz)) & (d >= -layers * dx)
+    return X[sel], Z[sel]
 
 
 def _repulsive_outline(b: Body, inset: float, spacing: float):
