@@ -62,12 +62,12 @@ def configurations(parts: set[str], dx_dam: float) -> list[tuple[str, object, di
             out.append((f"dam break a/{1 / dx_dam:.0f}, coef_sound {cs:g}",
                         lambda c=cs: dam([f"physics.coef_sound={c}"], dx_dam), {}))
     if "still" in parts:
-        # DBC at the validation spacing (0.02 m); Monaghan-Kos, known not to hold still water
-        # (README), at 0.04 m to keep the suite's cost down
-        for bc, dx in (("dbc", 0.02), ("repulsive", 0.04)):
-            out.append((f"still water 100 s, {bc}, dx {dx:g}",
-                        lambda b=bc, d=dx: still([f'boundary.model="{b}"', f"resolution.dx={d}"], 100.0),
-                        dict(speed_limit=0.05 if bc == "dbc" else 0.5, chunk=0.5)))
+        # both wall models at the validation spacing (0.02 m) and the same speed limit;
+        # Monaghan-Kos walls with their pressure ghosts (the default) since session 6
+        for bc in ("dbc", "repulsive"):
+            out.append((f"still water 100 s, {bc}, dx 0.02",
+                        lambda b=bc: still([f'boundary.model="{b}"', "resolution.dx=0.02"], 100.0),
+                        dict(speed_limit=0.05, chunk=0.5)))
     if "drop" in parts:
         for bc in ("dbc", "repulsive"):
             out.append((f"box dropped from 0.1 m, {bc}", lambda b=bc: drop([f'boundary.model="{b}"']), {}))
