@@ -10,12 +10,14 @@ from sphflume import _core
 from sphflume import layout as L
 from sphflume.case import Body, load_case
 from sphflume.core import Simulation
-from sphflume.gauges import surface_elevation
+from sphflume.diagnostics import settled_draft
 from sphflume.scene import archimedes_draft, body_particles, body_state_row, build_scene
 
 from conftest import ROOT
 
 BOX_CASE = ROOT / "cases" / "floating_box.toml"
+# the settling runs of the buoyancy tests (also benchmarks/buoyancy.py)
+BUOYANCY = ("water[0].height=0.3", "resolution.dx=0.02", "time.t_end=3.0")
 
 
 def box_case(*overrides):
@@ -108,31 +110,12 @@ def test_action_equals_reaction(kernel, viscosity, model):
 
 
 # ---------------------------------------------------------------- buoyancy
-def settle(density: float, start_draft: float, t_end: float = 3.0, model: str = "dbc"):
-    """Release the box at rest at start_draft (on a lattice line, so the first fluid
-    row sits dx/2 below it), run t_end, return the draft over the last second,
-    measured from the free surface at two gauges away from the box."""
-    case = box_case("water[0].height=0.3", f"body[0].density={density}", f"body[0].draft={start_draft}",
-                    f"time.t_end={t_end}", f'boundary.model="{model}"')
-    b, dx = case.bodies[0], case.resolution.dx
-    sim = Simulation(build_scene(case))
-    x0, th0 = sim.bodies[0, L.YX], sim.bodies[0, L.YTH]
-    drafts, xs, ths = [], [], []
-    while sim.t < t_end - 1e-12:
-        rep = sim.advance(min(sim.t + 0.02, t_end))
-        assert not rep.failed, sim.failure_message(rep)
-        xs.append(sim.bodies[0, L.YX])
-        ths.append(sim.bodies[0, L.YTH])
-        if sim.t > t_end - 1.0:
-            f = sim.fluid
-            act = sim.active_mask()
-            level = case.still_water_level + np.mean([
-                surface_elevation(f[act, L.FX], f[act, L.FZ], sim.mass / f[act, L.FRHO], xg, case.h,
-                                  L.KERNELS[case.physics.kernel], case.still_water_level, dx / 5)
-                for xg in (0.15, 0.85)])
-            drafts.append(level - (sim.bodies[0, L.YZ] - 0.5 * b.height))
-    return dict(draft=float(np.mean(drafts)), archimedes=archimedes_draft(b, case.physics.rho0),
-                x=np.array(xs), theta=np.array(ths), x0=x0, theta0=th0)
+def settle(density: float, start_draft: float, model: str = "dbc"):
+    """The box released at rest at start_draft (on a lattice line, so the first fluid
+    row sits dx/2 below it) in 0.3 m of water at dx = 0.02 for 3 s (the draft from the
+    last second; python -m benchmarks.buoyancy gives dx = 0.01 too)."""
+    return settled_draft(box_case(*BUOYANCY, f"body[0].density={density}", f"body[0].draft={start_draft}",
+                                  f'boundary.model="{model}"'))
 
 
 @pytest.fixture(scope="module", params=[(500.0, 0.04, "dbc"), (300.0, 0.02, "dbc"), (500.0, 0.04, "repulsive")],
@@ -144,8 +127,9 @@ def settled(request):
 
 @pytest.mark.slow
 def test_buoyancy_draft_matches_archimedes(settled):
-    # the issue's criterion: the settled draft within 3% of Archimedes' (DBC walls and body;
-    # Monaghan-Kos walls with pressure ghosts, measured -0.4% at density 500 and -0.7% at 300;
+    # the issue's criterion: the settled draft within 3% of Archimedes', for both wall models
+    # (python -m benchmarks.buoyancy, at dx = 0.02 / 0.01: DBC -0.2 / -0.2% at density 500,
+    # -0.4 / -0.3% at 300; Monaghan-Kos walls with pressure ghosts -2.2 / -0.4% at 500;
     # the paper's walls without ghosts float the box at 0.043 m instead of 0.050 m, -14%)
     density, r = settled
     assert r["draft"] == pytest.approx(r["archimedes"], rel=0.03), (density, r["draft"], r["archimedes"])

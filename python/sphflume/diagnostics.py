@@ -1,5 +1,6 @@
 """Post-processing that compares runs with references: the dam-break surge
-front against Koshizuka & Oka (1996), and the still-water pressure profile."""
+front against Koshizuka & Oka (1996), the still-water pressure profile and gauges,
+and a floating body's settled draft against Archimedes."""
 from __future__ import annotations
 
 import csv
@@ -72,3 +73,35 @@ def still_gauge_error(case, t_end: float = 2.0, every: float = 0.02) -> float:
         rep = sim.advance(min(sim.t + every, t_end))
         if rep.failed:
             raise SimulationError(sim.failure_message(rep), time=sim.t)
+
+
+def settled_draft(case, average_last: float = 1.0) -> dict:
+    """Release the case's first body at rest and run to case.time.t_end; the draft over
+    the last `average_last` seconds, measured from the free surface at two gauges a
+    quarter tank from each end, with Archimedes' draft and the body's surge and pitch
+    records (for the degree-of-freedom check)."""
+    from . import layout as L
+    from .core import Simulation
+    from .gauges import surface_elevation
+    from .scene import archimedes_draft, build_scene
+    b, dx, t_end = case.bodies[0], case.resolution.dx, case.time.t_end
+    sim = Simulation(build_scene(case))
+    x0, th0 = sim.bodies[0, L.YX], sim.bodies[0, L.YTH]
+    gauges = (0.15 * case.tank.length, 0.85 * case.tank.length)
+    drafts, xs, ths = [], [], []
+    while sim.t < t_end - 1e-12:
+        rep = sim.advance(min(sim.t + 0.02, t_end))
+        if rep.failed:
+            raise RuntimeError(sim.failure_message(rep))
+        xs.append(sim.bodies[0, L.YX])
+        ths.append(sim.bodies[0, L.YTH])
+        if sim.t > t_end - average_last:
+            f = sim.fluid
+            act = sim.active_mask()
+            level = case.still_water_level + np.mean([
+                surface_elevation(f[act, L.FX], f[act, L.FZ], sim.mass / f[act, L.FRHO], xg, case.h,
+                                  L.KERNELS[case.physics.kernel], case.still_water_level, dx / 5)
+                for xg in gauges])
+            drafts.append(level - (sim.bodies[0, L.YZ] - 0.5 * b.height))
+    return dict(draft=float(np.mean(drafts)), archimedes=archimedes_draft(b, case.physics.rho0),
+                x=np.array(xs), theta=np.array(ths), x0=x0, theta0=th0)
