@@ -67,7 +67,7 @@ program sphflume_solve
   logical :: resume, quiet
   real(dp) :: ckpt_interval
   integer(hid_t) :: file, solver
-  integer :: err, i, nf, nb, nbody, ngauge, status, nsteps, step, nargs
+  integer :: err, nf, nb, nbody, ngauge, status, nsteps, step, nargs
   real(dp), allocatable :: fs(:, :), bs(:, :), ys(:, :), rp(:), gauge_x(:), dtlog(:), ps(:)
   integer, allocatable :: fid(:), bid(:), ip(:), body_row(:)
   character(len=128), allocatable :: gauge_names(:), body_names(:)

@@ -432,29 +432,16 @@ contains
     real(dp), intent(out) :: drhob(nb), yforce(nbody, 3)
     type(sim_params) :: prm
     type(grid_t) :: g
-    real(dp), allocatable :: f(:, :), b(:, :), scratch(:), w(:, :), pof(:), csf(:), tnf(:), pob(:), &
+    real(dp), allocatable :: f(:, :), b(:, :), w(:, :), pof(:), csf(:), tnf(:), pob(:), &
                              csb(:), tnb(:), mumax(:), dummy(:), l11(:), l12(:), l22(:)
-    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
+    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), blist(:), bowner(:)
     real(dp), allocatable :: y(:, :), fbx(:), fbz(:), work(:, :, :)
-    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :), sfill(:)
-    integer :: k, nact, i, nbl, nwork
+    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :)
+    integer :: k, nact, nbl, nwork
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
-    allocate (f, source=fs)
-    allocate (b, source=bs)
-    allocate (fid(nf), bid(nb), cellf(nf), cellb(nb), order(nf), scratch(max(nf, 1)))
-    allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1), w(nf, 6), pof(nf), csf(nf), tnf(nf), &
-              pob(nb), csb(nb), tnb(nb), mumax(nf), dummy(nb))
-    fid = [(i, i = 1, nf)]
-    bid = [(i, i = 1, nb)]
-    allocate (sfill(0:g%ncell + 1))
-    call sort_boundary(g, nb, b, bid, cellb, cstb, sfill)
-    call sort_by_cell(g, nf, f(:, FX), f(:, FZ), cellf, cstf, order)
-    do k = 1, NF_COLS
-      call permute_real(nf, order, f(:, k), scratch)
-    end do
-    call permute_int(nf, order, fid)
-    nact = cstf(g%ncell) - 1
+    call sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
+    allocate (w(nf, 6), pof(nf), csf(nf), tnf(nf), pob(nb), csb(nb), tnb(nb), mumax(nf), dummy(nb))
     allocate (hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf))
     call half_stencils(g, cstf, nact, cellf, f(:, FX), f(:, FZ), hrows, hfirst, hlast)
     w = 0
@@ -497,24 +484,22 @@ contains
     xsz(fid(1:nact)) = w(1:nact, 6)
   end subroutine evaluate_rates
 
-  !> The density the case's filter (Shepard or MLS, whatever its period) would give
-  !> each fluid particle at this state, in the caller's particle order; a particle
-  !> outside the domain keeps its density.
-  subroutine filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
+  !> Copies f, b of the caller's fluid and boundary states sorted by cell, as the stepper
+  !> keeps them: fid, bid map each sorted row to the caller's (1-based) index, nact
+  !> counts the fluid inside the domain. For the one-off evaluations below.
+  subroutine sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
+    type(grid_t), intent(in) :: g
     integer, intent(in) :: nf, nb
-    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP)
-    integer, intent(in) :: ip(NIP)
-    real(dp), intent(out) :: rho_new(nf)
-    type(sim_params) :: prm
-    type(grid_t) :: g
-    real(dp), allocatable :: f(:, :), b(:, :), scratch(:), rho_sorted(:)
-    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), order(:), sfill(:)
-    integer :: k, nact, i
-    prm = params_from_arrays(rp, ip)
-    g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
+    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS)
+    real(dp), allocatable, intent(out) :: f(:, :), b(:, :)
+    integer, allocatable, intent(out) :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:)
+    integer, intent(out) :: nact
+    real(dp), allocatable :: scratch(:)
+    integer, allocatable :: order(:), sfill(:)
+    integer :: k, i
     allocate (f, source=fs)
     allocate (b, source=bs)
-    allocate (fid(nf), bid(nb), cellf(nf), cellb(nb), order(nf), scratch(max(nf, 1)), rho_sorted(nf))
+    allocate (fid(nf), bid(nb), cellf(nf), cellb(nb), order(nf), scratch(max(nf, 1)))
     allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1), sfill(0:g%ncell + 1))
     fid = [(i, i = 1, nf)]
     bid = [(i, i = 1, nb)]
@@ -525,7 +510,25 @@ contains
     end do
     call permute_int(nf, order, fid)
     nact = cstf(g%ncell) - 1
-    rho_sorted = f(:, FRHO)
+  end subroutine sorted_copy
+
+  !> The density the case's filter (Shepard or MLS, whatever its period) would give
+  !> each fluid particle at this state, in the caller's particle order; a particle
+  !> outside the domain keeps its density.
+  subroutine filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
+    integer, intent(in) :: nf, nb
+    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP)
+    integer, intent(in) :: ip(NIP)
+    real(dp), intent(out) :: rho_new(nf)
+    type(sim_params) :: prm
+    type(grid_t) :: g
+    real(dp), allocatable :: f(:, :), b(:, :), rho_sorted(:)
+    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:)
+    integer :: nact
+    prm = params_from_arrays(rp, ip)
+    g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
+    call sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
+    allocate (rho_sorted, source=f(:, FRHO))
     call compute_density_filter(g, prm, nact, f(:, FX), f(:, FZ), f(:, FRHO), cellf, cstf, b(:, BX), b(:, BZ), &
                                 b(:, BRHO), cstb, nf, nb, rho_sorted)
     rho_new(fid) = rho_sorted
