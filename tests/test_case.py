@@ -82,3 +82,11 @@ def test_cli_exit_status_2_and_message(tmp_path, capsys):
     assert not out.exists()
     assert main(["run", str(ROOT / "cases" / "still_water.toml"), "--kernel", "nope", "-o", str(out)]) == 2
     assert "physics.kernel" in capsys.readouterr().err
+
+
+def test_papers_walls_are_warned_about_and_ghosted_walls_are_not():
+    from conftest import make_case
+    ghosted = make_case(boundary={"model": "repulsive"})
+    assert not any(w.startswith("boundary.") for w in ghosted.warnings), ghosted.warnings
+    paper = make_case(boundary={"model": "repulsive", "pressure_ghosts": False})
+    assert any(w.startswith("boundary.pressure_ghosts") for w in paper.warnings), paper.warnings

@@ -405,10 +405,10 @@ class Case:
                                  f"{self.resolution.coef_h * math.sqrt(2):.2f} dx) is below 1.0; with the Wendland "
                                  "kernel the square start lattice goes unstable at h = 1.3 dx (still water 1 m deep: "
                                  "peak speed 5.3% of sqrt(gH) in 2 s); 1.0-1.2 hold it (the default is 1.2)")
-        if self.boundary.model == "repulsive":
-            self.warnings.append("boundary.model: Monaghan-Kos walls do not hold still water hydrostatic next to "
-                                 "side walls (worst layer ~20%) and are not energy-conserving (+7% of the released "
-                                 "potential energy on the dam break); \"dbc\" is the validated model")
+        if self.boundary.model == "repulsive" and not self.boundary.pressure_ghosts:
+            self.warnings.append("boundary.pressure_ghosts: false gives the paper's Monaghan-Kos walls, which do not "
+                                 "hold still water next to side walls (worst layer 24%) and are not energy-conserving "
+                                 "(+3.7% of the released potential energy on the dam break); true (the default) holds it")
 
     def body_centre_z(self, b: Body) -> float:
         """Initial z of a body's centre (z, else draft, else the Archimedes draft; plus lift)."""
