@@ -128,9 +128,10 @@ def settled(request):
 @pytest.mark.slow
 def test_buoyancy_draft_matches_archimedes(settled):
     # the issue's criterion: the settled draft within 3% of Archimedes', for both wall models
-    # (python -m benchmarks.buoyancy, at dx = 0.02 / 0.01: DBC -0.2 / -0.2% at density 500,
-    # -0.4 / -0.3% at 300; Monaghan-Kos walls with pressure ghosts -2.2 / -0.4% at 500;
-    # the paper's walls without ghosts float the box at 0.043 m instead of 0.050 m, -14%)
+    # (python -m benchmarks.buoyancy, at dx = 0.02 / 0.01: DBC -0.2 / +0.4% at density 500,
+    # -0.4 / +0.8% at 300; Monaghan-Kos walls with pressure ghosts -2.2 / -0.4% at 500,
+    # +0.2 / -0.7% at 300; the paper's walls without ghosts float the box at 0.043 m
+    # instead of 0.050 m, -14%)
     density, r = settled
     assert r["draft"] == pytest.approx(r["archimedes"], rel=0.03), (density, r["draft"], r["archimedes"])
 
