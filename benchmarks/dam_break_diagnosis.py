@@ -10,7 +10,8 @@ Rows: base (Shepard), mls (the first-order filter, SPHysics's i_densityFilter = 
 none (no filter), cubic (the cubic spline instead of Wendland), walls (SPHysics's
 staggered DBC rows, boundary.dbc_layout = "staggered"), hg15 (wall densities advanced
 on every 15th step only, Hughes & Graham 2010, SPHysics's ndt_DBCPerform = 15),
-walls+hg15 (SPHysics's walls), mls+walls+hg15 (its filter and walls), pc (its
+walls+hg15 (SPHysics's walls), mls+walls+hg15 (its filter and walls), sphysics
+(filter, walls and predictor-corrector: all of its Case 1 settings but the precision), pc (its
 predictor-corrector time stepping), float32 (positions rounded to single precision after
 every step, as SPHysics 2D keeps x and z: driven step by step from Python). Front RMS error in
 Z = x_front/a against Koshizuka & Oka (1996) for T <= 3.3, the share of the released
@@ -44,6 +45,8 @@ ROWS = {
     "walls+hg15": ['boundary.dbc_layout="staggered"', "boundary.dbc_update_every=15"],
     "mls+walls+hg15": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"',
                        "boundary.dbc_update_every=15"],
+    "sphysics": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"',
+                 "boundary.dbc_update_every=15", 'time.scheme="predictor_corrector"'],
 }
 
 
