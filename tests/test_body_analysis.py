@@ -87,3 +87,21 @@ def test_cli_refuses_body_analysis_without_a_body(args, word, tmp_path):
     assert res.returncode == 2, res.stderr
     assert res.stderr.startswith("error: " + word) and "Traceback" not in res.stderr, res.stderr
     assert not (tmp_path / "x.h5").exists()
+
+
+def test_phase_lag_and_transmission_against_the_companion(tmp_path):
+    # heave A sin(wt) = A cos(wt - pi/2) under the incident a cos(wt - k x_b): it lags the
+    # wave at the body by pi/2 - k x_b (wrapped); behind the body a transmitted wave of
+    # 0.6 times the companion's there (any phase): K_t = 0.6. Exact harmonic records, so
+    # the tolerances are the least-squares fit's round-off over whole periods or not.
+    k, w = wavenumber(T, DEPTH), 2 * math.pi / T
+    lee = lambda t, x: 0.6 * A_INC * np.cos(w * t - k * x + 1.1)
+    free = lambda t, x: A_INC * np.cos(w * t - k * x)
+    run = write_run(tmp_path / "run.h5", {"a": (1.45, standing), "b": (1.70, standing), "lee": (2.5, lee)})
+    comp = write_run(tmp_path / "comp.h5", {"at_box": (X_BODY, free), "lee": (2.5, free)}, body=False)
+    res = analyse_body(run, comp)
+    want = math.degrees((math.pi / 2 - k * X_BODY + math.pi) % (2 * math.pi) - math.pi)
+    assert res.phase_lag_deg == pytest.approx(want, abs=0.05)
+    assert res.transmission == pytest.approx(0.6, rel=1e-3) and res.transmission_gauge == "lee"
+    with h5py.File(run) as f:
+        assert f["analysis/box"].attrs["transmission"] == pytest.approx(0.6, rel=1e-3)

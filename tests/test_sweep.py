@@ -115,3 +115,19 @@ def test_bad_vary_exits_2_with_nothing_started(tmp_path, capsys, vary, names):
     lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("warning: ")]
     assert code == 2 and len(lines) == 1 and lines[0].startswith("error: ") and names in lines[0], err
     assert not out.exists()
+
+
+def test_response_curves_one_line_per_body_variant(tmp_path):
+    # summary rows of a 2 x 2 sweep (period x corner radius): two lines of two points; rows
+    # without a body (a dam break) give no figure
+    from sphflume.plots import plot_response_curves
+    rows = [dict(status="completed", values=json.dumps({"wavemaker.period": T, "body[0].corner_radius": r}),
+                 heave_height=0.04, rao_incident=1.0 / T, rao_target=0.9, transmission=0.5, reflection=0.3,
+                 wave_period=T, body_width_over_L=0.24 / (1.56 * T * T))
+            for T in (0.8, 1.2) for r in (0, 0.02)]
+    rows.append(dict(status="failed", values="{}", heave_height=""))
+    out = tmp_path / "curves.png"
+    assert plot_response_curves(rows, out) == {"body[0].corner_radius = 0": 2, "body[0].corner_radius = 0.02": 2}
+    assert out.stat().st_size > 10_000
+    assert plot_response_curves([dict(status="completed", values="{}", heave_height="")], tmp_path / "no.png") is None
+    assert not (tmp_path / "no.png").exists()

@@ -82,6 +82,7 @@ class IncidentWave:
     window: tuple[float, float]   # window of the records used [s]
     source: str                   # companion file and gauge, or the two gauges
     reflection: float = float("nan")   # K_r (split only)
+    amplitude: complex = complex("nan")   # complex first harmonic, Re(A exp(i w t)) (companion only)
 
 
 def companion_incident(companion: str | Path, x_body: float, window: tuple[float, float]) -> IncidentWave:
@@ -102,8 +103,44 @@ def companion_incident(companion: str | Path, x_body: float, window: tuple[float
     sel = (t >= window[0]) & (t <= window[1])
     if sel.sum() < 4:
         raise ValueError(f"companion run {str(companion)!r} does not cover the window {window[0]:.2f}-{window[1]:.2f} s")
-    amp = abs(harmonic_fit(t[sel], eta[sel], T))
-    return IncidentWave("companion", 2.0 * amp, window, f"{Path(companion).name}:{name}")
+    amp = harmonic_fit(t[sel], eta[sel], T)
+    return IncidentWave("companion", 2.0 * abs(amp), window, f"{Path(companion).name}:{name}", amplitude=amp)
+
+
+def phase_lag(t: np.ndarray, heave: np.ndarray, wave: complex, period: float) -> float:
+    """How far the heave's first harmonic lags the wave's (complex amplitude `wave`,
+    same convention and time origin), in degrees in (-180, 180]; 0 for a body that
+    rides the wave, positive when its crest comes later."""
+    lag = np.angle(wave) - np.angle(harmonic_fit(t, heave, period))
+    return float(np.degrees((lag + np.pi) % (2 * np.pi) - np.pi)) if lag == lag else float("nan")
+
+
+def transmission(t: np.ndarray, eta_lee: np.ndarray, t_free: np.ndarray, eta_free: np.ndarray,
+                 period: float) -> float:
+    """K_t: the first-harmonic height behind the body over the height at the same place
+    without it (the companion run), so the wave's own decay along the flume cancels."""
+    return float(abs(harmonic_fit(t, eta_lee, period)) / abs(harmonic_fit(t_free, eta_free, period)))
+
+
+def lee_transmission(run_file: str | Path, companion: str | Path, x_body: float, half_width: float,
+                     window: tuple[float, float]) -> tuple[float, str] | None:
+    """K_t at the first gauge behind the body (clear of it by 2h) that the companion run
+    also has, over the body's steady window; None if there is no such gauge."""
+    with h5py.File(run_file, "r") as f, h5py.File(companion, "r") as c:
+        reach, T = 2.0 * float(f.attrs["h"]), float(f.attrs["wave_period"])
+        lee = sorted((float(f["gauges"][n].attrs["x"]), n) for n in f.get("gauges", {})
+                     if float(f["gauges"][n].attrs["x"]) > x_body + half_width + reach)
+        for x, n in lee:
+            free = next((m for m in c.get("gauges", {}) if abs(float(c["gauges"][m].attrs["x"]) - x) < 1e-9), None)
+            if free is None:
+                continue
+            t, e = f["gauges"][n]["time"][:], f["gauges"][n]["eta"][:]
+            tc, ec = c["gauges"][free]["time"][:], c["gauges"][free]["eta"][:]
+            s, sc = (t >= window[0]) & (t <= window[1]), (tc >= window[0]) & (tc <= window[1])
+            if s.sum() < 4 or sc.sum() < 4:
+                return None
+            return transmission(t[s], e[s], tc[sc], ec[sc], T), n
+    return None
 
 
 def split_gauge_pair(f: h5py.File, x_body: float, half_width: float) -> tuple[str, str] | None:
@@ -150,9 +187,13 @@ def split_incident(run_file: str | Path, x_body: float, half_width: float) -> In
 
 @dataclass
 class BodyRAO:
-    """Heave response normalised by the target wave and by the wave that reaches the body."""
+    """Heave response normalised by the target wave and by the wave that reaches the body;
+    with a companion run also the heave's phase lag behind that wave and K_t."""
     response: BodyResponse
     incident: list[IncidentWave]
+    phase_lag_deg: float = float("nan")
+    transmission: float = float("nan")
+    transmission_gauge: str = ""
 
     @property
     def rao_target(self) -> float:
@@ -173,12 +214,23 @@ def analyse_body(run_file: str | Path, companion: str | Path | None = None, name
         g = f["bodies"][resp.name]
         x_body, half_width = float(g.attrs["x0"]), 0.5 * float(g.attrs["width"])
     waves = []
+    lag, kt, kt_gauge = float("nan"), float("nan"), ""
     if companion is not None:
-        waves.append(companion_incident(companion, x_body, resp.window))
+        inc = companion_incident(companion, x_body, resp.window)
+        waves.append(inc)
+        with h5py.File(run_file, "r") as f:
+            g, T = f["bodies"][resp.name], float(f.attrs["wave_period"])
+            t, z = g["time"][:], g["z"][:]
+        sel = (t >= resp.window[0]) & (t <= resp.window[1])
+        if sel.sum() > 3:
+            lag = phase_lag(t[sel], z[sel], inc.amplitude, T)
+        lee = lee_transmission(run_file, companion, x_body, half_width, resp.window)
+        if lee is not None:
+            kt, kt_gauge = lee
     split = split_incident(run_file, x_body, half_width)
     if split is not None:
         waves.append(split)
-    out = BodyRAO(resp, waves)
+    out = BodyRAO(resp, waves, lag, kt, kt_gauge)
     if store:
         with h5py.File(run_file, "r+") as f:
             grp = f.require_group("analysis").require_group(resp.name)
@@ -187,7 +239,8 @@ def analyse_body(run_file: str | Path, companion: str | Path | None = None, name
                 window=np.array(resp.window), heave_height_zero_crossing=resp.heave_height,
                 heave_height=2.0 * resp.heave_amplitude, heave_period=resp.heave_period,
                 peak_heave_speed=resp.peak_heave_speed, target_wave_height=resp.wave_height,
-                rao_target=out.rao_target))
+                rao_target=out.rao_target, phase_lag_deg=out.phase_lag_deg, transmission=out.transmission,
+                transmission_gauge=out.transmission_gauge))
             for w in waves:
                 key = "companion" if w.method == "companion" else "split"
                 grp.attrs.update({f"incident_height_{key}": w.height, f"rao_incident_{key}": out.rao(w),

@@ -165,6 +165,11 @@ def _print_body_summary(run_file: Path, incident: Path | None = None) -> None:
     if not res.incident:
         print("  no incident-wave estimate: run with --companion, or give two gauges ahead of the body "
               "0.05-0.45 L apart")
+    if res.phase_lag_deg == res.phase_lag_deg:
+        print(f"  heave lags the incident wave at the body by {res.phase_lag_deg:.1f} deg")
+    if res.transmission == res.transmission:
+        print(f"  transmission K_t = {res.transmission:.3f} (gauge {res.transmission_gauge!r} against the "
+              "companion run's wave there)")
     near = peak_water_speed(run_file, reach=3 * dx)
     wide = peak_water_speed(run_file, reach=0.1)
     for label, p in ((f"within 3 dx ({3 * dx:.3g} m)", near), ("within 0.1 m", wide)):

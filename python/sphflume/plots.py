@@ -257,3 +257,44 @@ def plot_body_fields(run_file: str | Path, out: str | Path, snapshot: int | None
     fig.savefig(out, dpi=130)
     plt.close(fig)
     return out
+
+
+def plot_response_curves(rows: list[dict], out: str | Path) -> dict[str, int] | None:
+    """A sweep's response curves: heave RAO (against the incident wave, else the target),
+    K_t and K_r against the wave period and against B/L, one line per body variant (the
+    varied values other than the wave's). Returns {variant: points}, or None (and writes
+    nothing) when no completed case has a body."""
+    import json
+    wave_fields = ("wavemaker.period", "wavemaker.height")
+    groups: dict[str, list[dict]] = {}
+    for r in rows:
+        if r.get("status") != "completed" or r.get("heave_height") in ("", None):
+            continue
+        values = json.loads(r["values"]) if isinstance(r.get("values"), str) and r["values"] else {}
+        label = ", ".join(f"{k} = {v}" for k, v in sorted(values.items()) if k not in wave_fields) or "case"
+        groups.setdefault(label, []).append(r)
+    if not groups:
+        return None
+
+    def num(r, key):
+        v = r.get(key, "")
+        return float(v) if v not in ("", None) else float("nan")
+
+    quantities = (("RAO (heave / incident H)", lambda r: num(r, "rao_incident") if num(r, "rao_incident") == num(r, "rao_incident")
+                   else num(r, "rao_target")), ("K_t", lambda r: num(r, "transmission")),
+                  ("K_r", lambda r: num(r, "reflection")))
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7), constrained_layout=True)
+    for col, (name, get) in enumerate(quantities):
+        for row, (xkey, xlabel) in enumerate((("wave_period", "wave period T [s]"), ("body_width_over_L", "B / L"))):
+            ax = axes[row, col]
+            for label, rs in groups.items():
+                rs = sorted(rs, key=lambda r: num(r, xkey))
+                ax.plot([num(r, xkey) for r in rs], [get(r) for r in rs], "o-", label=label)
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel(name)
+            ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle("sweep response curves (RAO against the companion run's wave at the body where there is one)")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return {k: len(v) for k, v in groups.items()}

@@ -29,7 +29,8 @@ from .errors import CaseError
 
 SUMMARY_FIELDS = ("index", "name", "status", "message", "values", "wave_period", "wave_height", "kh",
                   "body_width_over_L", "heave_height", "rao_target", "incident_height", "rao_incident",
-                  "reflection", "peak_water_speed", "front_x_end", "wall_seconds", "run_file", "companion_file")
+                  "phase_lag_deg", "transmission", "reflection", "peak_water_speed", "front_x_end", "wall_seconds",
+                  "run_file", "companion_file")
 
 
 @dataclass
@@ -165,7 +166,8 @@ def summarise(sc: SweepCase, status: dict) -> dict:
             inc = next((w for w in res.incident if w.method == "companion"), None)
             split = next((w for w in res.incident if w.method != "companion"), None)
             if inc is not None:
-                row.update(incident_height=inc.height, rao_incident=res.rao(inc))
+                row.update(incident_height=inc.height, rao_incident=res.rao(inc), phase_lag_deg=res.phase_lag_deg,
+                           transmission=res.transmission)
             if split is not None:
                 row["reflection"] = split.reflection
             row["peak_water_speed"] = peak_water_speed(sc.run_file).speed
@@ -244,5 +246,7 @@ def run_sweep(sweep: Sweep, workers: int | None = None, threads: int | None = No
             cluster.close()
     rows = [summarise(sc, status[sc.index]) for sc in sweep.cases]
     csv_path, h5_path = write_summary(rows, sweep.outdir)
-    echo(f"summary: {csv_path}, {h5_path}")
+    from .plots import plot_response_curves
+    curves = sweep.outdir / "response_curves.png"
+    echo(f"summary: {csv_path}, {h5_path}" + (f", {curves}" if plot_response_curves(rows, curves) else ""))
     return rows
