@@ -64,7 +64,7 @@ def worker_throughput(n_target: int, steps: int, overrides: list[str], body: boo
     from benchmarks.throughput import fluid_pairs
     f, b = sim.fluid, sim.boundary
     nf = f.shape[0]
-    pairs = fluid_pairs(sim, case.h)
+    pairs, _ = fluid_pairs(sim, case.h)
     return dict(n_fluid=nf, n_boundary=b.shape[0], steps=nsteps, wall=wall,
                 step_ms=1000 * wall / nsteps, particle_steps_per_s=nsteps * nf / wall,
                 pairs_per_s=2 * pairs * nsteps / wall, neighbours=pairs / nf,

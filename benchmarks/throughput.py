@@ -1,11 +1,16 @@
-"""Throughput on the dam break: particle-steps/s and pair interactions/s.
+"""Throughput on the dam break: particle-steps/s, pair interactions/s and pair evaluations/s.
 
-    python -m benchmarks.throughput [--dx 0.01] [--t-end 0.05] [--threads 1 2]
+    python -m benchmarks.throughput [--dx 0.01] [--t-end 0.05] [--start 0] [--coef-h 1.2] [--threads 1 2]
 
 Each thread count runs in a fresh process (OpenMP reads OMP_NUM_THREADS at
-start-up). Pair interactions are counted as ordered fluid-fluid and
-fluid-boundary pairs within 2h, two neighbour loops per step (the rates at n and
-at n+1/2), measured on the final state."""
+start-up). With --start S the run first goes (untimed) to t = S, e.g. 0.4 s, when the
+column has collapsed and the surge runs along the bed ("mid-flow"), then times S to
+S + t-end; without it the timed part follows a warm-up of 0.2 t-end from the start
+lattice. --coef-h 0.92 gives SPHysics's h = 1.3 dx (~20 neighbours).
+Pair interactions: ordered fluid-fluid and fluid-boundary pairs within 2h (the
+sums each particle sees). Pair evaluations: what the loops compute, each fluid-fluid
+pair once (the symmetric sweep) and each fluid-boundary pair once. Both for two
+neighbour loops per step (the rates at n and at n+1/2), counted on the final state."""
 from __future__ import annotations
 
 import argparse
@@ -19,8 +24,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def fluid_pairs(sim, h: float) -> float:
-    """Ordered pairs (fluid a, any particle b) within 2h, self excluded, at the current state."""
+def fluid_pairs(sim, h: float) -> tuple[float, float]:
+    """Ordered pairs (fluid a, any particle b) within 2h, self excluded, and of those the
+    fluid-fluid ones, at the current state."""
     import numpy as np
 
     from sphflume import _core
@@ -29,28 +35,34 @@ def fluid_pairs(sim, h: float) -> float:
     x = np.concatenate([f[:, L.FX], b[:, L.BX]])
     z = np.concatenate([f[:, L.FZ], b[:, L.BZ]])
     counts, _ = _core.sph_neighbours(x, z, 2 * h, x.min(), x.max(), z.min(), z.max(), 1, 1)
-    return float(counts[:f.shape[0]].sum() - f.shape[0])
+    xf, zf = np.ascontiguousarray(f[:, L.FX]), np.ascontiguousarray(f[:, L.FZ])
+    ff, _ = _core.sph_neighbours(xf, zf, 2 * h, x.min(), x.max(), z.min(), z.max(), 1, 1)
+    nf = f.shape[0]
+    return float(counts[:nf].sum() - nf), float(ff.sum() - nf)
 
 
-def measure(dx: float, t_end: float) -> dict:
+def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = None) -> dict:
     from sphflume.case import load_case
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
 
-    case = load_case(ROOT / "cases" / "dam_break.toml", [f"resolution.dx={dx}", f"time.t_end={t_end}"])
+    extra = [f"resolution.coef_h={coef_h}"] if coef_h else []
+    case = load_case(ROOT / "cases" / "dam_break.toml", [f"resolution.dx={dx}", f"time.t_end={start + t_end}"] + extra)
     sim = Simulation(build_scene(case))
-    sim.advance(0.2 * t_end)  # warm-up (first-touch, caches)
+    sim.advance(start if start > 0 else 0.2 * t_end)  # mid-flow, or a warm-up (first-touch, caches)
     steps0, t0 = sim.step, time.perf_counter()
-    sim.advance(t_end)
+    sim.advance(start + t_end)
     wall = time.perf_counter() - t0
     steps = sim.step - steps0
     f, b = sim.fluid, sim.boundary
     nf = f.shape[0]
-    pairs_per_loop = fluid_pairs(sim, case.h)
+    pairs_per_loop, ff_ordered = fluid_pairs(sim, case.h)
+    evaluations = 0.5 * ff_ordered + (pairs_per_loop - ff_ordered)
     return dict(dx=dx, n_fluid=nf, n_boundary=b.shape[0], steps=steps, wall=wall,
                 particle_steps_per_s=steps * nf / wall,
                 pairs_per_s=2 * pairs_per_loop * steps / wall,
-                neighbours_per_particle=pairs_per_loop / nf,
+                evaluations_per_s=2 * evaluations * steps / wall,
+                neighbours_per_particle=pairs_per_loop / nf, start=start,
                 threads=int(os.environ.get("OMP_NUM_THREADS", "0")))
 
 
@@ -58,24 +70,29 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, default=0.01, help="particle spacing (a = 1 m; 0.01 = a/100)")
     ap.add_argument("--t-end", type=float, default=0.05, help="simulated time per measurement [s]")
+    ap.add_argument("--start", type=float, default=0.0, help="untimed run to this time first (0.4: mid-flow)")
+    ap.add_argument("--coef-h", type=float, help="resolution.coef_h (0.92: SPHysics's h = 1.3 dx)")
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
-        print(json.dumps(measure(args.dx, args.t_end)))
+        print(json.dumps(measure(args.dx, args.t_end, args.start, args.coef_h)))
         return
     rows = []
     for n in args.threads:
         env = {**os.environ, "OMP_NUM_THREADS": str(n)}
         out = subprocess.run([sys.executable, "-m", "benchmarks.throughput", "--worker", "--dx", str(args.dx),
-                              "--t-end", str(args.t_end)], env=env, cwd=ROOT, check=True,
+                              "--t-end", str(args.t_end), "--start", str(args.start)]
+                             + (["--coef-h", str(args.coef_h)] if args.coef_h else []), env=env, cwd=ROOT, check=True,
                              capture_output=True, text=True).stdout
         rows.append(json.loads(out.strip().splitlines()[-1]))
-    print("| threads | fluid N | steps | wall [s] | particle-steps/s | pair interactions/s | neighbours |")
-    print("|---|---|---|---|---|---|---|")
+    print("| threads | from t [s] | fluid N | steps | wall [s] | particle-steps/s | pair interactions/s "
+          "| pair evaluations/s | neighbours |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['threads']} | {r['n_fluid']} | {r['steps']} | {r['wall']:.2f} | {r['particle_steps_per_s']:.3g} "
-              f"| {r['pairs_per_s']:.3g} | {r['neighbours_per_particle']:.1f} |")
+        print(f"| {r['threads']} | {r['start']:g} | {r['n_fluid']} | {r['steps']} | {r['wall']:.2f} "
+              f"| {r['particle_steps_per_s']:.3g} | {r['pairs_per_s']:.3g} | {r['evaluations_per_s']:.3g} "
+              f"| {r['neighbours_per_particle']:.1f} |")
     if len(rows) > 1:
         print(f"\nspeed-up {rows[-1]['threads']} vs {rows[0]['threads']} threads: "
               f"{rows[-1]['particle_steps_per_s'] / rows[0]['particle_steps_per_s']:.2f}x")
