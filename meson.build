@@ -41,7 +41,7 @@ core_sources = files(
   'fortran/walls.f90',
   'fortran/paddle.f90',
   'fortran/bodies.f90',
-  'fortran/diagnostics.f90',
+  'fortran/records.f90',
   'fortran/stepper.f90',
 )
 core_lib = static_library('sphcore', core_sources, interactions_src,
@@ -106,6 +106,6 @@ py.install_sources(
     'python/sphflume/runfile.py',
     'python/sphflume/sweep.py',
     'python/sphflume/standalone.py',
-    'python/sphflume/stability.py',
+    'python/sphflume/stress.py',
   ),
   subdir : 'sphflume')

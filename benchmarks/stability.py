@@ -83,7 +83,7 @@ def configurations(parts: set[str], dx_dam: float) -> list[tuple[str, object, di
 
 
 def main() -> None:
-    from sphflume.stability import HEADER, stress_run
+    from sphflume.stress import HEADER, stress_run
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", default="dam,cfl,sound,drop,still,breakwater")
     ap.add_argument("--dx-dam", type=float, default=0.02, help="dam-break spacing (a = 1 m)")

@@ -155,10 +155,10 @@ subroutine sph_rates(nf, fs, nb, bs, nbody, ys, nrp, rp, nip, ip, with_xsph, ax,
   call evaluate_rates(with_xsph /= 0, nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, bforce)
 end subroutine sph_rates
 
-!> Free-surface elevation at x = xg from the particles (see diagnostics.f90).
+!> Free-surface elevation at x = xg from the particles (see records.f90).
 subroutine sph_surface_elevation(n, x, z, vol, xg, h, kernel, swl, dz, eta)
   use kinds, only: dp
-  use diagnostics, only: surface_elevation
+  use records, only: surface_elevation
   implicit none
   integer, intent(in) :: n, kernel
   real(dp), intent(in) :: x(n), z(n), vol(n), xg, h, swl, dz

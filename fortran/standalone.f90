@@ -51,7 +51,7 @@ program sphflume_solve
   use stepper, only: advance, NF_COLS, NB_COLS, NINFO, NPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
   use bodies, only: NBODY_COLS
   use eos, only: tait_b, tait_pressure
-  use diagnostics, only: surface_elevation, fluid_energies
+  use records, only: surface_elevation, fluid_energies
   use h5io
   use solver_signals, only: install_stop_handlers, stop_signal
   use process, only: exit_process

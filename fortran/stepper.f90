@@ -27,7 +27,7 @@ module stepper
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density
   use paddle, only: PADDLE_NONE, paddle_state, paddle_displacement
-  use diagnostics, only: line_surface
+  use records, only: line_surface
   use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
   !$ use omp_lib, only: omp_get_max_threads

@@ -11,7 +11,7 @@ import pytest
 
 from sphflume.cli import main
 from sphflume.output import checkpoint_path
-from sphflume.stability import stress_run
+from sphflume.stress import stress_run
 
 from conftest import ROOT
 

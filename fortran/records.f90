@@ -1,6 +1,6 @@
-!> Run diagnostics shared by the Python driver and the standalone program, so
+!> Run records shared by the Python driver and the standalone program, so
 !> both write the same numbers: wave-gauge elevation and the energy series.
-module diagnostics
+module records
   use kinds, only: dp
   use kernels, only: kernel_alpha, kernel_w
   use eos, only: tait_b, tait_internal_energy
@@ -81,4 +81,4 @@ contains
     ieee_nan = ieee_value(1.0_dp, ieee_quiet_nan)
   end function ieee_nan
 
-end module diagnostics
+end module records
