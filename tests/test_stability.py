@@ -102,10 +102,10 @@ def test_forced_blow_up_stops_clearly_and_keeps_the_file(tmp_path):
 @pytest.mark.parametrize("override, field", [
     ("physics.coef_sound=2.0", "physics.coef_sound"), ("time.cfl=0.8", "time.cfl"),
     ('physics.kernel="gaussian"', "physics.kernel"),
-    ('boundary.model="repulsive"', "boundary.model")])
+    ('boundary.model="repulsive", boundary.pressure_ghosts=false', "boundary.pressure_ghosts")])
 def test_validator_warns_outside_the_stable_range(override, field):
     # the combinations the stress suite found unstable or out of range give a warning naming the field
     from sphflume.case import load_case
-    case = load_case(ROOT / "cases" / "dam_break.toml", [override])
+    case = load_case(ROOT / "cases" / "dam_break.toml", override.split(", "))
     assert any(w.startswith(field) for w in case.warnings), case.warnings
     assert not load_case(ROOT / "cases" / "dam_break.toml").warnings
