@@ -90,6 +90,25 @@ def main() -> None:
             rms = front_rms_error(out, REFERENCE, 1.0, 3.3)
             print(f"| {row} | a/{1 / dx:.0f} | {case_fluid(case)} | {rms:.3f} | {lost:.3f} | {wall:.0f} |",
                   flush=True)
+    convergence(args.kernel, args.rows, sorted(args.dx, reverse=True))
+
+
+def convergence(kernel: str, rows: list[str], dxs: list[float]) -> None:
+    """RMS difference in Z between the front histories of successive resolutions of a
+    row (T <= 3.3, 200 points), from the run files already there."""
+    from sphflume.diagnostics import surge_front
+    Ts = np.linspace(0.0, 3.3, 200)
+    lines = []
+    for row in rows:
+        have = [dx for dx in dxs if (OUT / f"dam_break_{kernel}_{row}_{dx:g}.h5").exists()]
+        for coarse, fine in zip(have, have[1:]):
+            a = surge_front(OUT / f"dam_break_{kernel}_{row}_{coarse:g}.h5", 1.0)
+            b = surge_front(OUT / f"dam_break_{kernel}_{row}_{fine:g}.h5", 1.0)
+            d = float(np.sqrt(np.mean((np.interp(Ts, *a) - np.interp(Ts, *b)) ** 2)))
+            lines.append(f"| {row} | a/{1 / coarse:.0f} to a/{1 / fine:.0f} | {d:.3f} |")
+    if lines:
+        print("\n| row | resolutions | RMS difference of the front histories, Z, T <= 3.3 |\n|---|---|---|")
+        print("\n".join(lines))
 
 
 def single_precision_positions(case, out: Path, sample_every: float = 0.005) -> None:
