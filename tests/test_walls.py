@@ -87,3 +87,21 @@ def test_dbc_update_every_n_steps_changes_wall_densities_only_on_those_steps():
     changed = wall_history(4)
     assert changed == [k % 4 == 0 for k in range(12)], changed
     assert all(wall_history(1))
+
+
+def test_pressure_ghosts_fill_2h_behind_every_repulsive_wall():
+    # tank walls and a beach: ghost points (db = 0) on the fluid lattice, none inside the
+    # water, reaching at least 2h behind each wall line
+    from sphflume.scene import beach_height
+    case = make_case(tank={"length": 2.0, "height": 0.5}, water=[{"width": 2.0, "height": 0.3}],
+                     boundary={"model": "repulsive"}, absorber={"type": "beach", "slope": 0.25})
+    sc = build_scene(case)
+    b, dx, h = sc.boundary, case.resolution.dx, case.h
+    g = b[:, L.BDB] <= 0
+    assert np.all(sc.boundary_kind[g] == L.KIND_GHOST) and not np.any(sc.boundary_kind[~g] == L.KIND_GHOST)
+    x, z = b[g, L.BX], b[g, L.BZ]
+    # (the water keeps half a spacing of clearance above the slope, as the ghosts may reach)
+    inside = (x > 0) & (x < 2.0) & (z > 0) & (z > beach_height(case, x) + 0.5 * dx)
+    assert not inside.any()
+    assert z.min() <= -(2 * h - 0.5 * dx) and x.min() <= -(2 * h - 0.5 * dx)   # floor and left wall
+    assert np.any((z > 0) & (z < beach_height(case, x) - (2 * h - dx)))       # under the slope

@@ -191,7 +191,9 @@ def build_scene(case: Case) -> Scene:
             boundary = np.vstack([boundary, ghosts])
             left = np.r_[left, gleft]
     if case.absorber.type == "beach":
-        boundary = np.vstack([boundary, beach_particles(case)])
+        beach = beach_particles(case)
+        beach_start = boundary.shape[0]
+        boundary = np.vstack([boundary, beach])
         left = np.r_[left, np.zeros(len(boundary) - len(left), bool)]
     boundary = np.asfortranarray(boundary)
     for rest, now in ((L.BX0, L.BX), (L.BZ0, L.BZ), (L.BNX0, L.BNX), (L.BNZ0, L.BNZ)):
@@ -201,6 +203,8 @@ def build_scene(case: Case) -> Scene:
         boundary[left, L.BMOVE] = 1.0
         kind[left] = L.KIND_PADDLE
     kind[ghost_rows] = L.KIND_GHOST
+    if case.absorber.type == "beach" and case.boundary.model == "repulsive":
+        kind[beach_start:beach_start + len(beach)][beach[:, L.BDB] <= 0] = L.KIND_GHOST
 
     body_rows = []
     for j, b in enumerate(case.bodies):
@@ -350,12 +354,13 @@ def beach_height(case: Case, x: np.ndarray) -> np.ndarray:
 def beach_particles(case: Case) -> np.ndarray:
     """Boundary particles of a plane beach from the toe to the right wall. DBC: the
     lattice points within `layers` spacings below the slope; repulsive: one row on
-    the slope (dx/2 below it, as the other walls) with normals into the water."""
+    the slope (dx/2 below it, as the other walls) with normals into the water, and
+    with pressure ghosts the lattice points 2h below it (db = 0)."""
     dx, Lx = case.resolution.dx, case.tank.length
     s, toe = case.absorber.slope, case.beach_toe
     cos = 1.0 / math.sqrt(1.0 + s * s)
-    if case.boundary.model == "dbc":
-        n = case.boundary.layers
+
+    def lattice_below(n: int) -> np.ndarray:
         X, Z = np.meshgrid((np.arange(int(round(Lx / dx))) + 0.5) * dx,
                            (np.arange(int(round(case.tank.height / dx))) + 0.5) * dx)
         X, Z = X.ravel(), Z.ravel()
@@ -363,7 +368,11 @@ def beach_particles(case: Case) -> np.ndarray:
         sel = (X > toe) & (depth > -0.5 * dx * cos) & (depth <= n * dx) & (beach_height(case, X) > 0)
         b = np.zeros((int(sel.sum()), L.N_BOUNDARY_COLS))
         b[:, L.BX], b[:, L.BZ] = X[sel], Z[sel]
-        b[:, L.BRHO] = hydrostatic_density(case, np.maximum(case.still_water_level - Z[sel], 0.0))
+        return b
+
+    if case.boundary.model == "dbc":
+        b = lattice_below(case.boundary.layers)
+        b[:, L.BRHO] = hydrostatic_density(case, np.maximum(case.still_water_level - b[:, L.BZ], 0.0))
         b[:, L.BDB] = dx
         b[:, L.BNX] = 1.0
         return b
@@ -380,6 +389,10 @@ def beach_particles(case: Case) -> np.ndarray:
     b[:, L.BTX], b[:, L.BTZ] = cos, s * cos
     b[:, L.BNX], b[:, L.BNZ] = nx, nz
     b[:, L.BDB] = length / m
+    if case.boundary.pressure_ghosts:
+        ghosts = lattice_below(int(np.ceil(2.0 * case.h / dx - 1e-9)))
+        ghosts[:, L.BRHO] = case.physics.rho0
+        b = np.vstack([b, ghosts])
     return b
 
 
