@@ -90,3 +90,11 @@ def test_papers_walls_are_warned_about_and_ghosted_walls_are_not():
     assert not any(w.startswith("boundary.") for w in ghosted.warnings), ghosted.warnings
     paper = make_case(boundary={"model": "repulsive", "pressure_ghosts": False})
     assert any(w.startswith("boundary.pressure_ghosts") for w in paper.warnings), paper.warnings
+
+
+def test_repulsive_body_in_waves_is_warned_about():
+    # a known open defect (session 6): the body drifts down in waves with Monaghan-Kos walls
+    from sphflume.case import load_case
+    case = load_case(ROOT / "cases" / "floating_breakwater_paper.toml")
+    assert any(w.startswith("boundary.model") and "drifts down" in w for w in case.warnings), case.warnings
+    assert not any("drifts down" in w for w in load_case(ROOT / "cases" / "floating_breakwater.toml").warnings)
