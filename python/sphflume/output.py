@@ -6,7 +6,7 @@ opens directly. This module is the one place that knows the layout
                                    h, c0, particle_mass, dx,
                                    n_fluid, n_boundary, kernel, viscosity, boundary_model,
                                    status, message
-    /particles/kind         [N] int8   0 fluid, 1 wall, 2 paddle, 3 floating body
+    /particles/kind         [N] int8   0 fluid, 1 wall, 2 paddle, 3 floating body, 4 pressure ghost
     /particles/zero         [N] float32 zeros (the XDMF y coordinate)
     /snapshots/time         [S]
     /snapshots/{x,z,u,w,rho,p}  [S, N] float32, fluid first, then boundary particles
@@ -80,7 +80,7 @@ class RunWriter:
             status="running", message=""))
         parts = f.create_group("particles")
         parts["kind"] = np.concatenate([np.full(nf, L.KIND_FLUID, np.int8), sim.boundary_kind])
-        parts["kind"].attrs["legend"] = "0 fluid, 1 wall, 2 paddle, 3 floating body"
+        parts["kind"].attrs["legend"] = "0 fluid, 1 wall, 2 paddle, 3 floating body, 4 pressure ghost"
         parts["zero"] = np.zeros(self.n, np.float32)
         snaps = f.create_group("snapshots")
         _appendable(snaps, "time")

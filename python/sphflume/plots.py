@@ -22,6 +22,7 @@ def plot_snapshots(run_file: str | Path, out: str | Path, field: str = "p", coun
                   for i in idx]
         name = f.attrs.get("case_toml", "").split('name = "')[-1].split('"')[0]
     fluid = kind == 0
+    solid = (kind != 0) & (kind != 4)   # walls, paddle, bodies; not the pressure ghosts behind them
     allv = np.concatenate([v[fluid] for *_, v in frames])
     vmin, vmax = (0.0, float(np.percentile(allv, 99.5))) if allv.size else (0.0, 1.0)
     ncol = min(3, len(frames))
@@ -34,7 +35,7 @@ def plot_snapshots(run_file: str | Path, out: str | Path, field: str = "p", coun
     label = "pressure [Pa]" if field == "p" else "speed [m/s]"
     sc = None
     for ax, (t, x, z, v) in zip(axes.flat, frames):
-        ax.scatter(x[~fluid], z[~fluid], s=0.5, c="0.4", linewidths=0)
+        ax.scatter(x[solid], z[solid], s=0.5, c="0.4", linewidths=0)
         sc = ax.scatter(x[fluid], z[fluid], s=1.0, c=v[fluid], cmap="viridis", vmin=vmin, vmax=vmax, linewidths=0)
         ax.set_title(f"t = {t:.3f} s")
         ax.set_aspect("equal")
