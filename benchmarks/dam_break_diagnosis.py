@@ -12,7 +12,8 @@ staggered DBC rows, boundary.dbc_layout = "staggered"), hg15 (wall densities adv
 on every 15th step only, Hughes & Graham 2010, SPHysics's ndt_DBCPerform = 15),
 walls+hg15 (SPHysics's walls), mls+walls+hg15 (its filter and walls), sphysics
 (filter, walls and predictor-corrector: all of its Case 1 settings but the precision), pc (its
-predictor-corrector time stepping), float32 (positions rounded to single precision after
+predictor-corrector time stepping), verlet (one rate evaluation per step, an Euler step in
+every 40: DualSPHysics's Verlet), float32 (positions rounded to single precision after
 every step, as SPHysics 2D keeps x and z: driven step by step from Python). Front RMS error in
 Z = x_front/a against Koshizuka & Oka (1996) for T <= 3.3, the share of the released
 potential energy lost to numerical dissipation by then, and the wall time;
@@ -40,6 +41,7 @@ ROWS = {
     "walls": ['boundary.dbc_layout="staggered"'],
     "mls+walls": ['physics.density_filter="mls"', 'boundary.dbc_layout="staggered"'],
     "pc": ['time.scheme="predictor_corrector"'],
+    "verlet": ['time.scheme="verlet"'],
     "float32": [],
     "hg15": ["boundary.dbc_update_every=15"],
     "walls+hg15": ['boundary.dbc_layout="staggered"', "boundary.dbc_update_every=15"],

@@ -1,6 +1,7 @@
 """Throughput on the dam break: particle-steps/s, pair interactions/s and pair evaluations/s.
 
     python -m benchmarks.throughput [--dx 0.01] [--t-end 0.05] [--start 0] [--coef-h 1.2] [--threads 1 2]
+        [--scheme symplectic]
 
 Each thread count runs in a fresh process (OpenMP reads OMP_NUM_THREADS at
 start-up). With --start S the run first goes (untimed) to t = S, e.g. 0.4 s, when the
@@ -9,8 +10,10 @@ S + t-end; without it the timed part follows a warm-up of 0.2 t-end from the sta
 lattice. --coef-h 0.92 gives SPHysics's h = 1.3 dx (~20 neighbours).
 Pair interactions: ordered fluid-fluid and fluid-boundary pairs within 2h (the
 sums each particle sees). Pair evaluations: what the loops compute, each fluid-fluid
-pair once (the symmetric sweep) and each fluid-boundary pair once. Both for two
-neighbour loops per step (the rates at n and at n+1/2), counted on the final state."""
+pair once (the symmetric sweep) and each fluid-boundary pair once. Both for the
+neighbour loops of a step (two for symplectic and predictor-corrector: the rates at n and
+at n+1/2; one for verlet), counted on the final state. Particle-steps/s is the figure to
+compare between schemes; simulated seconds per wall hour are printed too."""
 from __future__ import annotations
 
 import argparse
@@ -41,12 +44,13 @@ def fluid_pairs(sim, h: float) -> tuple[float, float]:
     return float(counts[:nf].sum() - nf), float(ff.sum() - nf)
 
 
-def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = None) -> dict:
+def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = None,
+            scheme: str = "symplectic") -> dict:
     from sphflume.case import load_case
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
 
-    extra = [f"resolution.coef_h={coef_h}"] if coef_h else []
+    extra = ([f"resolution.coef_h={coef_h}"] if coef_h else []) + [f'time.scheme="{scheme}"']
     case = load_case(ROOT / "cases" / "dam_break.toml", [f"resolution.dx={dx}", f"time.t_end={start + t_end}"] + extra)
     sim = Simulation(build_scene(case))
     sim.advance(start if start > 0 else 0.2 * t_end)  # mid-flow, or a warm-up (first-touch, caches)
@@ -58,10 +62,11 @@ def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = 
     nf = f.shape[0]
     pairs_per_loop, ff_ordered = fluid_pairs(sim, case.h)
     evaluations = 0.5 * ff_ordered + (pairs_per_loop - ff_ordered)
-    return dict(dx=dx, n_fluid=nf, n_boundary=b.shape[0], steps=steps, wall=wall,
-                particle_steps_per_s=steps * nf / wall,
-                pairs_per_s=2 * pairs_per_loop * steps / wall,
-                evaluations_per_s=2 * evaluations * steps / wall,
+    loops = 1 if scheme == "verlet" else 2
+    return dict(dx=dx, n_fluid=nf, n_boundary=b.shape[0], steps=steps, wall=wall, scheme=scheme,
+                particle_steps_per_s=steps * nf / wall, sim_s_per_wall_h=3600 * t_end / wall,
+                pairs_per_s=loops * pairs_per_loop * steps / wall,
+                evaluations_per_s=loops * evaluations * steps / wall,
                 neighbours_per_particle=pairs_per_loop / nf, start=start,
                 threads=int(os.environ.get("OMP_NUM_THREADS", "0")))
 
@@ -73,26 +78,27 @@ def main() -> None:
     ap.add_argument("--start", type=float, default=0.0, help="untimed run to this time first (0.4: mid-flow)")
     ap.add_argument("--coef-h", type=float, help="resolution.coef_h (0.92: SPHysics's h = 1.3 dx)")
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--scheme", default="symplectic", choices=("symplectic", "predictor_corrector", "verlet"))
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
-        print(json.dumps(measure(args.dx, args.t_end, args.start, args.coef_h)))
+        print(json.dumps(measure(args.dx, args.t_end, args.start, args.coef_h, args.scheme)))
         return
     rows = []
     for n in args.threads:
         env = {**os.environ, "OMP_NUM_THREADS": str(n)}
         out = subprocess.run([sys.executable, "-m", "benchmarks.throughput", "--worker", "--dx", str(args.dx),
-                              "--t-end", str(args.t_end), "--start", str(args.start)]
+                              "--t-end", str(args.t_end), "--start", str(args.start), "--scheme", args.scheme]
                              + (["--coef-h", str(args.coef_h)] if args.coef_h else []), env=env, cwd=ROOT, check=True,
                              capture_output=True, text=True).stdout
         rows.append(json.loads(out.strip().splitlines()[-1]))
-    print("| threads | from t [s] | fluid N | steps | wall [s] | particle-steps/s | pair interactions/s "
-          "| pair evaluations/s | neighbours |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| scheme | threads | from t [s] | fluid N | steps | wall [s] | particle-steps/s | simulated s per wall h "
+          "| pair interactions/s | pair evaluations/s | neighbours |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['threads']} | {r['start']:g} | {r['n_fluid']} | {r['steps']} | {r['wall']:.2f} "
-              f"| {r['particle_steps_per_s']:.3g} | {r['pairs_per_s']:.3g} | {r['evaluations_per_s']:.3g} "
-              f"| {r['neighbours_per_particle']:.1f} |")
+        print(f"| {r['scheme']} | {r['threads']} | {r['start']:g} | {r['n_fluid']} | {r['steps']} | {r['wall']:.2f} "
+              f"| {r['particle_steps_per_s']:.3g} | {r['sim_s_per_wall_h']:.3g} | {r['pairs_per_s']:.3g} "
+              f"| {r['evaluations_per_s']:.3g} | {r['neighbours_per_particle']:.1f} |")
     if len(rows) > 1:
         print(f"\nspeed-up {rows[-1]['threads']} vs {rows[0]['threads']} threads: "
               f"{rows[-1]['particle_steps_per_s'] / rows[0]['particle_steps_per_s']:.2f}x")

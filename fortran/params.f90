@@ -9,6 +9,7 @@ module params
   public :: sim_params, params_from_arrays
   public :: NRP, NIP
   public :: VISC_ARTIFICIAL, VISC_LAMINAR, BC_DBC, BC_REPULSIVE, FILTER_SHEPARD, FILTER_MLS, SCHEME_SYMPLECTIC, SCHEME_PC
+  public :: SCHEME_VERLET, VERLET_EULER_EVERY
 
   integer, parameter :: NRP = 40, NIP = 14
   integer, parameter :: VISC_ARTIFICIAL = 1, VISC_LAMINAR = 2
@@ -31,7 +32,11 @@ module params
   ! density filters (ip(I_FILTER)); the period is ip(I_SHEPARD), 0 = off
   integer, parameter :: FILTER_SHEPARD = 1, FILTER_MLS = 2
   ! time stepping (ip(I_SCHEME))
-  integer, parameter :: SCHEME_SYMPLECTIC = 1, SCHEME_PC = 2
+  integer, parameter :: SCHEME_SYMPLECTIC = 1, SCHEME_PC = 2, SCHEME_VERLET = 3
+  ! Verlet: one Euler step in this many (and at every density-filter step and the
+  ! first step of each call) couples the leapfrog's even and odd steps (DualSPHysics's
+  ! VerletSteps default)
+  integer, parameter :: VERLET_EULER_EVERY = 40
 
   type :: sim_params
     real(dp) :: h, dx, mass, rho0, c0, gamma, b, gx, gz

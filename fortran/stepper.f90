@@ -22,7 +22,7 @@
 !> particles out of the domain, stops after the last good step.
 module stepper
   use kinds, only: dp
-  use params, only: sim_params, params_from_arrays, NRP, NIP, BC_DBC, SCHEME_PC
+  use params, only: sim_params, params_from_arrays, NRP, NIP, BC_DBC, SCHEME_PC, SCHEME_VERLET, VERLET_EULER_EVERY
   use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density
@@ -62,13 +62,15 @@ contains
 
   !> Reorder boundary particles by cell (boundary particles do not move here).
   !> fill(0:ncell+1) is the caller's scratch for the sort.
-  subroutine sort_boundary(g, nb, bs, bid, cellb, cstb, fill)
+  !> extra (optional) is a per-particle array reordered with them.
+  subroutine sort_boundary(g, nb, bs, bid, cellb, cstb, fill, extra)
     type(grid_t), intent(in) :: g
     integer, intent(in) :: nb
     real(dp), intent(inout) :: bs(nb, NB_COLS)
     integer, intent(inout) :: bid(nb)
     integer, intent(out) :: cellb(nb), cstb(0:g%ncell + 1)
     integer, intent(inout) :: fill(0:g%ncell + 1)
+    real(dp), intent(inout), optional :: extra(nb)
     integer, allocatable :: order(:), ucell(:)
     real(dp), allocatable :: scratch(:)
     integer :: k
@@ -78,6 +80,7 @@ contains
       call permute_real(nb, order, bs(:, k), scratch)
     end do
     call permute_int(nb, order, bid)
+    if (present(extra)) call permute_real(nb, order, extra, scratch)
   end subroutine sort_boundary
 
   subroutine advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, t_end, max_steps, &
@@ -104,6 +107,10 @@ contains
     integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
     logical :: dbc, clipped, moving, paddles, floating, absorbing, wall_update
+    ! Verlet: the previous step's velocities and densities, the span they are advanced over
+    logical :: verlet, euler, filtered
+    real(dp), allocatable :: uprev(:), wprev(:), rhoprev(:), rhobprev(:), yuprev(:, :)
+    real(dp) :: dt_prev, span, ubase, wbase, rbase
     real(dp) :: vpaddle
 
     prm = params_from_arrays(rp, ip)
@@ -127,6 +134,10 @@ contains
     absorbing = paddles .and. prm%absorb /= 0
     allocate (blist(nb), bowner(nb), fbx(nb), fbz(nb), yn(max(nbody, 1), YOM - YX + 1), yacc(max(nbody, 1), 3))
     nbl = 0
+    verlet = prm%scheme == SCHEME_VERLET
+    allocate (uprev(nf), wprev(nf), rhoprev(nf), rhobprev(nb), yuprev(max(nbody, 1), 3))
+    uprev = 0; wprev = 0; rhoprev = 0; rhobprev = 0; yuprev = 0
+    dt_prev = 0
     if (floating) then
       ! a degree of freedom that is off starts (and stays) at rest
       ys(:, YU) = ys(:, YU) * ys(:, YSURGE)
@@ -151,13 +162,18 @@ contains
       if (absorbing) call absorb_update(t)
       if (moving) then
         call place_moving(t)
-        call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill)
+        call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill, rhobprev)
         if (floating) call list_body_particles
       end if
       call sort_by_cell(g, nf, fs(:, FX), fs(:, FZ), cellf, cstf, order, sfill, ucell)
       do k = 1, NF_COLS
         call permute_real(nf, order, fs(:, k), scratch)
       end do
+      if (verlet .and. nsteps > 0) then
+        call permute_real(nf, order, uprev, scratch)
+        call permute_real(nf, order, wprev, scratch)
+        call permute_real(nf, order, rhoprev, scratch)
+      end if
       call permute_int(nf, order, fid)
       nact = cstf(g%ncell) - 1
       call half_stencils(g, cstf, nact, cellf, fs(:, FX), fs(:, FZ), hrows, hfirst, hlast)
@@ -170,7 +186,8 @@ contains
         exit
       end if
 
-      if (prm%shepard_every > 0 .and. step > 0 .and. mod(step, max(prm%shepard_every, 1)) == 0) then
+      filtered = prm%shepard_every > 0 .and. step > 0 .and. mod(step, max(prm%shepard_every, 1)) == 0
+      if (filtered) then
         call compute_density_filter(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
                              bs(:, BX), bs(:, BZ), bs(:, BRHO), cstb, nf, nb, rhoh)
         fs(1:nact, FRHO) = rhoh(1:nact)
@@ -225,6 +242,51 @@ contains
       clipped = t + dt_step >= t_end
       if (clipped) dt_step = t_end - t
       half = 0.5_dp * dt_step
+
+      if (verlet) then
+        ! Verlet (docs/equations.md): r^{n+1} = r^n + dt (v^n + xsph^n) + dt^2/2 a^n,
+        ! v^{n+1} = v^{n-1} + (dt^{n-1} + dt) a^n, likewise rho; an Euler step
+        ! (v^{n+1} = v^n + dt a^n) in every VERLET_EULER_EVERY, at a filter step (the
+        ! filtered density is rho^n; rho^{n-1} is not) and at the first step of a call
+        euler = nsteps == 0 .or. filtered .or. mod(step, VERLET_EULER_EVERY) == 0
+        span = merge(dt_step, dt_prev + dt_step, euler)
+        !$omp parallel do schedule(static) private(ubase, wbase, rbase)
+        do a = 1, nact
+          fs(a, FX) = fs(a, FX) + dt_step * (fs(a, FU) + xsx(a)) + half * dt_step * ax(a)
+          fs(a, FZ) = fs(a, FZ) + dt_step * (fs(a, FW) + xsz(a)) + half * dt_step * az(a)
+          ubase = merge(fs(a, FU), uprev(a), euler)
+          wbase = merge(fs(a, FW), wprev(a), euler)
+          rbase = merge(fs(a, FRHO), rhoprev(a), euler)
+          uprev(a) = fs(a, FU)
+          wprev(a) = fs(a, FW)
+          rhoprev(a) = fs(a, FRHO)
+          fs(a, FU) = ubase + span * ax(a)
+          fs(a, FW) = wbase + span * az(a)
+          fs(a, FRHO) = rbase + span * drho(a)
+        end do
+        if (wall_update) then
+          ! walls updated only every dbc_every-th step take an Euler step when they are
+          if (prm%dbc_every > 1) then
+            rhobprev = bs(:, BRHO)
+          else if (euler) then
+            rhobprev = bs(:, BRHO)
+          end if
+          do k = 1, nb
+            rbase = rhobprev(k)
+            rhobprev(k) = bs(k, BRHO)
+            bs(k, BRHO) = dbc_clamp_density(rbase + merge(dt_step, span, prm%dbc_every > 1) * drhob(k), &
+                                            prm%rho0)
+          end do
+        end if
+        if (floating) then
+          ys(:, YX:YTH) = ys(:, YX:YTH) + dt_step * ys(:, YU:YOM) + half * dt_step * yacc(1:nbody, :)
+          if (euler) yuprev(1:nbody, :) = ys(:, YU:YOM)
+          yn(1:nbody, :) = ys(:, YX:YOM)
+          ys(:, YU:YOM) = yuprev(1:nbody, :) + span * yacc(1:nbody, :)
+          yuprev(1:nbody, :) = yn(1:nbody, YU - YX + 1:)
+        end if
+        dt_prev = dt_step
+      else
 
       ! 3. half step
       !$omp parallel do schedule(static)
@@ -304,11 +366,13 @@ contains
         end do
       end if
 
-      if (prm%damp_rate > 0.0_dp) call damp_velocities(prm, nact, fs, dt_step)
       if (floating) then
         ys(:, YU:YOM) = yn(:, YU - YX + 1:) + dt_step * yacc(1:nbody, :)
         ys(:, YX:YTH) = ys(:, YX:YTH) + half * ys(:, YU:YOM)
       end if
+      end if
+
+      if (prm%damp_rate > 0.0_dp) call damp_velocities(prm, nact, fs, dt_step)
 
       if (absorbing) ps(PS_XC) = ps(PS_XC) + dt_step * ps(PS_UC)
       t = merge(t_end, t + dt_step, clipped)

@@ -1,7 +1,7 @@
 """The time-stepping schemes (docs/equations.md, "Time stepping"): a lone particle
-in free fall follows the exact parabola under both (each is exact for constant
-acceleration, so any error is a wrong coefficient), and the two schemes agree on
-a dam break to within their O(dt^2) difference."""
+in free fall follows the exact parabola under each (each is exact for constant
+acceleration, so any error is a wrong coefficient), and the schemes agree on a dam
+break to within their O(dt^2) difference."""
 import numpy as np
 import pytest
 
@@ -9,10 +9,10 @@ from sphflume import layout as L
 from sphflume.core import Simulation
 from sphflume.scene import build_scene
 
-from conftest import make_case
+from conftest import ROOT, make_case
 
 
-@pytest.mark.parametrize("scheme", ["symplectic", "predictor_corrector"])
+@pytest.mark.parametrize("scheme", ["symplectic", "predictor_corrector", "verlet"])
 def test_free_fall_is_exact(scheme):
     case = make_case(tank={"length": 1.0, "height": 2.0}, water=[{"width": 0.1, "height": 0.1}],
                      physics={"xsph": 0.5}, time={"scheme": scheme})
@@ -30,10 +30,12 @@ def test_free_fall_is_exact(scheme):
     assert f[0, L.FW] == pytest.approx(-g * t, abs=1e-11)
 
 
-def test_schemes_agree_on_a_dam_break():
-    # both are second order; at a/25 to t = 0.3 s the surge front of the two agrees
-    # within dx/2 (measured: 0.21 dx, 1.658 against 1.667 m; the front is one particle's
-    # position, so a difference of a whole particle, dx, would be a different flow)
+@pytest.mark.parametrize("other", ["predictor_corrector", "verlet"])
+def test_schemes_agree_on_a_dam_break(other):
+    # all are second order; at a/25 to t = 0.3 s the surge front of each agrees with the
+    # symplectic one within dx/2 (measured: predictor-corrector 0.21 dx, 1.658 against
+    # 1.667 m; the front is one particle's position, so a difference of a whole particle,
+    # dx, would be a different flow)
     def front(scheme):
         case = make_case(tank={"length": 4.0, "height": 3.0}, water=[{"width": 1.0, "height": 2.0}],
                          resolution={"dx": 0.04}, physics={"alpha": 0.3}, time={"scheme": scheme})
@@ -42,6 +44,19 @@ def test_schemes_agree_on_a_dam_break():
         assert not rep.failed, sim.failure_message(rep)
         f = sim.fluid
         return float(f[f[:, L.FZ] < 0.08, L.FX].max())
-    a, b = front("symplectic"), front("predictor_corrector")
+    a, b = front("symplectic"), front(other)
     assert abs(a - b) <= 0.5 * 0.04, (a, b)
     assert a != b   # the choice reaches the stepper
+
+
+def test_verlet_floats_a_box_at_archimedes():
+    # the Verlet update of a body's velocity (v^{n-1} + (dt^{n-1} + dt) a^n) and of the
+    # wall densities: a density-500 box released at rest settles to Archimedes' draft
+    # within the buoyancy test's 3% (measured: +0.0%; symplectic -0.2%)
+    from sphflume.case import load_case
+    from sphflume.diagnostics import settled_draft
+    case = load_case(ROOT / "cases" / "floating_box.toml", [
+        "output.progress=false", "water[0].height=0.3", "resolution.dx=0.02", "time.t_end=3.0",
+        "body[0].density=500", "body[0].draft=0.04", 'time.scheme="verlet"'])
+    r = settled_draft(case)
+    assert r["draft"] == pytest.approx(r["archimedes"], rel=0.03), (r["draft"], r["archimedes"])

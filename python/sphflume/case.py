@@ -171,9 +171,10 @@ class Boundary:
 class Time:
     t_end: float = _spec(dataclasses.MISSING, float, "simulated time [s]", gt=0.0)
     cfl: float = _spec(0.2, float, "CFL number of the variable time step", gt=0.0, le=2.0)
-    scheme: str = _spec("symplectic", str, "time stepping: symplectic (DualSPHysics's) or "
-                        "predictor_corrector (Monaghan 1989, SPHysics's default)",
-                        choices=("symplectic", "predictor_corrector"))
+    scheme: str = _spec("symplectic", str, "time stepping: symplectic (DualSPHysics's), "
+                        "predictor_corrector (Monaghan 1989, SPHysics's default) or verlet "
+                        "(one rate evaluation per step, an Euler step in every 40)",
+                        choices=("symplectic", "predictor_corrector", "verlet"))
     dt_min_fraction: float = _spec(1.0e-3, float, "stop if dt falls below this fraction of the initial dt",
                                    gt=0.0, lt=1.0)
     max_out_fraction: float = _spec(0.01, float, "stop if more than this fraction of fluid leaves the domain",

@@ -19,7 +19,7 @@ KERNELS = {"gaussian": 1, "cubic": 2, "wendland": 3}
 VISCOSITIES = {"artificial": 1, "laminar": 2}
 BOUNDARIES = {"dbc": 1, "repulsive": 2}
 DENSITY_FILTERS = {"shepard": 1, "mls": 2}
-SCHEMES = {"symplectic": 1, "predictor_corrector": 2}   # "none": period ip[I_SHEPARD] = 0
+SCHEMES = {"symplectic": 1, "predictor_corrector": 2, "verlet": 3}   # "none": period ip[I_SHEPARD] = 0
 
 # fluid state columns
 FX, FZ, FU, FW, FRHO = range(5)

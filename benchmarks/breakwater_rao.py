@@ -1,0 +1,133 @@
+"""The floating breakwater's heave RAO against resolution and time scheme (issues 11, 13).
+
+    python -m benchmarks.breakwater_rao [--dx 0.02 0.01] [--scheme symplectic verlet]
+        [--t-end 9] [--jobs 2] [--threads N] [--no-companion DX ...] [--report]
+
+Runs `cases/floating_breakwater.toml` (the body run) and, unless its dx is listed after
+--no-companion, its companion without the body, for every dx and scheme, as separate
+`sphflume run` processes, --jobs at a time with the cores shared out between them
+(OMP_NUM_THREADS = cores // jobs), longest first. Runs go to benchmarks/out/breakwater/;
+a completed run is read, not rerun, and an interrupted one (Ctrl-C, SIGTERM) is resumed
+from its checkpoint. t_end = 9 s covers the heave window (it ends at 8.83 s, when the
+body's reflection can be back from the flap). Then the table of `benchmarks.floating_body
+breakwater` for every run, and the change of the RAO between successive resolutions of
+each scheme (the convergence the issue asks for: <= 5% from 0.01 to 0.005)."""
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import h5py
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "benchmarks" / "out" / "breakwater"
+CASE = ROOT / "cases" / "floating_breakwater.toml"
+
+
+def run_path(dx: float, scheme: str, incident: bool = False) -> Path:
+    return OUT / f"fb_{scheme}_dx{dx:g}{'_incident' if incident else ''}.h5"
+
+
+def completed(path: Path) -> bool:
+    if not path.exists():
+        return False
+    try:
+        with h5py.File(path, "r", locking=False) as f:
+            return f.attrs.get("status") == "completed"
+    except OSError:
+        return False
+
+
+def companion_case() -> Path:
+    """The flume without the body, with a gauge at its x: the CLI's --companion case."""
+    from sphflume.case import load_case
+    path = OUT / "floating_breakwater_incident.toml"
+    path.write_text(load_case(CASE).companion().to_toml())
+    return path
+
+
+def command(dx: float, scheme: str, t_end: float, incident: bool) -> list[str]:
+    out = run_path(dx, scheme, incident)
+    case = companion_case() if incident else CASE
+    cmd = [sys.executable, "-m", "sphflume", "run", str(case), "--dx", str(dx), "--t-end", str(t_end),
+           "--set", f'time.scheme="{scheme}"', "-o", str(out), "--no-progress"]
+    if out.exists() and Path(str(out) + ".checkpoint").exists():
+        cmd.append("--resume")
+    elif out.exists():
+        cmd.append("--overwrite")
+    return cmd
+
+
+def run_all(jobs: list[tuple[float, str, bool]], t_end: float, parallel: int, threads: int | None) -> None:
+    threads = threads or max(1, (os.cpu_count() or 1) // parallel)
+    env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
+    todo = [j for j in sorted(jobs, key=lambda j: j[0]) if not completed(run_path(*j))]
+    running: list[tuple[subprocess.Popen, tuple, float]] = []
+    while todo or running:
+        while todo and len(running) < parallel:
+            job = todo.pop(0)
+            log = open(run_path(*job).with_suffix(".log"), "a")
+            p = subprocess.Popen(command(job[0], job[1], t_end, job[2]), env=env, cwd=ROOT, stdout=log,
+                                 stderr=subprocess.STDOUT)
+            running.append((p, job, time.perf_counter()))
+            print(f"started {run_path(*job).name} ({threads} threads)", flush=True)
+        time.sleep(5)
+        for item in list(running):
+            p, job, t0 = item
+            if p.poll() is not None:
+                running.remove(item)
+                print(f"{run_path(*job).name}: exit {p.returncode} after {time.perf_counter() - t0:.0f} s", flush=True)
+
+
+def report(dxs: list[float], schemes: list[str]) -> None:
+    from benchmarks.floating_body import breakwater
+    from sphflume.body_analysis import analyse_body
+    specs = []
+    for scheme in schemes:
+        for dx in dxs:
+            run, inc = run_path(dx, scheme), run_path(dx, scheme, True)
+            if completed(run):
+                specs.append(Path(f"{run}:{inc}") if completed(inc) else run)
+    print("\n".join(breakwater(specs)))
+    lines = []
+    for scheme in schemes:
+        have = [dx for dx in sorted(dxs, reverse=True) if completed(run_path(dx, scheme))]
+        for coarse, fine in zip(have, have[1:]):
+            a, b = (analyse_body(str(run_path(d, scheme)), None) for d in (coarse, fine))
+            sa = {w.method: w for w in a.incident}.get("two-gauge split")
+            sb = {w.method: w for w in b.incident}.get("two-gauge split")
+            ra, rb = a.response.heave_amplitude, b.response.heave_amplitude
+            line = f"| {scheme} | {coarse:g} to {fine:g} | {(rb - ra) / rb:+.1%} |"
+            line += f" {(b.rao(sb) - a.rao(sa)) / b.rao(sb):+.1%} |" if sa and sb else " - |"
+            lines.append(line)
+    if lines:
+        print("\n| scheme | dx | change of the heave height | change of the RAO (split) |\n|---|---|---|---|")
+        print("\n".join(lines))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--dx", type=float, nargs="+", default=[0.02, 0.01])
+    ap.add_argument("--scheme", nargs="+", default=["symplectic", "verlet"],
+                    choices=("symplectic", "predictor_corrector", "verlet"))
+    ap.add_argument("--t-end", type=float, default=9.0)
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time")
+    ap.add_argument("--threads", type=int, help="OpenMP threads per run (default: cores // jobs)")
+    ap.add_argument("--no-companion", type=float, nargs="*", default=[], metavar="DX",
+                    help="resolutions whose companion run is left out (the split's incident wave only)")
+    ap.add_argument("--report", action="store_true", help="only the table of the runs already there")
+    args = ap.parse_args()
+    OUT.mkdir(parents=True, exist_ok=True)
+    if not args.report:
+        jobs = [(dx, s, inc) for s in args.scheme for dx in args.dx for inc in (False, True)
+                if not (inc and dx in args.no_companion)]
+        run_all(jobs, args.t_end, args.jobs, args.threads)
+    report(args.dx, args.scheme)
+
+
+if __name__ == "__main__":
+    main()
