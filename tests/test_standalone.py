@@ -83,8 +83,10 @@ def solve(path, *extra, **popen):
 
 
 @needs_solver
-def test_solver_matches_python_driver(tmp_path):
-    case = small_case(0.6)
+@pytest.mark.parametrize("scheme", ["symplectic", "verlet"])
+def test_solver_matches_python_driver(tmp_path, scheme):
+    case = load_case(ROOT / "cases" / "floating_breakwater.toml",
+                     OVERRIDES + ["time.t_end=0.6", f'time.scheme="{scheme}"'])
     py = run_case(case, tmp_path / "python.h5", progress=False).path
     prepared = prepare_case(case, tmp_path / "solver.h5")
     assert solve(prepared).wait() == 0
