@@ -28,7 +28,6 @@ module interactions
   use params, only: sim_params, FILTER_SHEPARD, FILTER_MLS
   use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS, HALF_ROWS
   use walls, only: repulsive_magnitude
-  use eos, only: tait_pressure, tait_density
   !$ use omp_lib, only: omp_get_thread_num, omp_get_num_threads
   implicit none
   private
@@ -36,7 +35,7 @@ module interactions
 
 #define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz
 #define KGC_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, l11, l12, l22
-#define SHEPARD_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, dbb, cstb, nf, nb, rho_new
+#define SHEPARD_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, rho_new
 #define BCONT_ARGS g, prm, nb, xb, zb, ub, wb, cellb, xf, zf, uf, wf, cstf, nf, drhob
 #define BFORCE_ARGS g, prm, nlist, list, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cellb, xf, zf, uf, wf, rhof, pof, csf, tnf, cstf, nf, nb, fbx, fbz
 
@@ -121,7 +120,7 @@ def main() -> None:
     integer, intent(in) :: nact, nf, nb
     real(dp), intent(in), dimension(nf) :: xf, zf, rhof
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, rhob, dbb
+    real(dp), intent(in), dimension(nb) :: xb, zb, rhob
     real(dp), intent(out) :: rho_new(nf)
     select case (prm%filter * 100 + prm%kernel * 10 + prm%boundary)""")
     for fname, fid in FILTERS:

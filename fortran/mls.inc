@@ -6,20 +6,20 @@
 ! close to singular (too few or collinear neighbours: Hadamard ratio det A / (A11 A22 A33)
 ! below MLS_MIN_RATIO) or the result is not positive, the Shepard value is used.
 ! docs/equations.md, "Density filters". Instantiated with MLS_NAME, KW, BC_DBC|BC_REP.
-  subroutine MLS_NAME(g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, dbb, cstb, nf, nb, rho_new)
+  subroutine MLS_NAME(g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, rho_new)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nact, nf, nb
     real(dp), intent(in), dimension(nf) :: xf, zf, rhof
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, rhob, dbb
+    real(dp), intent(in), dimension(nb) :: xb, zb, rhob
     real(dp), intent(out) :: rho_new(nf)
     integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS), firstb(STENCIL_ROWS), lastb(STENCIL_ROWS)
-    real(dp) :: x, z, wk, v, hinv, a11, a12, a13, a22, a23, a33, c11, c12, c13, det, s0, sx, sz, den, pa, pg, rhog
+    real(dp) :: x, z, wk, v, hinv, a11, a12, a13, a22, a23, a33, c11, c12, c13, det, s0, sx, sz, den
     hinv = 1.0_dp / prm%h
     !$omp parallel do schedule(static) default(shared) &
     !$omp private(a, b, row, first, last, firstb, lastb, x, z, wk, v, a11, a12, a13, a22, a23, a33, &
-    !$omp         c11, c12, c13, det, s0, sx, sz, den, pa, pg, rhog)
+    !$omp         c11, c12, c13, det, s0, sx, sz, den)
     do a = 1, nact
       a11 = 0; a12 = 0; a13 = 0; a22 = 0; a23 = 0; a33 = 0; s0 = 0; sx = 0; sz = 0
       call cell_ranges(g, cstf, cellf(a), first, last)
@@ -42,30 +42,6 @@
           z = (zf(a) - zb(b)) * hinv
           wk = KW(sqrt(x * x + z * z))
           v = wk / rhob(b)
-          a11 = a11 + v; a12 = a12 + v * x; a13 = a13 + v * z
-          a22 = a22 + v * x * x; a23 = a23 + v * x * z; a33 = a33 + v * z * z
-          s0 = s0 + wk; sx = sx + wk * x; sz = sz + wk * z
-        end do
-      end do
-#else
-      ! Monaghan-Kos walls: their pressure ghosts (dbb <= 0) as the fluid continued
-      ! behind the wall, at a's pressure extrapolated hydrostatically (as in the pair
-      ! sums; none where that is below zero) and the density the equation of state
-      ! gives it: a one-sided sum next to a wall would pull the wall rows' density
-      ! towards that of the rows above them at every filter step, and the fluid would
-      ! sink onto the wall force (docs/equations.md, "Density filters")
-      pa = tait_pressure(rhof(a), prm%rho0, prm%b, prm%gamma)
-      call cell_ranges(g, cstb, cellf(a), firstb, lastb)
-      do row = 1, STENCIL_ROWS
-        do b = firstb(row), lastb(row)
-          if (dbb(b) > 0.0_dp) cycle
-          pg = pa - prm%rho0 * (prm%gx * (xf(a) - xb(b)) + prm%gz * (zf(a) - zb(b)))
-          if (pg < 0.0_dp) cycle
-          rhog = tait_density(pg, prm%rho0, prm%b, prm%gamma)
-          x = (xf(a) - xb(b)) * hinv
-          z = (zf(a) - zb(b)) * hinv
-          wk = KW(sqrt(x * x + z * z))
-          v = wk / rhog
           a11 = a11 + v; a12 = a12 + v * x; a13 = a13 + v * z
           a22 = a22 + v * x * x; a23 = a23 + v * x * z; a33 = a33 + v * z * z
           s0 = s0 + wk; sx = sx + wk * x; sz = sz + wk * z

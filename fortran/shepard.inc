@@ -1,19 +1,18 @@
 ! Zeroth-order (Shepard) density filter, rho_a = sum_b m W_ab / sum_b (m/rho_b) W_ab
-! over fluid neighbours (and, with DBC, boundary neighbours; with Monaghan-Kos walls,
-! their pressure ghosts), b = a included.
+! over fluid neighbours (and, with DBC, boundary neighbours), b = a included.
 ! The common mass cancels. Instantiated with SHEPARD_NAME, KW, BC_DBC|BC_REP.
-  subroutine SHEPARD_NAME(g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, dbb, cstb, nf, nb, rho_new)
+  subroutine SHEPARD_NAME(g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, rho_new)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nact, nf, nb
     real(dp), intent(in), dimension(nf) :: xf, zf, rhof
     integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, rhob, dbb
+    real(dp), intent(in), dimension(nb) :: xb, zb, rhob
     real(dp), intent(out) :: rho_new(nf)
     integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
-    real(dp) :: dxab, dzab, q, wk, num, den, hinv, pa, pg, rhog
+    real(dp) :: dxab, dzab, q, wk, num, den, hinv
     hinv = 1.0_dp / prm%h
-    !$omp parallel do schedule(static) default(shared) private(a, b, row, first, last, dxab, dzab, q, wk, num, den, pa, pg, rhog)
+    !$omp parallel do schedule(static) default(shared) private(a, b, row, first, last, dxab, dzab, q, wk, num, den)
     do a = 1, nact
       num = 0; den = 0
       call cell_ranges(g, cstf, cellf(a), first, last)
@@ -37,28 +36,6 @@
           wk = KW(q)
           num = num + wk
           den = den + wk / rhob(b)
-        end do
-      end do
-#else
-      ! Monaghan-Kos walls: their pressure ghosts (dbb <= 0) as the fluid continued
-      ! behind the wall, at a's pressure extrapolated hydrostatically (as in the pair
-      ! sums; none where that is below zero) and the density the equation of state
-      ! gives it: a one-sided sum next to a wall would pull the wall rows' density
-      ! towards that of the rows above them at every filter step, and the fluid would
-      ! sink onto the wall force (docs/equations.md, "Density filters")
-      pa = tait_pressure(rhof(a), prm%rho0, prm%b, prm%gamma)
-      call cell_ranges(g, cstb, cellf(a), first, last)
-      do row = 1, STENCIL_ROWS
-        do b = first(row), last(row)
-          if (dbb(b) > 0.0_dp) cycle
-          pg = pa - prm%rho0 * (prm%gx * (xf(a) - xb(b)) + prm%gz * (zf(a) - zb(b)))
-          if (pg < 0.0_dp) cycle
-          rhog = tait_density(pg, prm%rho0, prm%b, prm%gamma)
-          dxab = xf(a) - xb(b)
-          dzab = zf(a) - zb(b)
-          wk = KW(sqrt(dxab * dxab + dzab * dzab) * hinv)
-          num = num + wk
-          den = den + wk / rhog
         end do
       end do
 #endif

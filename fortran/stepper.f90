@@ -189,7 +189,7 @@ contains
       filtered = prm%shepard_every > 0 .and. step > 0 .and. mod(step, max(prm%shepard_every, 1)) == 0
       if (filtered) then
         call compute_density_filter(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
-                             bs(:, BX), bs(:, BZ), bs(:, BRHO), bs(:, BDB), cstb, nf, nb, rhoh)
+                             bs(:, BX), bs(:, BZ), bs(:, BRHO), cstb, nf, nb, rhoh)
         fs(1:nact, FRHO) = rhoh(1:nact)
         info(INFO_SHEPARD) = info(INFO_SHEPARD) + 1
       end if
@@ -594,7 +594,7 @@ contains
     call sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
     allocate (rho_sorted, source=f(:, FRHO))
     call compute_density_filter(g, prm, nact, f(:, FX), f(:, FZ), f(:, FRHO), cellf, cstf, b(:, BX), b(:, BZ), &
-                                b(:, BRHO), b(:, BDB), cstb, nf, nb, rho_sorted)
+                                b(:, BRHO), cstb, nf, nb, rho_sorted)
     rho_new(fid) = rho_sorted
   end subroutine filtered_density
 

@@ -195,10 +195,8 @@ def density_filter(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, kern
                    method: str) -> np.ndarray:
     """Shepard (rho_a = sum W / sum W/rho_b) or MLS (rho_a = sum rho_b V_b W^MLS_ab with
     W^MLS = (beta . (1, x_ab, z_ab)) W, beta = A^-1 e_1, A = sum V_b W (1, x, z)(1, x, z)^T)
-    over fluid neighbours and, with DBC, boundary neighbours; with Monaghan-Kos walls,
-    their pressure ghosts (db <= 0) at a's pressure extrapolated hydrostatically, none
-    below zero, with the Tait density of that pressure; brute force, with the moment
-    matrix solved by numpy, not by cofactors."""
+    over fluid neighbours and, with DBC, boundary neighbours; brute force, with the
+    moment matrix solved by numpy, not by cofactors."""
     h, m = rp[L.R_H], rp[L.R_MASS]
     x, z, rho = fluid[:, L.FX], fluid[:, L.FZ], fluid[:, L.FRHO]
     if bc == "dbc":
@@ -209,29 +207,14 @@ def density_filter(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, kern
     dx = x[:, None] - X[None, :]
     dz = z[:, None] - Z[None, :]
     Wk, _ = kernel(kernel_name, np.sqrt(dx ** 2 + dz ** 2) / h, h)
-    V = np.broadcast_to(m / R[None, :], Wk.shape)
-    if bc != "dbc":
-        rho0, c0, gamma = rp[L.R_RHO0], rp[L.R_C0], rp[L.R_GAMMA]
-        B = c0 * c0 * rho0 / gamma
-        gh = boundary[:, L.BDB] <= 0
-        gxs, gzs = boundary[gh, L.BX], boundary[gh, L.BZ]
-        pa = B * ((rho / rho0) ** gamma - 1)
-        pg = pa[:, None] + rho0 * (rp[L.R_GX] * (gxs[None, :] - x[:, None]) + rp[L.R_GZ] * (gzs[None, :] - z[:, None]))
-        on = pg >= 0
-        rhog = rho0 * (np.where(on, pg, 0.0) / B + 1) ** (1 / gamma)
-        gdx, gdz = x[:, None] - gxs[None, :], z[:, None] - gzs[None, :]
-        Wg, _ = kernel(kernel_name, np.sqrt(gdx ** 2 + gdz ** 2) / h, h)
-        Wg = np.where(on, Wg, 0.0)
-        dx, dz = np.concatenate([dx, gdx], axis=1), np.concatenate([dz, gdz], axis=1)
-        Wk = np.concatenate([Wk, Wg], axis=1)
-        V = np.concatenate([V, m / rhog], axis=1)
+    V = m / R[None, :]
     shepard = np.sum(m * Wk, axis=1) / np.sum(V * Wk, axis=1)
     if method == "shepard":
         return shepard
     out = np.empty(len(x))
     for a in range(len(x)):
         P = np.stack([np.ones_like(dx[a]), dx[a], dz[a]])          # (3, n)
-        A = (P * (V[a] * Wk[a])) @ P.T
+        A = (P * (V[0] * Wk[a])) @ P.T
         beta = np.linalg.solve(A, [1.0, 0.0, 0.0])
         out[a] = np.sum(m * (beta @ P) * Wk[a])
     return out

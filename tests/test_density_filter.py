@@ -55,23 +55,11 @@ def test_mls_keeps_a_linear_density_field(bc):
     exact = lin(f[:, L.FX], f[:, L.FZ])
     mls = sim.filtered_density()
     # exact to round-off where the moment matrix is regular (every particle here: a
-    # full block, ~25 neighbours even at a corner); 1e-9 relative covers the cofactor solve.
-    # A Monaghan-Kos wall's pressure ghosts carry the hydrostatic continuation of each
-    # particle's own pressure, not this made-up field: there, only the particles out of
-    # the ghosts' reach (2h) are exact
-    keep = np.ones(len(exact), bool)
-    if bc == "repulsive":
-        b = sim.boundary_state()
-        gh = b[:, L.BDB] <= 0
-        assert gh.any()
-        fs = sim.fluid_state()
-        d = np.hypot(fs[:, L.FX, None] - b[None, gh, L.BX], fs[:, L.FZ, None] - b[None, gh, L.BZ]).min(axis=1)
-        keep = d > 2 * sim.rp[L.R_H]
-        assert keep.sum() > 0.3 * len(keep)
-    np.testing.assert_allclose(mls[keep], exact[keep], rtol=1e-9)
+    # full block, ~25 neighbours even at a corner); 1e-9 relative covers the cofactor solve
+    np.testing.assert_allclose(mls, exact, rtol=1e-9)
     # Shepard (the same state, the zeroth-order filter) is off by a first-order error at
-    # the free surface (and, with DBC, the walls): the sum is one-sided there. Its worst error
-    # is of order h |grad rho| / rho (measured 7.9e-4 with DBC, 8.9e-4 with repulsive walls);
+    # the free surface and the walls: the sum is one-sided there. Its worst error is of
+    # order h |grad rho| / rho (measured 7.9e-4 with DBC, 8.9e-4 with repulsive walls);
     # require > 1e-4, so the test shows the difference the first-order filter makes
     shepard = reference_filter(sim.fluid_state(), sim.boundary_state(), sim.rp, "wendland", bc, "shepard")
     assert np.max(np.abs(shepard / exact - 1)) > 1e-4
@@ -82,7 +70,7 @@ def test_mls_falls_back_to_shepard_for_a_lone_particle():
     # returns its own density (the Shepard value) rather than a division by zero
     sim = block("wendland", "repulsive", "mls")
     f = sim.fluid
-    f[0, L.FX], f[0, L.FZ] = 0.25, 0.28   # far from the block and from the walls' ghosts
+    f[0, L.FX], f[0, L.FZ] = 0.27, 0.28   # far from the block and the walls
     rho = sim.filtered_density()
     assert rho[0] == pytest.approx(f[0, L.FRHO], rel=1e-12)
     assert np.all(np.isfinite(rho))
