@@ -17,6 +17,9 @@
 !> 2h + skin and dt is also limited so that no particle moves more than skin/2
 !> within a step.
 !>
+!> time.scheme = "verlet" stops after step 2 and completes the step from the rates at n
+!> alone (docs/equations.md "Time stepping"); "predictor_corrector" differs in step 5.
+!>
 !> Guards: a non-finite rate stops the step before the state is touched (the
 !> state stays at the last good step); dt below dt_min, or more than max_out
 !> particles out of the domain, stops after the last good step.
@@ -266,11 +269,7 @@ contains
         end do
         if (wall_update) then
           ! walls updated only every dbc_every-th step take an Euler step when they are
-          if (prm%dbc_every > 1) then
-            rhobprev = bs(:, BRHO)
-          else if (euler) then
-            rhobprev = bs(:, BRHO)
-          end if
+          if (euler .or. prm%dbc_every > 1) rhobprev = bs(:, BRHO)
           do k = 1, nb
             rbase = rhobprev(k)
             rhobprev(k) = bs(k, BRHO)
