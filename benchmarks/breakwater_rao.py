@@ -97,15 +97,20 @@ def report(dxs: list[float], schemes: list[str]) -> None:
     for scheme in schemes:
         have = [dx for dx in sorted(dxs, reverse=True) if completed(run_path(dx, scheme))]
         for coarse, fine in zip(have, have[1:]):
-            a, b = (analyse_body(str(run_path(d, scheme)), None) for d in (coarse, fine))
-            sa = {w.method: w for w in a.incident}.get("two-gauge split")
-            sb = {w.method: w for w in b.incident}.get("two-gauge split")
+            # each change relative to the finer run's value (the one nearer convergence)
+            a, b = (analyse_body(str(run_path(d, scheme)),
+                                 str(run_path(d, scheme, True)) if completed(run_path(d, scheme, True)) else None)
+                    for d in (coarse, fine))
             ra, rb = a.response.heave_amplitude, b.response.heave_amplitude
             line = f"| {scheme} | {coarse:g} to {fine:g} | {(rb - ra) / rb:+.1%} |"
-            line += f" {(b.rao(sb) - a.rao(sa)) / b.rao(sb):+.1%} |" if sa and sb else " - |"
+            for method in ("companion", "two-gauge split"):
+                wa = {w.method: w for w in a.incident}.get(method)
+                wb = {w.method: w for w in b.incident}.get(method)
+                line += f" {(b.rao(wb) - a.rao(wa)) / b.rao(wb):+.1%} |" if wa and wb else " - |"
             lines.append(line)
     if lines:
-        print("\n| scheme | dx | change of the heave height | change of the RAO (split) |\n|---|---|---|---|")
+        print("\n| scheme | dx | change of the heave height | change of the RAO (companion) | "
+              "change of the RAO (split) |\n|---|---|---|---|---|")
         print("\n".join(lines))
 
 
