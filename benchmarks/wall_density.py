@@ -14,6 +14,11 @@ with these walls sinks in waves.)
         start and the fluid's mean density. A fall of the mean density by d_rho lowers
         the pressure everywhere by about c0^2 d_rho, so the box sinks by about
         c0^2 d_rho / (rho0 g); the table prints that estimate beside the measured sinking.
+    python -m benchmarks.wall_density regions [--boundary repulsive|dbc] [--set ...]
+        the same flume without the box, 8 s: where the density goes. The mean density of
+        the fluid within 3h of the paddle, of the end wall, of the floor, of the still-water
+        surface, and of the rest, every half period; and the mean height of the row next to
+        the floor (the particles below one dx).
 
 1 thread is enough (4,000-5,000 particles); each run is a few minutes on a quiet core."""
 from __future__ import annotations
@@ -89,17 +94,50 @@ def box(boundary: str, viscosity: str, overrides: list[str]) -> None:
     print(f"wall {time.perf_counter() - t0:.0f} s")
 
 
+def regions(boundary: str, viscosity: str, overrides: list[str]) -> None:
+    from sphflume import layout as L
+    from sphflume.case import load_case
+    from sphflume.core import Simulation
+    from sphflume.scene import build_scene
+    case = load_case(ROOT / "cases" / "test_flume.toml", [
+        "resolution.dx=0.01", f'boundary.model="{boundary}"', f'physics.viscosity="{viscosity}"',
+        "physics.xsph=0.5", "time.t_end=8", "output.progress=false"] + overrides)
+    sim = Simulation(build_scene(case))
+    h, dx, length, depth = case.h, case.resolution.dx, case.tank.length, case.water[0].height
+    period = case.wavemaker.period
+    t0 = time.perf_counter()
+    print(f"flume without a body, {boundary} walls, {viscosity} viscosity {' '.join(overrides)}; density - 1000 [kg/m^3]")
+    print("| t [s] | all | within 3h of the paddle | of the end wall | of the floor | of the surface | the rest "
+          "| floor row's mean z [mm] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for k in range(1, int(round(case.time.t_end / period * 2)) + 1):
+        rep = sim.advance(k * period / 2)
+        if rep.failed:
+            print(sim.failure_message(rep))
+            break
+        f = sim.fluid[sim.active_mask()]
+        x, z, rho = f[:, L.FX], f[:, L.FZ], f[:, L.FRHO] - 1000.0
+        near = [x < x.min() + 3 * h, x > length - 3 * h, z < 3 * h, z > depth - 3 * h]
+        rest = ~np.any(near, axis=0)
+        print(f"| {sim.t:.2f} | {rho.mean():.3f} | " + " | ".join(f"{rho[m].mean():.3f}" for m in near + [rest])
+              + f" | {1000 * z[z < dx].mean():.2f} |",
+              flush=True)
+    print(f"wall {time.perf_counter() - t0:.0f} s")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=("still", "box"))
+    ap.add_argument("what", choices=("still", "box", "regions"))
     ap.add_argument("--boundary", default="repulsive", choices=("repulsive", "dbc"))
     ap.add_argument("--viscosity", default="laminar", choices=("laminar", "artificial"))
     ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE", help="a case override")
     args = ap.parse_args()
     if args.what == "still":
         still(args.set)
-    else:
+    elif args.what == "box":
         box(args.boundary, args.viscosity, args.set)
+    else:
+        regions(args.boundary, args.viscosity, args.set)
 
 
 if __name__ == "__main__":
