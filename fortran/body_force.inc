@@ -62,7 +62,11 @@
 #else
             if (dbb(k) <= 0.0_dp) then
               ! a pressure ghost of the body: the reaction of its terms in boundary_pairs.inc
-              pg = pof(a) * rhof(a) * rhof(a) - prm%rho0 * (prm%gx * dxab + prm%gz * dzab)
+              if (prm%wall_ghosts == GHOSTS_INTERPOLATED) then
+                pg = pob(k)
+              else
+                pg = pof(a) * rhof(a) * rhof(a) - prm%rho0 * (prm%gx * dxab + prm%gz * dzab)
+              end if
               if (pg >= 0.0_dp) then
                 fk = KF(sqrt(r2) * hinv)
                 vdr = (uf(a) - ub(k)) * dxab + (wf(a) - wb(k)) * dzab

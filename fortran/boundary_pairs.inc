@@ -30,10 +30,15 @@
           if (dbb(b) <= 0.0_dp) then
             ! a pressure ghost (docs/equations.md, "Pressure ghosts"): the fluid lattice
             ! continued behind the wall, at a's pressure extrapolated hydrostatically,
-            ! p_g = p_a - rho0 g.(r_a - r_g), a's density and sound speed and the wall's
-            ! velocity; none above a's free surface (p_g < 0). Pressure (with artificial
+            ! p_g = p_a - rho0 g.(r_a - r_g), or at the ghost's own pressure interpolated
+            ! from the fluid around it (boundary.ghost_pressure); a's density and sound speed
+            ! and the wall's velocity; none above the free surface (p_g < 0). Pressure (with artificial
             ! viscosity) and continuity, into the fluid pair sums, as a DBC particle would.
-            pg = poa * rhoa * rhoa - prm%rho0 * (prm%gx * dxab + prm%gz * dzab)
+            if (prm%wall_ghosts == GHOSTS_INTERPOLATED) then
+              pg = pob(b)
+            else
+              pg = poa * rhoa * rhoa - prm%rho0 * (prm%gx * dxab + prm%gz * dzab)
+            end if
             if (pg >= 0.0_dp) then
               r2 = dxab * dxab + dzab * dzab
               fk = KF(sqrt(r2) * hinv)

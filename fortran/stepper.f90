@@ -28,7 +28,7 @@ module stepper
   use params, only: sim_params, params_from_arrays, NRP, NIP, BC_DBC, SCHEME_PC, SCHEME_VERLET, VERLET_EULER_EVERY
   use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
   use eos, only: tait_pressure, tait_sound_speed
-  use walls, only: dbc_clamp_density
+  use walls, only: dbc_clamp_density, interpolate_ghost_pressures, GHOSTS_INTERPOLATED
   use paddle, only: PADDLE_NONE, paddle_state, paddle_displacement
   use records, only: line_surface
   use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
@@ -202,6 +202,9 @@ contains
       wall_update = dbc .and. mod(step, prm%dbc_every) == 0
       call particle_terms(prm, nact, fs(:, FRHO), pof, csf, tnf)
       call particle_terms(prm, nb, bs(:, BRHO), pob, csb, tnb)
+      if (prm%wall_ghosts == GHOSTS_INTERPOLATED) &
+        call interpolate_ghost_pressures(g, prm%kernel, prm%h, prm%gx, prm%gz, nb, bs(:, BX), bs(:, BZ), bs(:, BDB), &
+                                         cellb, nf, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), pof, cstf, pob)
       if (prm%kgc /= 0) call compute_kgc(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
                                          bs(:, BX), bs(:, BZ), bs(:, BRHO), cstb, nf, nb, l11, l12, l22)
       call compute_rates(.true., g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), fs(:, FRHO), &
@@ -314,6 +317,9 @@ contains
       end if
 
       ! 4. rates at n+1/2 (the predictor-corrector moves particles with the XSPH velocity of n+1/2)
+      if (prm%wall_ghosts == GHOSTS_INTERPOLATED) &
+        call interpolate_ghost_pressures(g, prm%kernel, prm%h, prm%gx, prm%gz, nb, bs(:, BX), bs(:, BZ), bs(:, BDB), &
+                                         cellb, nf, nact, xh, zh, rhoh, pof, cstf, pob)
       if (prm%kgc /= 0) call compute_kgc(g, prm, nact, xh, zh, rhoh, cellf, cstf, bs(:, BX), bs(:, BZ), &
                                          rhobh, cstb, nf, nb, l11, l12, l22)
       call compute_rates(prm%scheme == SCHEME_PC, g, prm, nact, xh, zh, uh, wh, rhoh, pof, csf, tnf, cellf, cstf, &
@@ -510,6 +516,9 @@ contains
     w = 0
     call particle_terms(prm, nf, f(:, FRHO), pof, csf, tnf)
     call particle_terms(prm, nb, b(:, BRHO), pob, csb, tnb)
+    if (prm%wall_ghosts == GHOSTS_INTERPOLATED) &
+      call interpolate_ghost_pressures(g, prm%kernel, prm%h, prm%gx, prm%gz, nb, b(:, BX), b(:, BZ), b(:, BDB), &
+                                       cellb, nf, nact, f(:, FX), f(:, FZ), f(:, FRHO), pof, cstf, pob)
     allocate (l11(nf), l12(nf), l22(nf))
     l11 = 1; l12 = 0; l22 = 1
     nwork = 1

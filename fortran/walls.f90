@@ -9,9 +9,17 @@
 !> prescribed motion; their density is kept >= rho0 so that a wall never pulls.
 module walls
   use kinds, only: dp, pi
+  use cells, only: grid_t, cell_ranges, STENCIL_ROWS
+  use kernels, only: kernel_w
   implicit none
   private
-  public :: repulsive_magnitude, dbc_clamp_density
+  public :: repulsive_magnitude, dbc_clamp_density, interpolate_ghost_pressures
+  public :: GHOSTS_NONE, GHOSTS_EXTRAPOLATED, GHOSTS_INTERPOLATED
+
+  !> boundary.pressure_ghosts / boundary.ghost_pressure (params%wall_ghosts): none, each
+  !> fluid neighbour's own pressure extrapolated, or one pressure per ghost interpolated
+  !> from the fluid around it (docs/equations.md, "Pressure ghosts")
+  integer, parameter :: GHOSTS_NONE = 0, GHOSTS_EXTRAPOLATED = 1, GHOSTS_INTERPOLATED = 2
 
   !> Below this normalised distance R(q) is evaluated at Q_MIN: a particle that
   !> reached (or slightly crossed) the wall line is pushed back, not released.
@@ -54,5 +62,45 @@ contains
     real(dp), intent(in) :: rho, rho0
     rc = max(rho, rho0)
   end function dbc_clamp_density
+
+  !> boundary.ghost_pressure = "interpolated": each pressure ghost's pressure from the fluid
+  !> within its kernel, p_g = sum_f (p_f + rho_f g.(r_g - r_f)) W_gf / sum_f W_gf (Adami, Hu
+  !> & Adams 2012, for a wall at rest), into po(g) in Pa; -1 (left out) with no fluid
+  !> neighbour. Other boundary particles (db > 0) are not touched. The fluid's pressure
+  !> is pf = p/rho^2 as the loops hold it.
+  subroutine interpolate_ghost_pressures(g, kernel, h, gx, gz, nb, xb, zb, dbb, cellb, nf, nact, &
+                                         xf, zf, rhof, pf, cstf, po)
+    type(grid_t), intent(in) :: g
+    integer, intent(in) :: kernel, nb, nf, nact
+    real(dp), intent(in) :: h, gx, gz
+    real(dp), intent(in) :: xb(nb), zb(nb), dbb(nb), xf(nf), zf(nf), rhof(nf), pf(nf)
+    integer, intent(in) :: cellb(nb), cstf(0:g%ncell + 1)
+    real(dp), intent(inout) :: po(nb)
+    integer :: k, f, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
+    real(dp) :: sw, sp, w, q, hinv, dxg, dzg
+    hinv = 1.0_dp / h
+    !$omp parallel do schedule(static) private(k, f, row, first, last, sw, sp, w, q, dxg, dzg)
+    do k = 1, nb
+      if (dbb(k) > 0.0_dp) cycle
+      sw = 0.0_dp
+      sp = 0.0_dp
+      if (cellb(k) < g%ncell) then
+        call cell_ranges(g, cstf, cellb(k), first, last)
+        do row = 1, STENCIL_ROWS
+          do f = first(row), min(last(row), nact)
+            dxg = xb(k) - xf(f)
+            dzg = zb(k) - zf(f)
+            q = sqrt(dxg * dxg + dzg * dzg) * hinv
+            if (q >= 2.0_dp) cycle
+            w = kernel_w(kernel, q)
+            sw = sw + w
+            sp = sp + w * rhof(f) * (pf(f) * rhof(f) + gx * dxg + gz * dzg)
+          end do
+        end do
+      end if
+      po(k) = merge(sp / max(sw, tiny(sw)), -1.0_dp, sw > 0.0_dp)
+    end do
+    !$omp end parallel do
+  end subroutine interpolate_ghost_pressures
 
 end module walls

@@ -119,7 +119,8 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
         ax += fx
         az += fz
         if ip[L.I_WALL_GHOSTS]:
-            gax, gaz, gdrho = pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity)
+            gax, gaz, gdrho = pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity,
+                                              interpolated=ip[L.I_WALL_GHOSTS] == 2)
             ax += gax
             az += gaz
             drho += gdrho
@@ -129,12 +130,14 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
 KERNEL_NAMES = {v: k for k, v in L.KERNELS.items()}
 
 
-def pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity):
+def pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity, interpolated=False):
     """The pressure ghosts' terms (docs/equations.md, "Pressure ghosts"): boundary
     particles with db = 0 stand for fluid at the neighbour's hydrostatically
     extrapolated pressure p_g = p_a + rho0 g.(r_g - r_a) (none where p_g < 0), with
     its density and sound speed and the wall's velocity, in the pressure, artificial
-    viscosity and continuity sums."""
+    viscosity and continuity sums. interpolated: p_g is instead the ghost's own,
+    sum_f W_gf (p_f + rho_f g.(r_g - r_f)) / sum_f W_gf over all fluid particles
+    (boundary.ghost_pressure = "interpolated"), -1 without fluid neighbours."""
     h, m, rho0, alpha = rp[L.R_H], rp[L.R_MASS], rp[L.R_RHO0], rp[L.R_ALPHA]
     eta2 = rp[L.R_ETA2] * h * h
     g = boundary[:, L.BDB] <= 0
@@ -144,7 +147,15 @@ def pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity):
     dz = z[:, None] - gz_[None, :]
     r2 = dx ** 2 + dz ** 2
     _, F = kernel(kernel_name, np.sqrt(r2) / h, h)
-    pg = p[:, None] + rho0 * (rp[L.R_GX] * (gx_[None, :] - x[:, None]) + rp[L.R_GZ] * (gz_[None, :] - z[:, None]))
+    if interpolated:
+        Wg, _ = kernel(kernel_name, np.sqrt(r2) / h, h)   # [fluid, ghost]
+        hydro = rho[:, None] * (rp[L.R_GX] * (gx_[None, :] - x[:, None]) + rp[L.R_GZ] * (gz_[None, :] - z[:, None]))
+        sw = Wg.sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            pgi = np.where(sw > 0, np.sum(Wg * (p[:, None] + hydro), axis=0) / sw, -1.0)
+        pg = np.broadcast_to(pgi[None, :], r2.shape)
+    else:
+        pg = p[:, None] + rho0 * (rp[L.R_GX] * (gx_[None, :] - x[:, None]) + rp[L.R_GZ] * (gz_[None, :] - z[:, None]))
     on = pg >= 0
     vdr = (u[:, None] - gu[None, :]) * dx + (w[:, None] - gw[None, :]) * dz
     press = (p[:, None] + pg) / rho[:, None] ** 2

@@ -77,7 +77,7 @@ def test_body_particles_lie_inside_the_outline(model, radius):
 
 
 # ---------------------------------------------------------------- action and reaction
-@pytest.mark.parametrize("model", ["dbc", "repulsive"])
+@pytest.mark.parametrize("model", ["dbc", "repulsive", "repulsive_interpolated"])
 @pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
 @pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
 def test_action_equals_reaction(kernel, viscosity, model):
@@ -87,8 +87,10 @@ def test_action_equals_reaction(kernel, viscosity, model):
     # Compared at several states of a moving run; the two sums differ only in
     # the order of additions, so the tolerance is round-off: 1e-9 of the body's weight.
     case = box_case("resolution.dx=0.02", f'physics.kernel="{kernel}"', f'physics.viscosity="{viscosity}"',
-                    f'boundary.model="{model}"', "physics.nu=1e-3", "body[0].dof=\"surge heave pitch\"",
-                    "body[0].draft=0.02")
+                    f'boundary.model="{model.split("_")[0]}"', "physics.nu=1e-3", "body[0].dof=\"surge heave pitch\"",
+                    "body[0].draft=0.02",
+                    # repulsive_interpolated: each ghost's pressure interpolated from the fluid around it
+                    *(['boundary.ghost_pressure="interpolated"'] if model.endswith("_interpolated") else []))
     sim = Simulation(build_scene(case))
     weight = sim.bodies[0, L.YMASS] * 9.81
     # every particle that moves with the body: its wall particles and (repulsive) its pressure ghosts

@@ -13,12 +13,12 @@ from conftest import make_case
 from sph_reference import rates as reference_rates
 
 
-def disordered_simulation(kernel, viscosity, bc, delta=0.0, kgc=False, seed=0):
+def disordered_simulation(kernel, viscosity, bc, delta=0.0, kgc=False, seed=0, ghost_pressure="extrapolated"):
     case = make_case(tank={"length": 0.3, "height": 0.3},
                      water=[{"x": 0.0, "z": 0.0, "width": 0.2, "height": 0.16}],
                      physics={"kernel": kernel, "viscosity": viscosity, "nu": 1e-3, "density_diffusion": delta,
                               "kernel_correction": kgc},
-                     boundary={"model": bc, "wall_viscosity": 0.01})
+                     boundary={"model": bc, "wall_viscosity": 0.01, "ghost_pressure": ghost_pressure})
     sim = Simulation(build_scene(case))
     rng = np.random.default_rng(seed)
     f = sim.fluid
@@ -42,6 +42,16 @@ def disordered_simulation(kernel, viscosity, bc, delta=0.0, kgc=False, seed=0):
 def test_rates_equal_brute_force(kernel, viscosity, bc, delta, xsph):
     sim = disordered_simulation(kernel, viscosity, bc, delta)
     _compare(sim, kernel, viscosity, bc, xsph)
+
+
+@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
+@pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
+@pytest.mark.parametrize("xsph", [True, False], ids=["xsph", "no_xsph"])
+def test_interpolated_ghost_pressure_rates_equal_brute_force(kernel, viscosity, xsph):
+    # boundary.ghost_pressure = "interpolated": one pressure per ghost from the fluid around it
+    sim = disordered_simulation(kernel, viscosity, "repulsive", ghost_pressure="interpolated")
+    assert sim.ip[L.I_WALL_GHOSTS] == 2
+    _compare(sim, kernel, viscosity, "repulsive", xsph)
 
 
 @pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])

@@ -16,7 +16,11 @@ H, DX, G = 1.0, 0.02, 9.81
 
 
 def run_still_water(model: str):
-    case = load_case(ROOT / "cases" / "still_water.toml", [f'boundary.model="{model}"'])
+    # "repulsive_interpolated": Monaghan-Kos walls with boundary.ghost_pressure = "interpolated"
+    over = [f'boundary.model="{model.split("_")[0]}"']
+    if model.endswith("_interpolated"):
+        over.append('boundary.ghost_pressure="interpolated"')
+    case = load_case(ROOT / "cases" / "still_water.toml", over)
     sim = Simulation(build_scene(case))
     peak = 0.0
     while sim.t < 2.0:
@@ -35,7 +39,7 @@ def run_still_water(model: str):
 # the default): measured worst layer 2.3%, peak 0.027 m/s. The paper's walls without them
 # (pressure_ghosts = false) do not: the kernel-truncated columns along the walls lack
 # pressure support (worst layer 24%, peak 0.68 m/s; benchmarks/RESULTS.md, session 6).
-MODELS = ["dbc", "repulsive"]
+MODELS = ["dbc", "repulsive", "repulsive_interpolated"]
 
 
 @pytest.fixture(scope="module")
@@ -50,7 +54,13 @@ def still_runs():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS)
+@pytest.mark.parametrize("model", [
+    "dbc", "repulsive",
+    # the interpolated ghost pressure keeps the floor's density in waves (RESULTS, session 8)
+    # but not yet this still-water profile: measured worst layer 0.042
+    pytest.param("repulsive_interpolated", marks=pytest.mark.xfail(
+        strict=True, reason="boundary.ghost_pressure = interpolated: worst layer 0.042 of rho0 g d "
+                            "measured (bound 0.03), session 8"))])
 def test_hydrostatic_pressure(still_runs, model):
     # 3% of rho0 g d, per layer, below the top three layers (the issue's criterion)
     r = still_runs(model)

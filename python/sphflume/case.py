@@ -159,6 +159,11 @@ class Boundary:
         True, bool, "repulsive: the fluid lattice continued behind the tank walls and paddle at each "
         "neighbour's hydrostatically extrapolated pressure, so that the kernel cut by the wall is "
         "completed; the Monaghan-Kos force then only keeps the stand-off dx. false: the paper's walls")
+    ghost_pressure: str = _spec(
+        "extrapolated", str, "repulsive, pressure ghosts: 'extrapolated' (each ghost at the pressure of the "
+        "fluid particle it acts on, carried down hydrostatically) or 'interpolated' (one pressure per ghost "
+        "from the fluid around it, Adami et al. 2012: the water next to the floor keeps its density in waves)",
+        choices=("extrapolated", "interpolated"))
     spacing: float = _spec(0.5, float, "repulsive: wall-particle spacing as a fraction of dx", gt=0.0, le=2.0)
     k_perp: float = _spec(20.0, float, "repulsive: k of eps(u_perp) (paper: 20, SPHysics code: 40)",
                           ge=0.0, le=1000.0)
