@@ -98,3 +98,6 @@ def test_repulsive_body_in_waves_is_warned_about():
     case = load_case(ROOT / "cases" / "floating_breakwater_paper.toml")
     assert any(w.startswith("boundary.model") and "drifts down" in w for w in case.warnings), case.warnings
     assert not any("drifts down" in w for w in load_case(ROOT / "cases" / "floating_breakwater.toml").warnings)
+    # the interpolated ghost pressure holds the body (benchmarks/RESULTS.md, session 8)
+    held = load_case(ROOT / "cases" / "floating_breakwater_paper.toml", ['boundary.ghost_pressure="interpolated"'])
+    assert not any("drifts down" in w for w in held.warnings), held.warnings

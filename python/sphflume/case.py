@@ -411,10 +411,12 @@ class Case:
                                  f"{self.resolution.coef_h * math.sqrt(2):.2f} dx) is below 1.0; with the Wendland "
                                  "kernel the square start lattice goes unstable at h = 1.3 dx (still water 1 m deep: "
                                  "peak speed 5.3% of sqrt(gH) in 2 s); 1.0-1.2 hold it (the default is 1.2)")
-        if self.boundary.model == "repulsive" and self.bodies and self.wavemaker.type != "none":
+        if (self.boundary.model == "repulsive" and self.bodies and self.wavemaker.type != "none"
+                and not (self.boundary.pressure_ghosts and self.boundary.ghost_pressure == "interpolated")):
             self.warnings.append("boundary.model: a floating body with Monaghan-Kos walls drifts down in waves "
-                                 "(the paper's breakwater at dx = 0.02 with pressure ghosts: mean heave -7 cm over "
-                                 "9 s, open); use \"dbc\" for body studies in waves")
+                                 "with boundary.ghost_pressure = \"extrapolated\" (the paper's breakwater at dx = "
+                                 "0.02: mean heave -7 cm over 9 s); \"interpolated\" holds it (within 0.4 cm) but "
+                                 "misses the still-water bound (4.2% against 3%); or use \"dbc\"")
         if self.boundary.model == "repulsive" and not self.boundary.pressure_ghosts:
             self.warnings.append("boundary.pressure_ghosts: false gives the paper's Monaghan-Kos walls, which do not "
                                  "hold still water next to side walls (worst layer 24%) and are not energy-conserving "
