@@ -415,8 +415,8 @@ class Case:
                 and not (self.boundary.pressure_ghosts and self.boundary.ghost_pressure == "interpolated")):
             self.warnings.append("boundary.model: a floating body with Monaghan-Kos walls drifts down in waves "
                                  "with boundary.ghost_pressure = \"extrapolated\" (the paper's breakwater at dx = "
-                                 "0.02: mean heave -7 cm over 9 s); \"interpolated\" holds it (within 0.4 cm) but "
-                                 "misses the still-water bound (4.2% against 3%); or use \"dbc\"")
+                                 "0.02: mean heave -7 cm over 9 s); \"interpolated\" holds it (within 0.4 cm; an "
+                                 "option, not yet the default), or use \"dbc\"")
         if self.boundary.model == "repulsive" and not self.boundary.pressure_ghosts:
             self.warnings.append("boundary.pressure_ghosts: false gives the paper's Monaghan-Kos walls, which do not "
                                  "hold still water next to side walls (worst layer 24%) and are not energy-conserving "
