@@ -58,14 +58,20 @@ def still(overrides: list[str]) -> None:
     print(f"wall {time.perf_counter() - t0:.0f} s")
 
 
+def flume_case(boundary: str, viscosity: str, t_end: float, overrides: list[str]):
+    """The test flume (piston) at dx = 0.01 with XSPH 0.5: the box and regions runs' case."""
+    from sphflume.case import load_case
+    return load_case(ROOT / "cases" / "test_flume.toml", [
+        "resolution.dx=0.01", f'boundary.model="{boundary}"', f'physics.viscosity="{viscosity}"',
+        "physics.xsph=0.5", f"time.t_end={t_end:g}", "output.progress=false"] + overrides)
+
+
 def box(boundary: str, viscosity: str, overrides: list[str]) -> None:
     from sphflume import layout as L
-    from sphflume.case import Body, load_case
+    from sphflume.case import Body
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
-    case = load_case(ROOT / "cases" / "test_flume.toml", [
-        "resolution.dx=0.01", f'boundary.model="{boundary}"', f'physics.viscosity="{viscosity}"',
-        "physics.xsph=0.5", "time.t_end=10", "output.progress=false"] + overrides)
+    case = flume_case(boundary, viscosity, 10.0, overrides)
     case = dataclasses.replace(case, bodies=[Body(name="box", x=1.0, width=0.12, height=0.08, draft=0.04,
                                                   density=500.0, dof="heave")])
     case.check()
@@ -96,12 +102,9 @@ def box(boundary: str, viscosity: str, overrides: list[str]) -> None:
 
 def regions(boundary: str, viscosity: str, overrides: list[str]) -> None:
     from sphflume import layout as L
-    from sphflume.case import load_case
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
-    case = load_case(ROOT / "cases" / "test_flume.toml", [
-        "resolution.dx=0.01", f'boundary.model="{boundary}"', f'physics.viscosity="{viscosity}"',
-        "physics.xsph=0.5", "time.t_end=8", "output.progress=false"] + overrides)
+    case = flume_case(boundary, viscosity, 8.0, overrides)
     sim = Simulation(build_scene(case))
     h, dx, length, depth = case.h, case.resolution.dx, case.tank.length, case.water[0].height
     period = case.wavemaker.period
