@@ -14,6 +14,10 @@ with these walls sinks in waves.)
         start and the fluid's mean density. A fall of the mean density by d_rho lowers
         the pressure everywhere by about c0^2 d_rho, so the box sinks by about
         c0^2 d_rho / (rho0 g); the table prints that estimate beside the measured sinking.
+    python -m benchmarks.wall_density layers
+        cases/still_water.toml, 2 s, for DBC and Monaghan-Kos walls with each ghost pressure:
+        the worst layer's pressure error (tests/test_still_water.py's measure) at each instant
+        from 1.5 to 2 s (every 0.02 s), its range, and that of the 1.5-2 s mean (the test's).
     python -m benchmarks.wall_density regions [--boundary repulsive|dbc] [--set ...]
         the same flume without the box, 8 s: where the density goes. The mean density of
         the fluid within 3h of the paddle, of the end wall, of the floor, of the still-water
@@ -128,15 +132,43 @@ def regions(boundary: str, viscosity: str, overrides: list[str]) -> None:
     print(f"wall {time.perf_counter() - t0:.0f} s")
 
 
+def layers() -> None:
+    from sphflume import layout as L
+    from sphflume.case import load_case
+    from sphflume.core import Simulation
+    from sphflume.diagnostics import layer_pressure_errors
+    from sphflume.scene import build_scene
+    depth, dx, g = 1.0, 0.02, 9.81
+    centres = (np.arange(int(depth / dx)) + 0.5) * dx
+    print("| walls | worst layer, single instants 1.5-2 s | worst layer of the 1.5-2 s mean |")
+    print("|---|---|---|")
+    for name, over in (("dbc", ['boundary.model="dbc"']), ("repulsive, extrapolated", ['boundary.model="repulsive"']),
+                       ("repulsive, interpolated", ['boundary.model="repulsive"',
+                                                    'boundary.ghost_pressure="interpolated"'])):
+        sim = Simulation(build_scene(load_case(ROOT / "cases" / "still_water.toml", over)))
+        errs = []
+        while sim.t < 2.0 - 1e-9:
+            sim.advance(min(sim.t + 0.02, 2.0))
+            if sim.t > 1.5 - 1e-9:
+                f = sim.fluid_state()
+                errs.append(layer_pressure_errors(f[:, L.FZ], sim.eos(f[:, L.FRHO])[0], centres[:-3], depth,
+                                                  1000.0, g, dx))
+        e = np.array(errs)
+        worst = np.abs(e).max(axis=1)
+        print(f"| {name} | {worst.min():.3f}-{worst.max():.3f} | {np.abs(e.mean(axis=0)).max():.3f} |", flush=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("what", choices=("still", "box", "regions"))
+    ap.add_argument("what", choices=("still", "box", "regions", "layers"))
     ap.add_argument("--boundary", default="repulsive", choices=("repulsive", "dbc"))
     ap.add_argument("--viscosity", default="laminar", choices=("laminar", "artificial"))
     ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE", help="a case override")
     args = ap.parse_args()
     if args.what == "still":
         still(args.set)
+    elif args.what == "layers":
+        layers()
     elif args.what == "box":
         box(args.boundary, args.viscosity, args.set)
     else:
