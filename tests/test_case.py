@@ -93,11 +93,12 @@ def test_papers_walls_are_warned_about_and_ghosted_walls_are_not():
 
 
 def test_repulsive_body_in_waves_is_warned_about():
-    # a known open defect (session 6): the body drifts down in waves with Monaghan-Kos walls
+    # the body drifts down in waves with Monaghan-Kos walls whose ghosts take their fluid
+    # neighbour's pressure (boundary.ghost_pressure = "extrapolated"; session 6)
     from sphflume.case import load_case
-    case = load_case(ROOT / "cases" / "floating_breakwater_paper.toml")
+    case = load_case(ROOT / "cases" / "floating_breakwater_paper.toml", ['boundary.ghost_pressure="extrapolated"'])
     assert any(w.startswith("boundary.model") and "drifts down" in w for w in case.warnings), case.warnings
     assert not any("drifts down" in w for w in load_case(ROOT / "cases" / "floating_breakwater.toml").warnings)
-    # the interpolated ghost pressure holds the body (benchmarks/RESULTS.md, session 8)
-    held = load_case(ROOT / "cases" / "floating_breakwater_paper.toml", ['boundary.ghost_pressure="interpolated"'])
+    # the interpolated ghost pressure (the default) holds the body (benchmarks/RESULTS.md, session 8)
+    held = load_case(ROOT / "cases" / "floating_breakwater_paper.toml")
     assert not any("drifts down" in w for w in held.warnings), held.warnings

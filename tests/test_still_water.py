@@ -17,10 +17,11 @@ MEAN_FROM = 1.5   # the layer pressures are averaged over 1.5-2 s (every 0.02 s)
 
 
 def run_still_water(model: str):
-    # "repulsive_interpolated": Monaghan-Kos walls with boundary.ghost_pressure = "interpolated"
+    # "repulsive": Monaghan-Kos walls, ghost pressures interpolated (the default);
+    # "repulsive_extrapolated": with boundary.ghost_pressure = "extrapolated"
     over = [f'boundary.model="{model.split("_")[0]}"']
-    if model.endswith("_interpolated"):
-        over.append('boundary.ghost_pressure="interpolated"')
+    if model.endswith("_extrapolated"):
+        over.append('boundary.ghost_pressure="extrapolated"')
     case = load_case(ROOT / "cases" / "still_water.toml", over)
     sim = Simulation(build_scene(case))
     peak = 0.0
@@ -48,7 +49,7 @@ def run_still_water(model: str):
 # the default): measured worst layer 2.3%, peak 0.027 m/s. The paper's walls without them
 # (pressure_ghosts = false) do not: the kernel-truncated columns along the walls lack
 # pressure support (worst layer 24%, peak 0.68 m/s; benchmarks/RESULTS.md, session 6).
-MODELS = ["dbc", "repulsive", "repulsive_interpolated"]
+MODELS = ["dbc", "repulsive", "repulsive_extrapolated"]
 
 
 @pytest.fixture(scope="module")
@@ -66,8 +67,8 @@ def still_runs():
 @pytest.mark.parametrize("model", MODELS)
 def test_hydrostatic_pressure(still_runs, model):
     # 3% of rho0 g d, per layer, below the top three layers (the issue's criterion), for the
-    # layer pressures averaged over 1.5-2 s; measured 2.7% (dbc), 2.3% and 2.4% (repulsive,
-    # extrapolated and interpolated ghost pressure)
+    # layer pressures averaged over 1.5-2 s; measured 2.7% (dbc), 2.4% and 2.3% (repulsive,
+    # interpolated and extrapolated ghost pressure)
     r = still_runs(model)
     worst = float(np.max(np.abs(r["errs"])))
     assert worst < 0.03, f"{model}: worst layer pressure error {worst:.3f} of rho0 g d (bound 0.03)"

@@ -160,9 +160,10 @@ class Boundary:
         "neighbour's hydrostatically extrapolated pressure, so that the kernel cut by the wall is "
         "completed; the Monaghan-Kos force then only keeps the stand-off dx. false: the paper's walls")
     ghost_pressure: str = _spec(
-        "extrapolated", str, "repulsive, pressure ghosts: 'extrapolated' (each ghost at the pressure of the "
-        "fluid particle it acts on, carried down hydrostatically) or 'interpolated' (one pressure per ghost "
-        "from the fluid around it, Adami et al. 2012: the water next to the floor keeps its density in waves)",
+        "interpolated", str, "repulsive, pressure ghosts: 'interpolated' (one pressure per ghost from the fluid "
+        "around it, Adami et al. 2012: the water next to the floor keeps its density in waves) or "
+        "'extrapolated' (each ghost at the pressure of the fluid particle it acts on, carried down "
+        "hydrostatically: the water next to the floor loses density in waves and a floating body drifts down)",
         choices=("extrapolated", "interpolated"))
     spacing: float = _spec(0.5, float, "repulsive: wall-particle spacing as a fraction of dx", gt=0.0, le=2.0)
     k_perp: float = _spec(20.0, float, "repulsive: k of eps(u_perp) (paper: 20, SPHysics code: 40)",
@@ -415,8 +416,8 @@ class Case:
                 and not (self.boundary.pressure_ghosts and self.boundary.ghost_pressure == "interpolated")):
             self.warnings.append("boundary.model: a floating body with Monaghan-Kos walls drifts down in waves "
                                  "with boundary.ghost_pressure = \"extrapolated\" (the paper's breakwater at dx = "
-                                 "0.02: mean heave -7 cm over 9 s); \"interpolated\" holds it (within 0.4 cm; an "
-                                 "option, not yet the default), or use \"dbc\"")
+                                 "0.02: mean heave -7 cm over 9 s); \"interpolated\" (the default) holds it "
+                                 "(within 0.4 cm), or use \"dbc\"")
         if self.boundary.model == "repulsive" and not self.boundary.pressure_ghosts:
             self.warnings.append("boundary.pressure_ghosts: false gives the paper's Monaghan-Kos walls, which do not "
                                  "hold still water next to side walls (worst layer 24%) and are not energy-conserving "
