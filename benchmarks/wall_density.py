@@ -24,6 +24,8 @@ with these walls sinks in waves.)
         surface, and of the rest, every half period; and the mean height of the row next to
         the floor (the particles below one dx).
 
+Monaghan-Kos walls take the default ghost pressure ("interpolated" since session 9); the
+session-7/8 rows for the older form come from --set 'boundary.ghost_pressure="extrapolated"'.
 1 thread is enough (4,000-5,000 particles); each run is a few minutes on a quiet core."""
 from __future__ import annotations
 
@@ -142,7 +144,8 @@ def layers() -> None:
     centres = (np.arange(int(depth / dx)) + 0.5) * dx
     print("| walls | worst layer, single instants 1.5-2 s | worst layer of the 1.5-2 s mean |")
     print("|---|---|---|")
-    for name, over in (("dbc", ['boundary.model="dbc"']), ("repulsive, extrapolated", ['boundary.model="repulsive"']),
+    for name, over in (("dbc", ['boundary.model="dbc"']), ("repulsive, extrapolated", ['boundary.model="repulsive"',
+                                                    'boundary.ghost_pressure="extrapolated"']),
                        ("repulsive, interpolated", ['boundary.model="repulsive"',
                                                     'boundary.ghost_pressure="interpolated"'])):
         sim = Simulation(build_scene(load_case(ROOT / "cases" / "still_water.toml", over)))
