@@ -1,17 +1,24 @@
-"""Dam break (cases/dam_break.toml, dx = a/50, Wendland): the surge front against
-Koshizuka & Oka (1996), and the energy balance of a dissipative flow.
+"""Dam break (cases/dam_break.toml, Wendland): the surge front against Koshizuka & Oka
+(1996), its convergence with resolution, and the energy balance of a dissipative flow.
 
-What the front test is: a regression test of the shipped case's settings, not a
-validation. Its alpha = 0.3 is SPHysics's own dam-break value, and the error against
-the experiment grows under refinement at fixed alpha (0.052 at a/25, 0.133 at a/50,
-0.197 at a/100, 0.230 at a/200: benchmarks/RESULTS.md), so a pass here says the code
-still gives what it gave with this much numerical viscosity, not that it converges to
-the experiment. The convergence test (front at a/100 against a/200) and a resolution
-study with dissipation not tuned to this experiment are open (issue 12, item 4)."""
+Two sets of numerics:
+- the convergence and validation runs (benchmarks/dam_break_convergence.py SETTINGS):
+  alpha = 0.01, the artificial viscosity every wave case of the project uses, chosen on
+  the generated waves, not on this experiment; Verlet time stepping. The front at a/100
+  is compared with the committed a/200 front history
+  (tests/reference/dam_break_front_convergence.csv, made by
+  `python -m benchmarks.dam_break_convergence --write-reference`), and the error to the
+  experiment is bounded at both resolutions run here.
+- the regression run at the shipped case's alpha = 0.3 (SPHysics's own dam-break value):
+  its error against the experiment grows under refinement (0.133 at a/50, 0.197 at
+  a/100, 0.230 at a/200: benchmarks/RESULTS.md), so that test says the code still gives
+  what it gave with this much numerical viscosity, not that it converges to the
+  experiment."""
 import h5py
 import numpy as np
 import pytest
 
+from benchmarks.dam_break_convergence import case_at, front_history, read_reference
 from sphflume.case import load_case
 from sphflume.diagnostics import front_rms_error
 from sphflume.run import run_case
@@ -48,3 +55,48 @@ def test_energy_never_rises(dam_break_run):
         assert f["series/kinetic"][-1] > 0
     assert np.max(e - e[0]) <= 0.005 * e[0]
     assert e[-1] < e[0]  # and it is dissipative over the run
+
+
+# ---------------------------------------------------------------- convergence, untuned numerics
+@pytest.fixture(scope="module")
+def untuned_runs(tmp_path_factory):
+    d = tmp_path_factory.mktemp("dam_untuned")
+    return {dx: run_case(case_at(dx), d / f"dam_break_{dx:g}.h5").path for dx in (0.02, 0.01)}
+
+
+@pytest.mark.slow
+def test_front_converges_from_a100_to_a200(untuned_runs):
+    """The issue's convergence criterion: the front history (Z at 200 instants, T <= 3.3)
+    at a/100 within RMS 0.03 of a/200's. Measured: 0.006 (a/50 to a/100: 0.018;
+    benchmarks/RESULTS.md, session 9). The a/200 history is committed, made by this code
+    with the same settings (its header says the commit), because a/200 takes ~15 min."""
+    dx_ref, z_ref = read_reference()
+    assert dx_ref == pytest.approx(0.005)
+    z = front_history(untuned_runs[0.01])
+    d = float(np.sqrt(np.mean((z - z_ref) ** 2)))
+    assert d <= 0.03, f"a/100 to a/200: RMS front difference {d:.4f} (bound 0.03)"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("dx", [0.02, 0.01])
+def test_front_error_to_experiment_is_bounded(untuned_runs, reference_front_csv, dx):
+    """RMS error of Z against the experiment (T <= 3.3) at most 0.35 at every resolution
+    run. Measured 0.263 (a/50), 0.281 (a/100), 0.286 (a/200: RESULTS). With this little
+    dissipation the front leads the experiment at every resolution and the lead does not
+    shrink with refinement: the model releases the column instantly and has no bed
+    friction, so the error is the model's, not one that refinement removes; the bound
+    (about 0.06 above the largest measured) catches a front that goes wrong (a lost wall,
+    a time-step error of a few dx), it is not a calibration."""
+    rms = front_rms_error(untuned_runs[dx], reference_front_csv, A, T_MAX)
+    assert rms <= 0.35, f"a/{1 / dx:.0f}: front RMS error {rms:.3f} (bound 0.35)"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("dx", [0.02, 0.01])
+def test_energy_never_rises_untuned(untuned_runs, dx):
+    # as test_energy_never_rises, at alpha = 0.01 (the issue's 0.5% bound): the flow loses
+    # 3-5% of the released potential energy by T = 3.3 and must never gain
+    with h5py.File(untuned_runs[dx]) as f:
+        e = f["series/total"][:]
+    assert np.max(e - e[0]) <= 0.005 * e[0]
+    assert e[-1] < e[0]
