@@ -20,6 +20,13 @@ if get_option('native')
 endif
 add_project_arguments(fortran_args, language : 'fortran')
 
+# The calling convention (slots, columns, codes) comes from one table,
+# python/sphflume/layout.py, written out as the Fortran module `layout`.
+layout_src = custom_target('layout',
+  input : ['fortran/generate_layout.py', 'python/sphflume/layout.py'],
+  output : 'layout.f90',
+  command : [py, '@INPUT0@', '@INPUT1@', '@OUTPUT@'])
+
 # The specialised pair loops are stamped from templates at build time; listing
 # the templates as dependencies makes an edit to any of them rebuild the loops
 # (meson does not follow the preprocessor's #include).
@@ -44,7 +51,7 @@ core_sources = files(
   'fortran/records.f90',
   'fortran/stepper.f90',
 )
-core_lib = static_library('sphcore', core_sources, interactions_src,
+core_lib = static_library('sphcore', layout_src, core_sources, interactions_src,
   include_directories : include_directories('fortran'),
   dependencies : openmp_dep,
   pic : true)

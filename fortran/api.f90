@@ -5,15 +5,15 @@
 
 !> Advance the simulation until t_end or max_steps steps, whichever first.
 !> ys holds one row per floating body (nbody may be 0).
-subroutine sph_advance(nf, fs, fid, nb, bs, bid, nbody, ys, nps, ps, nrp, rp, nip, ip, t, dt, step, t_end, &
-                       max_steps, dtlog, nsteps, status, ninfo, info)
+subroutine sph_advance(nf, nfc, fs, fid, nb, nbc, bs, bid, nbody, nyc, ys, nps, ps, nrp, rp, nip, ip, t, dt, step, &
+                       t_end, max_steps, dtlog, nsteps, status, ninfo, info)
   use kinds, only: dp
-  use params, only: NRP_ => NRP, NIP_ => NIP
-  use stepper, only: advance, NF_COLS, NB_COLS, NINFO_ => NINFO, NPS_ => NPS
-  use bodies, only: NBODY_COLS
+  use layout, only: N_REAL, N_INT, N_INFO, N_PADDLE_STATE, N_FLUID_COLS, N_BOUNDARY_COLS, N_BODY_COLS
+  use stepper, only: advance
   implicit none
-  integer, intent(in) :: nf, nb, nbody, nps, nrp, nip, max_steps, ninfo
-  real(dp), intent(inout) :: fs(nf, 5), bs(nb, 15), ys(nbody, 14), ps(nps)
+  ! the column counts come in with the arrays (f2py takes them from their shapes)
+  integer, intent(in) :: nf, nfc, nb, nbc, nbody, nyc, nps, nrp, nip, max_steps, ninfo
+  real(dp), intent(inout) :: fs(nf, nfc), bs(nb, nbc), ys(nbody, nyc), ps(nps)
   integer, intent(inout) :: fid(nf), bid(nb)
   real(dp), intent(in) :: rp(nrp)
   integer, intent(in) :: ip(nip)
@@ -22,26 +22,20 @@ subroutine sph_advance(nf, fs, fid, nb, bs, bid, nbody, ys, nps, ps, nrp, rp, ni
   real(dp), intent(in) :: t_end
   real(dp), intent(out) :: dtlog(max_steps), info(ninfo)
   integer, intent(out) :: nsteps, status
-  if (nrp /= NRP_ .or. nip /= NIP_ .or. ninfo /= NINFO_ .or. nps /= NPS_ .or. NF_COLS /= 5 .or. NB_COLS /= 15 &
-      .or. NBODY_COLS /= 14) error stop 'sph_advance: parameter layout differs between Python and Fortran'
+  if (nrp /= N_REAL .or. nip /= N_INT .or. ninfo /= N_INFO .or. nps /= N_PADDLE_STATE .or. nfc /= N_FLUID_COLS &
+      .or. nbc /= N_BOUNDARY_COLS .or. nyc /= N_BODY_COLS) &
+    error stop 'sph_advance: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, t_end, max_steps, dtlog, nsteps, &
                status, info)
 end subroutine sph_advance
 
-!> Sizes of the calling convention, so Python can check its mirror of it.
-subroutine sph_layout(n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols, n_paddle_state)
-  use params, only: NRP, NIP
-  use stepper, only: NINFO, NF_COLS, NB_COLS, NPS
-  use bodies, only: NBODY_COLS
+!> The checksum of the calling convention this core was built with (layout.py digest()):
+!> Python refuses a core built from another table.
+subroutine sph_layout(digest)
+  use layout, only: LAYOUT_DIGEST
   implicit none
-  integer, intent(out) :: n_real, n_int, n_info, n_fluid_cols, n_boundary_cols, n_body_cols, n_paddle_state
-  n_paddle_state = NPS
-  n_body_cols = NBODY_COLS
-  n_real = NRP
-  n_int = NIP
-  n_info = NINFO
-  n_fluid_cols = NF_COLS
-  n_boundary_cols = NB_COLS
+  integer, intent(out) :: digest
+  digest = LAYOUT_DIGEST
 end subroutine sph_layout
 
 !> Kernel value W and gradient factor F (grad_a W = F r_ab) at distances r.
@@ -137,21 +131,23 @@ contains
   end subroutine add
 end subroutine sph_neighbours
 
+
 !> All rates at one state, without stepping (tests and diagnostics); bforce gets
 !> the fluid force (fx, fz, moment about the centre of mass) on each body.
-subroutine sph_rates(nf, fs, nb, bs, nbody, ys, nrp, rp, nip, ip, with_xsph, ax, az, drho, xsx, xsz, drhob, &
-                     bforce)
+subroutine sph_rates(nf, nfc, fs, nb, nbc, bs, nbody, nyc, ys, nrp, rp, nip, ip, with_xsph, ax, az, drho, xsx, xsz, &
+                     drhob, bforce)
   use kinds, only: dp
-  use params, only: NRP_ => NRP, NIP_ => NIP
+  use layout, only: N_REAL, N_INT, N_FLUID_COLS, N_BOUNDARY_COLS, N_BODY_COLS
   use stepper, only: evaluate_rates
   implicit none
-  integer, intent(in) :: nf, nb, nbody, nrp, nip
+  integer, intent(in) :: nf, nfc, nb, nbc, nbody, nyc, nrp, nip
   !> 1: the loop variant with the XSPH sums (the stepper's rates at n), 0: without (at n+1/2)
   integer, intent(in) :: with_xsph
-  real(dp), intent(in) :: fs(nf, 5), bs(nb, 15), ys(nbody, 14), rp(nrp)
+  real(dp), intent(in) :: fs(nf, nfc), bs(nb, nbc), ys(nbody, nyc), rp(nrp)
   integer, intent(in) :: ip(nip)
   real(dp), intent(out) :: ax(nf), az(nf), drho(nf), xsx(nf), xsz(nf), drhob(nb), bforce(nbody, 3)
-  if (nrp /= NRP_ .or. nip /= NIP_) error stop 'sph_rates: parameter layout differs between Python and Fortran'
+  if (nrp /= N_REAL .or. nip /= N_INT .or. nfc /= N_FLUID_COLS .or. nbc /= N_BOUNDARY_COLS .or. nyc /= N_BODY_COLS) &
+    error stop 'sph_rates: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call evaluate_rates(with_xsph /= 0, nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, bforce)
 end subroutine sph_rates
 
@@ -170,15 +166,16 @@ subroutine sph_surface_elevation(n, x, z, vol, xg, h, kernel, swl, dz, eta)
 end subroutine sph_surface_elevation
 
 !> The density the case's filter (Shepard or MLS) gives each fluid particle at this state.
-subroutine sph_density_filter(nf, fs, nb, bs, nrp, rp, nip, ip, rho_new)
+subroutine sph_density_filter(nf, nfc, fs, nb, nbc, bs, nrp, rp, nip, ip, rho_new)
   use kinds, only: dp
-  use params, only: NRP_ => NRP, NIP_ => NIP
+  use layout, only: N_REAL, N_INT, N_FLUID_COLS, N_BOUNDARY_COLS
   use stepper, only: filtered_density
   implicit none
-  integer, intent(in) :: nf, nb, nrp, nip
-  real(dp), intent(in) :: fs(nf, 5), bs(nb, 15), rp(nrp)
+  integer, intent(in) :: nf, nfc, nb, nbc, nrp, nip
+  real(dp), intent(in) :: fs(nf, nfc), bs(nb, nbc), rp(nrp)
   integer, intent(in) :: ip(nip)
   real(dp), intent(out) :: rho_new(nf)
-  if (nrp /= NRP_ .or. nip /= NIP_) error stop 'sph_density_filter: parameter layout differs between Python and Fortran'
+  if (nrp /= N_REAL .or. nip /= N_INT .or. nfc /= N_FLUID_COLS .or. nbc /= N_BOUNDARY_COLS) &
+    error stop 'sph_density_filter: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
 end subroutine sph_density_filter

@@ -5,19 +5,16 @@
 !> accelerations, and a degree of freedom that is off has zero acceleration and
 !> zero velocity, so its coordinate never changes.
 !>
-!> The body state is one row per body of ys(nbody, NBODY_COLS) (layout mirrored
+!> The body state is one row per body of ys(nbody, N_BODY_COLS) (layout mirrored
 !> in python/sphflume/layout.py). Body particles keep their body-frame offset from
 !> the centre of mass and their body-frame normal.
 module bodies
   use kinds, only: dp
+  ! the body-state columns (python/sphflume/layout.py)
+  use layout, only: N_BODY_COLS, YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM
   implicit none
   private
-  public :: NBODY_COLS, YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM
   public :: rigid_particle, sum_body_forces, body_accelerations
-
-  integer, parameter :: NBODY_COLS = 14
-  integer, parameter :: YX = 1, YZ = 2, YTH = 3, YU = 4, YW = 5, YOM = 6, YMASS = 7, YINERTIA = 8, &
-                        YSURGE = 9, YHEAVE = 10, YPITCH = 11, YFX = 12, YFZ = 13, YMOM = 14
 
 contains
 
@@ -43,7 +40,7 @@ contains
   !> forces (fbx, fbz) on its particles at (x, z); owner(i) is the body of particle i.
   pure subroutine sum_body_forces(nbody, ys, nlist, owner, x, z, fbx, fbz)
     integer, intent(in) :: nbody, nlist
-    real(dp), intent(inout) :: ys(nbody, NBODY_COLS)
+    real(dp), intent(inout) :: ys(nbody, N_BODY_COLS)
     integer, intent(in) :: owner(nlist)
     real(dp), intent(in), dimension(nlist) :: x, z, fbx, fbz
     integer :: i, j
@@ -62,7 +59,7 @@ contains
   !> zero for each degree of freedom that is off.
   pure subroutine body_accelerations(nbody, ys, gx, gz, acc)
     integer, intent(in) :: nbody
-    real(dp), intent(in) :: ys(nbody, NBODY_COLS), gx, gz
+    real(dp), intent(in) :: ys(nbody, N_BODY_COLS), gx, gz
     real(dp), intent(out) :: acc(nbody, 3)
     acc(:, 1) = ys(:, YSURGE) * (ys(:, YFX) / ys(:, YMASS) + gx)
     acc(:, 2) = ys(:, YHEAVE) * (ys(:, YFZ) / ys(:, YMASS) + gz)

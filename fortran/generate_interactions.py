@@ -25,7 +25,8 @@ HEAD = """!> The particle-pair loops, one specialised routine per kernel, viscos
 module interactions
   use kinds, only: dp
   use kernels, only: kernel_alpha, KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
-  use params, only: sim_params, FILTER_SHEPARD, FILTER_MLS
+  use params, only: sim_params
+  use layout, only: FILTER_SHEPARD, FILTER_MLS
   use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS, HALF_ROWS
   use walls, only: repulsive_magnitude, GHOSTS_INTERPOLATED
   !$ use omp_lib, only: omp_get_thread_num, omp_get_num_threads

@@ -16,13 +16,13 @@
 !> int W = 1 (docs/equations.md, "Kernels").
 module kernels
   use kinds, only: dp, pi
+  use layout, only: KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND   ! codes: python/sphflume/layout.py
   implicit none
   private
   public :: KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
   public :: kernel_alpha, kernel_w, kernel_f
   public :: gaussian_w, gaussian_f, cubic_w, cubic_f, wendland_w, wendland_f
 
-  integer, parameter :: KERNEL_GAUSSIAN = 1, KERNEL_CUBIC = 2, KERNEL_WENDLAND = 3
   !> int over the plane of exp(-q^2) - e^-4 (5 - q^2), q < 2, divided by pi h^2
   real(dp), parameter :: GAUSSIAN_COMPACT_MASS = 1.0_dp - 13.0_dp * exp(-4.0_dp)
 

@@ -8,11 +8,10 @@
 !> displacement xc and velocity uc (at the still-water level) to the target motion.
 module paddle
   use kinds, only: dp, pi
+  use layout, only: PADDLE_NONE, PADDLE_PISTON, PADDLE_FLAP   ! codes: python/sphflume/layout.py
   implicit none
   private
   public :: PADDLE_NONE, PADDLE_PISTON, PADDLE_FLAP, paddle_displacement, paddle_state
-
-  integer, parameter :: PADDLE_NONE = 0, PADDLE_PISTON = 1, PADDLE_FLAP = 2
 
 contains
 

@@ -1,38 +1,15 @@
 !> Simulation parameters, passed in as two flat arrays (reals, integers) so that
-!> the Python layer and the standalone program share one calling convention.
-!> The index layout is mirrored in python/sphflume/layout.py; keep them equal.
+!> the Python layer and the standalone program share one calling convention: the
+!> slots R_* / I_* and the option codes come from the generated module `layout`
+!> (python/sphflume/layout.py is the one table).
 module params
   use kinds, only: dp
   use eos, only: tait_b
+  use layout
   implicit none
   private
-  public :: sim_params, params_from_arrays
-  public :: NRP, NIP
-  public :: VISC_ARTIFICIAL, VISC_LAMINAR, BC_DBC, BC_REPULSIVE, FILTER_SHEPARD, FILTER_MLS, SCHEME_SYMPLECTIC, SCHEME_PC
-  public :: SCHEME_VERLET, VERLET_EULER_EVERY
+  public :: sim_params, params_from_arrays, VERLET_EULER_EVERY
 
-  integer, parameter :: NRP = 40, NIP = 14
-  integer, parameter :: VISC_ARTIFICIAL = 1, VISC_LAMINAR = 2
-  integer, parameter :: BC_DBC = 1, BC_REPULSIVE = 2
-
-  ! real parameter indices
-  integer, parameter :: R_H = 1, R_DX = 2, R_MASS = 3, R_RHO0 = 4, R_C0 = 5, R_GAMMA = 6, &
-                        R_GX = 7, R_GZ = 8, R_ALPHA = 9, R_NU0 = 10, R_XSPH_EPS = 11, R_CFL = 12, &
-                        R_SWL_Z = 13, R_KPERP = 14, R_XMIN = 15, R_XMAX = 16, R_ZMIN = 17, &
-                        R_ZMAX = 18, R_SKIN = 19, R_DT_MIN = 20, R_ETA2 = 21, R_SWL_DEPTH = 22, &
-                        R_MK_COEF = 23, R_DT_MAX = 24, R_DELTA = 25, R_WALL_VISC = 26, &
-                        R_PADDLE_STROKE = 27, R_PADDLE_OMEGA = 28, R_PADDLE_RAMP = 29, R_HINGE_X = 30, &
-                        R_HINGE_Z = 31, R_DAMP_X0 = 32, R_DAMP_X1 = 33, R_DAMP_RATE = 34, &
-                        R_ABSORB_GAIN = 35, R_ABSORB_CU = 36, R_ABSORB_CX = 37, R_ABSORB_TWO_COS = 38, &
-                        R_ABSORB_GAP = 39, R_ABSORB_TAU = 40
-  ! integer parameter indices
-  integer, parameter :: I_KERNEL = 1, I_VISC = 2, I_BC = 3, I_XSPH = 4, I_SHEPARD = 5, &
-                        I_MAX_OUT = 6, I_TENSILE = 7, I_KGC = 8, I_PADDLE = 9, I_ABSORB = 10, &
-                        I_FILTER = 11, I_DBC_EVERY = 12, I_SCHEME = 13, I_WALL_GHOSTS = 14
-  ! density filters (ip(I_FILTER)); the period is ip(I_SHEPARD), 0 = off
-  integer, parameter :: FILTER_SHEPARD = 1, FILTER_MLS = 2
-  ! time stepping (ip(I_SCHEME))
-  integer, parameter :: SCHEME_SYMPLECTIC = 1, SCHEME_PC = 2, SCHEME_VERLET = 3
   ! Verlet: one Euler step in this many (and at every density-filter step and the
   ! first step of each call) couples the leapfrog's even and odd steps (DualSPHysics's
   ! VerletSteps default)
@@ -55,8 +32,8 @@ module params
 contains
 
   pure function params_from_arrays(rp, ip) result(prm)
-    real(dp), intent(in) :: rp(NRP)
-    integer, intent(in) :: ip(NIP)
+    real(dp), intent(in) :: rp(N_REAL)
+    integer, intent(in) :: ip(N_INT)
     type(sim_params) :: prm
     prm%h = rp(R_H)
     prm%dx = rp(R_DX)

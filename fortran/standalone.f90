@@ -47,9 +47,9 @@ program sphflume_solve
   use hdf5
   use iso_fortran_env, only: real32, error_unit, output_unit
   use kinds, only: dp
-  use params, only: NRP, NIP
-  use stepper, only: advance, NF_COLS, NB_COLS, NINFO, NPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
-  use bodies, only: NBODY_COLS
+  use stepper, only: advance
+  ! slots, columns and codes: the one table, python/sphflume/layout.py
+  use layout
   use eos, only: tait_b, tait_pressure
   use records, only: surface_elevation, fluid_energies
   use h5io
@@ -58,10 +58,6 @@ program sphflume_solve
   implicit none
 
   integer, parameter :: MAX_STEPS = 200000
-  ! rp / ip indices used here (fortran/params.f90)
-  integer, parameter :: R_H = 1, R_DX = 2, R_MASS = 3, R_RHO0 = 4, R_C0 = 5, R_GAMMA = 6, R_GZ = 8, &
-                        R_SWL_Z = 13, R_XMIN = 15, R_XMAX = 16, R_ZMIN = 17, R_ZMAX = 18, R_DT_MIN = 20
-  integer, parameter :: I_KERNEL = 1
 
   character(len=4096) :: run_path, arg, ckpt_path
   logical :: resume, quiet
@@ -72,7 +68,7 @@ program sphflume_solve
   integer, allocatable :: fid(:), bid(:), ip(:), body_row(:)
   character(len=128), allocatable :: gauge_names(:), body_names(:)
   real(dp) :: t, dt, t_end, snap_dt, sample_dt, gauge_dt, body_dt, next_snap, next_sample, next_gauge, next_body
-  real(dp) :: target, t0, eps, info(NINFO), wall_start, wall_ckpt, progress_next, t_resume
+  real(dp) :: target, t0, eps, info(N_INFO), wall_start, wall_ckpt, progress_next, t_resume
   integer(8) :: clock0, clock_rate, clock_now
   logical :: has_gauges, has_bodies
 
@@ -243,12 +239,12 @@ contains
     call read_real_1d(solver, 'paddle', ps)
     nf = size(fs, 1)
     nb = size(bs, 1)
-    if (size(fs, 2) /= NF_COLS .or. size(bs, 2) /= NB_COLS .or. size(rp) /= NRP .or. size(ip) /= NIP &
-        .or. size(ps) /= NPS) &
+    if (size(fs, 2) /= N_FLUID_COLS .or. size(bs, 2) /= N_BOUNDARY_COLS .or. size(rp) /= N_REAL .or. size(ip) /= N_INT &
+        .or. size(ps) /= N_PADDLE_STATE) &
       call usage_error('the /solver layout of ' // trim(run_path) // ' is not this build''s; prepare it again')
     nbody = size(a, 1)
-    if (size(a, 2) /= NBODY_COLS) nbody = 0
-    allocate (ys(nbody, NBODY_COLS))
+    if (size(a, 2) /= N_BODY_COLS) nbody = 0
+    allocate (ys(nbody, N_BODY_COLS))
     if (nbody > 0) ys = a
     t = read_attr_real(solver, 't')
     dt = read_attr_real(solver, 'dt')
@@ -297,8 +293,8 @@ contains
 
   logical function active(a)
     integer, intent(in) :: a
-    active = fs(a, 1) >= rp(R_XMIN) .and. fs(a, 1) <= rp(R_XMAX) .and. fs(a, 2) >= rp(R_ZMIN) &
-             .and. fs(a, 2) <= rp(R_ZMAX)
+    active = fs(a, FX) >= rp(R_XMIN) .and. fs(a, FX) <= rp(R_XMAX) .and. fs(a, FZ) >= rp(R_ZMIN) &
+             .and. fs(a, FZ) <= rp(R_ZMAX)
   end function active
 
   subroutine write_snapshot()
@@ -306,23 +302,24 @@ contains
     real(dp) :: b
     integer :: col, k
     character(len=3), parameter :: names(5) = ['x  ', 'z  ', 'u  ', 'w  ', 'rho']
+    integer, parameter :: fcols(5) = [FX, FZ, FU, FW, FRHO], bcols(5) = [BX, BZ, BU, BW, BRHO]
     allocate (row(nf + nb))
     call append_real_1d(file, 'snapshots/time', [t])
     do col = 1, 5
       do k = 1, nf
-        row(fid(k)) = real(fs(k, col), real32)
+        row(fid(k)) = real(fs(k, fcols(col)), real32)
       end do
       do k = 1, nb
-        row(nf + bid(k)) = real(bs(k, col), real32)
+        row(nf + bid(k)) = real(bs(k, bcols(col)), real32)
       end do
       call append_real32_row(file, 'snapshots/' // trim(names(col)), row)
     end do
     b = tait_b(rp(R_RHO0), rp(R_C0), rp(R_GAMMA))
     do k = 1, nf
-      row(fid(k)) = real(tait_pressure(fs(k, 5), rp(R_RHO0), b, rp(R_GAMMA)), real32)
+      row(fid(k)) = real(tait_pressure(fs(k, FRHO), rp(R_RHO0), b, rp(R_GAMMA)), real32)
     end do
     do k = 1, nb
-      row(nf + bid(k)) = real(tait_pressure(bs(k, 5), rp(R_RHO0), b, rp(R_GAMMA)), real32)
+      row(nf + bid(k)) = real(tait_pressure(bs(k, BRHO), rp(R_RHO0), b, rp(R_GAMMA)), real32)
     end do
     call append_real32_row(file, 'snapshots/p', row)
   end subroutine write_snapshot
@@ -334,15 +331,15 @@ contains
     do k = 1, nf
       act(k) = active(k)
     end do
-    call fluid_energies(nf, fs(:, 3), fs(:, 4), fs(:, 2), fs(:, 5), act, rp(R_MASS), -rp(R_GZ), rp(R_RHO0), &
+    call fluid_energies(nf, fs(:, FU), fs(:, FW), fs(:, FZ), fs(:, FRHO), act, rp(R_MASS), -rp(R_GZ), rp(R_RHO0), &
                         rp(R_C0), rp(R_GAMMA), ke, pe, el)
     call append_real_1d(file, 'series/time', [t])
     call append_real_1d(file, 'series/kinetic', [ke])
     call append_real_1d(file, 'series/potential', [pe])
     call append_real_1d(file, 'series/elastic', [el])
     call append_real_1d(file, 'series/total', [ke + pe + el])
-    call append_real_1d(file, 'series/front_x', [maxval(fs(:, 1), mask=act)])
-    call append_real_1d(file, 'series/top_z', [maxval(fs(:, 2), mask=act)])
+    call append_real_1d(file, 'series/front_x', [maxval(fs(:, FX), mask=act)])
+    call append_real_1d(file, 'series/top_z', [maxval(fs(:, FZ), mask=act)])
   end subroutine write_sample
 
   subroutine write_gauges()
@@ -352,9 +349,9 @@ contains
     do k = 1, nf
       act(k) = active(k)
     end do
-    vol = rp(R_MASS) / fs(:, 5)
+    vol = rp(R_MASS) / fs(:, FRHO)
     do j = 1, ngauge
-      eta = surface_elevation(nf, fs(:, 1), fs(:, 2), vol, act, gauge_x(j), rp(R_H), ip(I_KERNEL), &
+      eta = surface_elevation(nf, fs(:, FX), fs(:, FZ), vol, act, gauge_x(j), rp(R_H), ip(I_KERNEL), &
                               rp(R_SWL_Z), rp(R_DX) / 5.0_dp)
       call append_real_1d(file, 'gauges/' // trim(gauge_names(j)) // '/time', [t])
       call append_real_1d(file, 'gauges/' // trim(gauge_names(j)) // '/eta', [eta])
@@ -365,7 +362,7 @@ contains
     ! columns of fortran/bodies.f90 in the order of python/sphflume/output.py BODY_FIELDS
     character(len=6), parameter :: names(9) = ['x     ', 'z     ', 'theta ', 'u     ', 'w     ', 'omega ', &
                                                'fx    ', 'fz    ', 'moment']
-    integer, parameter :: cols(9) = [1, 2, 3, 4, 5, 6, 12, 13, 14]
+    integer, parameter :: cols(9) = [YX, YZ, YTH, YU, YW, YOM, YFX, YFZ, YMOM]
     integer :: j, c
     character(len=:), allocatable :: base
     do j = 1, size(body_names)
@@ -382,15 +379,15 @@ contains
     select case (status)
     case (STATUS_NONFINITE)
       write (msg, '(a, i0, a, es12.5, a, es12.5, a, es13.6, a)') 'a non-finite (NaN or Inf) rate appeared: particle ', &
-        nint(info(5)), ' at x = ', info(6), ' m, z = ', info(7), ' m, t = ', info(8), &
+        nint(info(INFO_BAD_ID)), ' at x = ', info(INFO_BAD_X), ' m, z = ', info(INFO_BAD_Z), ' m, t = ', info(INFO_BAD_T), &
         ' s. Try: lower time.cfl or raise physics.coef_sound / physics.alpha.'
     case (STATUS_DT_COLLAPSE)
-      write (msg, '(a, es13.6, a, es10.3, a, es10.3, a)') 'the time step collapsed: t = ', info(8), ' s, dt = ', &
-        min(info(9), info(12)), ' s below the limit ', rp(R_DT_MIN), &
+      write (msg, '(a, es13.6, a, es10.3, a, es10.3, a)') 'the time step collapsed: t = ', info(INFO_BAD_T), ' s, dt = ', &
+        min(info(INFO_DT_NEXT), info(INFO_DT_SKIN)), ' s below the limit ', rp(R_DT_MIN), &
         ' s. Try: lower time.cfl, raise physics.alpha, or relax time.dt_min_fraction.'
     case (STATUS_LOST)
-      write (msg, '(a, i0, a, es13.6, a)') 'too many particles left the domain: ', nint(info(3)), &
-        ' fluid particles are outside at t = ', info(8), &
+      write (msg, '(a, i0, a, es13.6, a)') 'too many particles left the domain: ', nint(info(INFO_NOUT)), &
+        ' fluid particles are outside at t = ', info(INFO_BAD_T), &
         ' s. Try: check the walls (boundary.model), time.cfl and physics.coef_sound, or raise time.max_out_fraction.'
     case default
       write (msg, '(a, i0)') 'status ', status

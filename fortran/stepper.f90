@@ -25,41 +25,21 @@
 !> particles out of the domain, stops after the last good step.
 module stepper
   use kinds, only: dp
-  use params, only: sim_params, params_from_arrays, NRP, NIP, BC_DBC, SCHEME_PC, SCHEME_VERLET, VERLET_EULER_EVERY
+  use params, only: sim_params, params_from_arrays, VERLET_EULER_EVERY
+  ! slots, columns and codes: the one table, python/sphflume/layout.py
+  use layout
   use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
   use eos, only: tait_pressure, tait_sound_speed
-  use walls, only: dbc_clamp_density, interpolate_ghost_pressures, GHOSTS_INTERPOLATED
-  use paddle, only: PADDLE_NONE, paddle_state, paddle_displacement
+  use walls, only: dbc_clamp_density, interpolate_ghost_pressures
+  use paddle, only: paddle_state, paddle_displacement
   use records, only: line_surface
   use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
   !$ use omp_lib, only: omp_get_max_threads
-  use bodies, only: NBODY_COLS, YX, YTH, YU, YOM, YSURGE, YPITCH, YFX, rigid_particle, sum_body_forces, &
-                    body_accelerations
+  use bodies, only: rigid_particle, sum_body_forces, body_accelerations
   implicit none
   private
   public :: advance, sort_boundary, evaluate_rates, filtered_density
-  public :: NF_COLS, NB_COLS, NINFO, NPS
-  public :: STATUS_DONE, STATUS_MAX_STEPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST
-
-  integer, parameter :: NF_COLS = 5, NB_COLS = 15, NINFO = 12
-  ! paddle state: correction displacement and velocity of an absorbing paddle at the
-  ! still-water level, the surface elevation it last measured and the running mean
-  ! of that elevation (layout.py PS_*)
-  integer, parameter :: NPS = 4, PS_XC = 1, PS_UC = 2, PS_ETA = 3, PS_ETA_MEAN = 4
-  integer, parameter :: FX = 1, FZ = 2, FU = 3, FW = 4, FRHO = 5
-  ! boundary columns; X0..NZ0 are the rest position and normal of a paddle particle
-  ! (for a body particle: its body-frame offset from the centre of mass and its
-  ! body-frame normal); MOVE is 0 for fixed walls, 1 for paddle particles and
-  ! 1 + j for a particle of body j
-  integer, parameter :: BX = 1, BZ = 2, BU = 3, BW = 4, BRHO = 5, BNX = 6, BNZ = 7, BTX = 8, &
-                        BTZ = 9, BDB = 10, BX0 = 11, BZ0 = 12, BNX0 = 13, BNZ0 = 14, BMOVE = 15
-  integer, parameter :: STATUS_DONE = 0, STATUS_MAX_STEPS = 1, STATUS_NONFINITE = 2, &
-                        STATUS_DT_COLLAPSE = 3, STATUS_LOST = 4
-  ! info(:) layout, mirrored in python/sphflume/layout.py
-  integer, parameter :: INFO_DT_F = 1, INFO_DT_CV = 2, INFO_NOUT = 3, INFO_VMAX = 4, &
-                        INFO_BAD_ID = 5, INFO_BAD_X = 6, INFO_BAD_Z = 7, INFO_BAD_T = 8, &
-                        INFO_DT_NEXT = 9, INFO_NACT = 10, INFO_SHEPARD = 11, INFO_DT_SKIN = 12
 
 contains
 
@@ -69,7 +49,7 @@ contains
   subroutine sort_boundary(g, nb, bs, bid, cellb, cstb, fill, extra)
     type(grid_t), intent(in) :: g
     integer, intent(in) :: nb
-    real(dp), intent(inout) :: bs(nb, NB_COLS)
+    real(dp), intent(inout) :: bs(nb, N_BOUNDARY_COLS)
     integer, intent(inout) :: bid(nb)
     integer, intent(out) :: cellb(nb), cstb(0:g%ncell + 1)
     integer, intent(inout) :: fill(0:g%ncell + 1)
@@ -79,7 +59,7 @@ contains
     integer :: k
     allocate (order(nb), scratch(nb), ucell(nb))
     call sort_by_cell(g, nb, bs(:, BX), bs(:, BZ), cellb, cstb, order, fill, ucell)
-    do k = 1, NB_COLS
+    do k = 1, N_BOUNDARY_COLS
       call permute_real(nb, order, bs(:, k), scratch)
     end do
     call permute_int(nb, order, bid)
@@ -89,14 +69,14 @@ contains
   subroutine advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, t_end, max_steps, &
                      dtlog, nsteps, status, info)
     integer, intent(in) :: nf, nb, nbody, max_steps
-    real(dp), intent(inout) :: fs(nf, NF_COLS), bs(nb, NB_COLS), ys(nbody, NBODY_COLS), ps(NPS)
+    real(dp), intent(inout) :: fs(nf, N_FLUID_COLS), bs(nb, N_BOUNDARY_COLS), ys(nbody, N_BODY_COLS), ps(N_PADDLE_STATE)
     integer, intent(inout) :: fid(nf), bid(nb)
-    real(dp), intent(in) :: rp(NRP)
-    integer, intent(in) :: ip(NIP)
+    real(dp), intent(in) :: rp(N_REAL)
+    integer, intent(in) :: ip(N_INT)
     real(dp), intent(inout) :: t, dt
     integer, intent(inout) :: step
     real(dp), intent(in) :: t_end
-    real(dp), intent(out) :: dtlog(max_steps), info(NINFO)
+    real(dp), intent(out) :: dtlog(max_steps), info(N_INFO)
     integer, intent(out) :: nsteps, status
 
     type(sim_params) :: prm
@@ -169,7 +149,7 @@ contains
         if (floating) call list_body_particles
       end if
       call sort_by_cell(g, nf, fs(:, FX), fs(:, FZ), cellf, cstf, order, sfill, ucell)
-      do k = 1, NF_COLS
+      do k = 1, N_FLUID_COLS
         call permute_real(nf, order, fs(:, k), scratch)
       end do
       if (verlet .and. nsteps > 0) then
@@ -495,8 +475,8 @@ contains
   subroutine evaluate_rates(with_xsph, nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, yforce)
     logical, intent(in) :: with_xsph
     integer, intent(in) :: nf, nb, nbody
-    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP), ys(nbody, NBODY_COLS)
-    integer, intent(in) :: ip(NIP)
+    real(dp), intent(in) :: fs(nf, N_FLUID_COLS), bs(nb, N_BOUNDARY_COLS), rp(N_REAL), ys(nbody, N_BODY_COLS)
+    integer, intent(in) :: ip(N_INT)
     real(dp), intent(out), dimension(nf) :: ax, az, drho, xsx, xsz
     real(dp), intent(out) :: drhob(nb), yforce(nbody, 3)
     type(sim_params) :: prm
@@ -562,7 +542,7 @@ contains
   subroutine sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
     type(grid_t), intent(in) :: g
     integer, intent(in) :: nf, nb
-    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS)
+    real(dp), intent(in) :: fs(nf, N_FLUID_COLS), bs(nb, N_BOUNDARY_COLS)
     real(dp), allocatable, intent(out) :: f(:, :), b(:, :)
     integer, allocatable, intent(out) :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:)
     integer, intent(out) :: nact
@@ -577,7 +557,7 @@ contains
     bid = [(i, i = 1, nb)]
     call sort_boundary(g, nb, b, bid, cellb, cstb, sfill)
     call sort_by_cell(g, nf, f(:, FX), f(:, FZ), cellf, cstf, order)
-    do k = 1, NF_COLS
+    do k = 1, N_FLUID_COLS
       call permute_real(nf, order, f(:, k), scratch)
     end do
     call permute_int(nf, order, fid)
@@ -589,8 +569,8 @@ contains
   !> outside the domain keeps its density.
   subroutine filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
     integer, intent(in) :: nf, nb
-    real(dp), intent(in) :: fs(nf, NF_COLS), bs(nb, NB_COLS), rp(NRP)
-    integer, intent(in) :: ip(NIP)
+    real(dp), intent(in) :: fs(nf, N_FLUID_COLS), bs(nb, N_BOUNDARY_COLS), rp(N_REAL)
+    integer, intent(in) :: ip(N_INT)
     real(dp), intent(out) :: rho_new(nf)
     type(sim_params) :: prm
     type(grid_t) :: g
@@ -610,7 +590,7 @@ contains
   subroutine move_boundary(prm, nb, bs, t, xc, uc, vmax)
     type(sim_params), intent(in) :: prm
     integer, intent(in) :: nb
-    real(dp), intent(inout) :: bs(nb, NB_COLS)
+    real(dp), intent(inout) :: bs(nb, N_BOUNDARY_COLS)
     real(dp), intent(in) :: t, xc, uc
     real(dp), intent(out) :: vmax
     integer :: k
@@ -695,9 +675,9 @@ contains
 
   subroutine report_first_out(nf, nact, fs, fid, t, info)
     integer, intent(in) :: nf, nact
-    real(dp), intent(in) :: fs(nf, NF_COLS), t
+    real(dp), intent(in) :: fs(nf, N_FLUID_COLS), t
     integer, intent(in) :: fid(nf)
-    real(dp), intent(inout) :: info(NINFO)
+    real(dp), intent(inout) :: info(N_INFO)
     if (nact < nf) then
       info(INFO_BAD_ID) = fid(nact + 1)
       info(INFO_BAD_X) = fs(nact + 1, FX)

@@ -11,15 +11,15 @@ module walls
   use kinds, only: dp, pi
   use cells, only: grid_t, cell_ranges, STENCIL_ROWS
   use kernels, only: kernel_w
+  use layout, only: GHOSTS_NONE, GHOSTS_EXTRAPOLATED, GHOSTS_INTERPOLATED   ! codes: python/sphflume/layout.py
   implicit none
   private
   public :: repulsive_magnitude, dbc_clamp_density, interpolate_ghost_pressures
+  !> boundary.pressure_ghosts / boundary.ghost_pressure (params%wall_ghosts, the codes
+  !> GHOSTS_* of layout): none, each fluid neighbour's own pressure extrapolated, or one
+  !> pressure per ghost interpolated from the fluid around it (docs/equations.md,
+  !> "Pressure ghosts")
   public :: GHOSTS_NONE, GHOSTS_EXTRAPOLATED, GHOSTS_INTERPOLATED
-
-  !> boundary.pressure_ghosts / boundary.ghost_pressure (params%wall_ghosts): none, each
-  !> fluid neighbour's own pressure extrapolated, or one pressure per ghost interpolated
-  !> from the fluid around it (docs/equations.md, "Pressure ghosts")
-  integer, parameter :: GHOSTS_NONE = 0, GHOSTS_EXTRAPOLATED = 1, GHOSTS_INTERPOLATED = 2
 
   !> Below this normalised distance R(q) is evaluated at Q_MIN: a particle that
   !> reached (or slightly crossed) the wall line is pushed back, not released.

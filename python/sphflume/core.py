@@ -19,10 +19,12 @@ STATUS_TEXT = {
 
 
 def _check_layout() -> None:
-    got = tuple(_core.sph_layout())
-    want = (L.N_REAL, L.N_INT, L.N_INFO, L.N_FLUID_COLS, L.N_BOUNDARY_COLS, L.N_BODY_COLS, L.N_PADDLE_STATE)
+    # the core's constants are generated from layout.py at build time; a core built from
+    # another table (a stale build) carries another checksum of names and values
+    got, want = int(_core.sph_layout()), L.digest()
     if got != want:
-        raise RuntimeError(f"sphflume: compiled core layout {got} differs from layout.py {want}; rebuild")
+        raise RuntimeError(f"sphflume: the compiled core's layout (checksum {got}) is not layout.py's ({want}); "
+                           "rebuild (pip install -e . or ./quickstart.sh setup)")
 
 
 _check_layout()

@@ -1,53 +1,128 @@
-"""The calling convention shared with the Fortran core (fortran/params.f90 and
-fortran/stepper.f90). Indices are 0-based here, 1-based there."""
+"""The calling convention shared with the Fortran core: the one table of every slot,
+column, status code, particle kind and option code that crosses the Python/Fortran seam.
 
-# real parameters (rp)
-R_H, R_DX, R_MASS, R_RHO0, R_C0, R_GAMMA, R_GX, R_GZ, R_ALPHA, R_NU0 = range(10)
-R_XSPH_EPS, R_CFL, R_SWL_Z, R_KPERP, R_XMIN, R_XMAX, R_ZMIN, R_ZMAX = range(10, 18)
-R_SKIN, R_DT_MIN, R_ETA2, R_SWL_DEPTH, R_MK_COEF, R_DT_MAX, R_DELTA, R_WALL_VISC = range(18, 26)
-R_PADDLE_STROKE, R_PADDLE_OMEGA, R_PADDLE_RAMP, R_HINGE_X, R_HINGE_Z, R_DAMP_X0, R_DAMP_X1, R_DAMP_RATE = range(26, 34)
-R_ABSORB_GAIN, R_ABSORB_CU, R_ABSORB_CX, R_ABSORB_TWO_COS, R_ABSORB_GAP, R_ABSORB_TAU = range(34, 40)
-N_REAL = 40
+The Fortran side is generated from this file at build time
+(fortran/generate_layout.py writes the module `layout` into the build directory), so the
+two cannot disagree; `digest()` of the table is compiled in and compared at import
+(sphflume/core.py). Indices are 0-based here and 1-based in Fortran; codes (status,
+kinds, option values) are the same numbers on both sides. Keep this file free of
+imports beyond the standard library: the build runs it without the package.
+To change the layout: edit the table, bump runfile.LAYOUT_VERSION if run files change."""
+from __future__ import annotations
 
-# integer parameters (ip)
-(I_KERNEL, I_VISC, I_BC, I_XSPH, I_SHEPARD, I_MAX_OUT, I_TENSILE, I_KGC, I_PADDLE, I_ABSORB, I_FILTER,
- I_DBC_EVERY, I_SCHEME, I_WALL_GHOSTS) = range(14)
-N_INT = 14
-PADDLE_TYPES = {"none": 0, "piston": 1, "flap": 2, "flap_offset": 2}
+import zlib
 
-KERNELS = {"gaussian": 1, "cubic": 2, "wendland": 3}
-VISCOSITIES = {"artificial": 1, "laminar": 2}
-BOUNDARIES = {"dbc": 1, "repulsive": 2}
-DENSITY_FILTERS = {"shepard": 1, "mls": 2}
-SCHEMES = {"symplectic": 1, "predictor_corrector": 2, "verlet": 3}   # "none": period ip[I_SHEPARD] = 0
+# Index groups: name -> (Fortran size constant, slot names in order). Python gets
+# PREFIX + name = 0-based index and the size constant; Fortran gets PREFIX + name =
+# 1-based index and the same size constant.
+INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
+    # real parameters rp(:) (fortran/params.f90 reads them into sim_params)
+    "real parameters": ("R_", "N_REAL", (
+        "H", "DX", "MASS", "RHO0", "C0", "GAMMA", "GX", "GZ", "ALPHA", "NU0",
+        "XSPH_EPS", "CFL", "SWL_Z", "KPERP", "XMIN", "XMAX", "ZMIN", "ZMAX",
+        "SKIN", "DT_MIN", "ETA2", "SWL_DEPTH", "MK_COEF", "DT_MAX", "DELTA", "WALL_VISC",
+        "PADDLE_STROKE", "PADDLE_OMEGA", "PADDLE_RAMP", "HINGE_X", "HINGE_Z", "DAMP_X0", "DAMP_X1",
+        "DAMP_RATE", "ABSORB_GAIN", "ABSORB_CU", "ABSORB_CX", "ABSORB_TWO_COS", "ABSORB_GAP", "ABSORB_TAU")),
+    # integer parameters ip(:)
+    "integer parameters": ("I_", "N_INT", (
+        "KERNEL", "VISC", "BC", "XSPH", "SHEPARD", "MAX_OUT", "TENSILE", "KGC", "PADDLE", "ABSORB",
+        "FILTER", "DBC_EVERY", "SCHEME", "WALL_GHOSTS")),
+    # fluid state columns
+    "fluid columns": ("F", "N_FLUID_COLS", ("X", "Z", "U", "W", "RHO")),
+    # boundary state columns; X0..NZ0 are the rest position and normal of a paddle
+    # particle (for a body particle: its body-frame offset from the centre of mass and
+    # its body-frame normal); MOVE is 0 for fixed walls, 1 for paddle particles and
+    # 1 + j for a particle of body j
+    "boundary columns": ("B", "N_BOUNDARY_COLS", (
+        "X", "Z", "U", "W", "RHO", "NX", "NZ", "TX", "TZ", "DB", "X0", "Z0", "NX0", "NZ0", "MOVE")),
+    # floating-body state columns (fortran/bodies.f90): position of the centre of mass,
+    # angle, velocities, mass [kg/m], moment of inertia [kg m], degree-of-freedom flags
+    # (1 on, 0 off) and the fluid force and moment at the last rate evaluation
+    "body columns": ("Y", "N_BODY_COLS", (
+        "X", "Z", "TH", "U", "W", "OM", "MASS", "INERTIA", "SURGE", "HEAVE", "PITCH", "FX", "FZ", "MOM")),
+    # paddle state (advance() argument ps): correction displacement and velocity of an
+    # absorbing paddle at the still-water level, the surface it last measured and that
+    # surface's running mean
+    "paddle state": ("PS_", "N_PADDLE_STATE", ("XC", "UC", "ETA", "ETA_MEAN")),
+    # info(:) returned by advance()
+    "advance info": ("INFO_", "N_INFO", (
+        "DT_F", "DT_CV", "NOUT", "VMAX", "BAD_ID", "BAD_X", "BAD_Z", "BAD_T", "DT_NEXT", "NACT", "SHEPARD",
+        "DT_SKIN")),
+}
 
-# fluid state columns
-FX, FZ, FU, FW, FRHO = range(5)
-N_FLUID_COLS = 5
-# boundary state columns
-BX, BZ, BU, BW, BRHO, BNX, BNZ, BTX, BTZ, BDB, BX0, BZ0, BNX0, BNZ0, BMOVE = range(15)
-N_BOUNDARY_COLS = 15
+# Code groups: prefix -> {name: code}; the same numbers on both sides.
+CODE_GROUPS: dict[str, dict[str, int]] = {
+    # advance() status
+    "STATUS_": {"DONE": 0, "MAX_STEPS": 1, "NONFINITE": 2, "DT_COLLAPSE": 3, "LOST": 4},
+    # particle kinds in output files (/particles/kind)
+    "KIND_": {"FLUID": 0, "WALL": 1, "PADDLE": 2, "BODY": 3, "GHOST": 4},
+    # option codes in ip(:)
+    "KERNEL_": {"GAUSSIAN": 1, "CUBIC": 2, "WENDLAND": 3},                 # ip(I_KERNEL)
+    "VISC_": {"ARTIFICIAL": 1, "LAMINAR": 2},                              # ip(I_VISC)
+    "BC_": {"DBC": 1, "REPULSIVE": 2},                                     # ip(I_BC)
+    "FILTER_": {"SHEPARD": 1, "MLS": 2},                                   # ip(I_FILTER); period ip(I_SHEPARD), 0 = off
+    "SCHEME_": {"SYMPLECTIC": 1, "PC": 2, "VERLET": 3},                    # ip(I_SCHEME)
+    "PADDLE_": {"NONE": 0, "PISTON": 1, "FLAP": 2},                        # ip(I_PADDLE)
+    "GHOSTS_": {"NONE": 0, "EXTRAPOLATED": 1, "INTERPOLATED": 2},          # ip(I_WALL_GHOSTS)
+}
 
-# floating-body state columns (fortran/bodies.f90): position of the centre of mass,
-# angle, velocities, mass [kg/m], moment of inertia [kg m], degree-of-freedom flags
-# (1 on, 0 off) and the fluid force and moment at the last rate evaluation
-(YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM) = range(14)
-N_BODY_COLS = 14
+
+def _define() -> dict[str, int]:
+    names: dict[str, int] = {}
+    for prefix, size_name, slots in INDEX_GROUPS.values():
+        for i, slot in enumerate(slots):
+            names[prefix + slot] = i
+        names[size_name] = len(slots)
+    for prefix, codes in CODE_GROUPS.items():
+        for name, code in codes.items():
+            names[prefix + name] = code
+    return names
+
+
+globals().update(_define())
+
+# case-file words -> codes
+KERNELS = {"gaussian": KERNEL_GAUSSIAN, "cubic": KERNEL_CUBIC, "wendland": KERNEL_WENDLAND}  # noqa: F821
+VISCOSITIES = {"artificial": VISC_ARTIFICIAL, "laminar": VISC_LAMINAR}  # noqa: F821
+BOUNDARIES = {"dbc": BC_DBC, "repulsive": BC_REPULSIVE}  # noqa: F821
+DENSITY_FILTERS = {"shepard": FILTER_SHEPARD, "mls": FILTER_MLS}  # noqa: F821  ("none": period 0)
+SCHEMES = {"symplectic": SCHEME_SYMPLECTIC, "predictor_corrector": SCHEME_PC, "verlet": SCHEME_VERLET}  # noqa: F821
+PADDLE_TYPES = {"none": PADDLE_NONE, "piston": PADDLE_PISTON, "flap": PADDLE_FLAP,  # noqa: F821
+                "flap_offset": PADDLE_FLAP}  # noqa: F821
 DOFS = ("surge", "heave", "pitch")
 
-# paddle state (advance() argument ps): correction displacement and velocity of an
-# absorbing paddle at the still-water level, the surface it last measured and that
-# surface's running mean
-PS_XC, PS_UC, PS_ETA, PS_ETA_MEAN = range(4)
-N_PADDLE_STATE = 4
 
-# advance() status codes
-STATUS_DONE, STATUS_MAX_STEPS, STATUS_NONFINITE, STATUS_DT_COLLAPSE, STATUS_LOST = range(5)
+def fortran_constants(index_groups=None, code_groups=None) -> list[tuple[str, int]]:
+    """(name, value) of every constant as Fortran sees it (indices 1-based)."""
+    out: list[tuple[str, int]] = []
+    for prefix, size_name, slots in (index_groups or INDEX_GROUPS).values():
+        out += [(prefix + slot, i + 1) for i, slot in enumerate(slots)]
+        out.append((size_name, len(slots)))
+    for prefix, codes in (code_groups or CODE_GROUPS).items():
+        out += [(prefix + name, code) for name, code in codes.items()]
+    return out
 
-# info(:) returned by advance()
-(INFO_DT_F, INFO_DT_CV, INFO_NOUT, INFO_VMAX, INFO_BAD_ID, INFO_BAD_X, INFO_BAD_Z, INFO_BAD_T,
- INFO_DT_NEXT, INFO_NACT, INFO_SHEPARD, INFO_DT_SKIN) = range(12)
-N_INFO = 12
 
-# particle kinds in output files
-KIND_FLUID, KIND_WALL, KIND_PADDLE, KIND_BODY, KIND_GHOST = 0, 1, 2, 3, 4
+def digest(index_groups=None, code_groups=None) -> int:
+    """A 31-bit checksum of every name and its Fortran value, in order: compiled into the
+    core as LAYOUT_DIGEST, so that a core built from another table is refused at import."""
+    text = ";".join(f"{n}={v}" for n, v in fortran_constants(index_groups, code_groups))
+    return zlib.crc32(text.encode()) & 0x7FFFFFFF
+
+
+def fortran_module() -> str:
+    """The Fortran module `layout` generated from this table."""
+    lines = ["! Generated by fortran/generate_layout.py from python/sphflume/layout.py: do not edit.",
+             "! The calling convention shared with Python (indices 1-based).",
+             "module layout",
+             "  implicit none",
+             "  public"]
+    for group, (prefix, size_name, slots) in INDEX_GROUPS.items():
+        lines.append(f"  ! {group}")
+        lines += [f"  integer, parameter :: {prefix}{slot} = {i + 1}" for i, slot in enumerate(slots)]
+        lines.append(f"  integer, parameter :: {size_name} = {len(slots)}")
+    for prefix, codes in CODE_GROUPS.items():
+        lines += [f"  integer, parameter :: {prefix}{name} = {code}" for name, code in codes.items()]
+    lines.append(f"  integer, parameter :: LAYOUT_DIGEST = {digest()}")
+    lines.append("end module layout")
+    return "\n".join(lines) + "\n"

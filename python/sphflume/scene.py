@@ -444,9 +444,10 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
     ip[L.I_FILTER] = L.DENSITY_FILTERS.get(ph.density_filter, L.DENSITY_FILTERS["shepard"])
     ip[L.I_DBC_EVERY] = case.boundary.dbc_update_every
     ip[L.I_SCHEME] = L.SCHEMES[case.time.scheme]
-    # 0 none, 1 extrapolated from each fluid neighbour, 2 interpolated per ghost (fortran/walls.f90)
-    ip[L.I_WALL_GHOSTS] = (0 if not (case.boundary.model == "repulsive" and case.boundary.pressure_ghosts)
-                           else 2 if case.boundary.ghost_pressure == "interpolated" else 1)
+    # none, extrapolated from each fluid neighbour, or interpolated per ghost (fortran/walls.f90)
+    ip[L.I_WALL_GHOSTS] = (L.GHOSTS_NONE if not (case.boundary.model == "repulsive" and case.boundary.pressure_ghosts)
+                           else L.GHOSTS_INTERPOLATED if case.boundary.ghost_pressure == "interpolated"
+                           else L.GHOSTS_EXTRAPOLATED)
     ip[L.I_MAX_OUT] = int(case.time.max_out_fraction * fluid.shape[0])
     ip[L.I_TENSILE] = 1 if ph.kernel == "cubic" else 0
     ip[L.I_KGC] = 1 if ph.kernel_correction else 0
