@@ -114,5 +114,6 @@ py.install_sources(
     'python/sphflume/sweep.py',
     'python/sphflume/standalone.py',
     'python/sphflume/stress.py',
+    'python/sphflume/geometry.py',
   ),
   subdir : 'sphflume')

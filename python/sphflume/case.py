@@ -425,11 +425,12 @@ class Case:
 
     def body_centre_z(self, b: Body) -> float:
         """Initial z of a body's centre (z, else draft, else the Archimedes draft; plus lift)."""
-        from .scene import archimedes_draft
+        from .geometry import archimedes_draft
         if b.z is not None:
             z = b.z
         else:
-            d = b.draft if b.draft is not None else archimedes_draft(b, self.physics.rho0)
+            d = b.draft if b.draft is not None else archimedes_draft(b.width, b.height, b.corner_radius,
+                                                                     b.body_mass(), self.physics.rho0)
             z = self.still_water_level - d + 0.5 * b.height
         return z + b.lift
 
@@ -483,10 +484,19 @@ class Case:
         if ab.type == "beach":
             return self.beach_toe
         if ab.type == "damping":
-            length = ab.length if ab.length is not None else (
-                self.wavelength if self.wavemaker.type != "none" else 0.25 * self.tank.length)
-            return self.tank.length - length
+            return self.damping_zone[0]
         return self.tank.length
+
+    @property
+    def damping_zone(self) -> tuple[float, float, float]:
+        """(start x, end x, rate at the end [1/s]) of the damping zone: absorber.length
+        (default one wavelength, or a quarter tank without a wavemaker) up to the right
+        wall, absorber.rate (default 10/T)."""
+        ab, wm = self.absorber, self.wavemaker
+        length = ab.length if ab.length is not None else (
+            self.wavelength if wm.type != "none" else 0.25 * self.tank.length)
+        rate = ab.rate if ab.rate is not None else 10.0 / wm.period
+        return self.tank.length - length, self.tank.length, rate
 
     @property
     def beach_toe(self) -> float:

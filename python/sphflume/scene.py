@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import geometry
 from . import layout as L
 from ._core import sph_density_for_pressure
 from .case import Body, Case, lattice_count
@@ -224,30 +225,16 @@ def build_scene(case: Case) -> Scene:
 def box_distance(x: np.ndarray, z: np.ndarray, b: Body, inset: float = 0.0) -> np.ndarray:
     """Signed distance (positive outside) from points (x, z), relative to the box
     centre in the body frame, to the rounded rectangle of the body shrunk by inset."""
-    a, c = 0.5 * b.width - inset, 0.5 * b.height - inset
-    r = max(b.corner_radius - inset, 0.0)
-    qx, qz = np.abs(x) - (a - r), np.abs(z) - (c - r)
-    outside = np.hypot(np.maximum(qx, 0.0), np.maximum(qz, 0.0))
-    return outside + np.minimum(np.maximum(qx, qz), 0.0) - r
+    return geometry.box_distance(x, z, b.width, b.height, b.corner_radius, inset)
 
 
 def _box_samples(b: Body, n: int = 600) -> tuple[np.ndarray, np.ndarray, float]:
-    """Midpoint samples of the body's area (body frame), for its area moments."""
-    xs = (np.arange(n) + 0.5) / n * b.width - 0.5 * b.width
-    zs = (np.arange(n) + 0.5) / n * b.height - 0.5 * b.height
-    X, Z = np.meshgrid(xs, zs)
-    inside = box_distance(X, Z, b) <= 0.0
-    return X[inside], Z[inside], b.width * b.height / n ** 2
+    return geometry.box_samples(b.width, b.height, b.corner_radius, n)
 
 
 def archimedes_draft(b: Body, rho0: float) -> float:
     """Draft at which the displaced water weighs what the body does (upright)."""
-    X, Z, dA = _box_samples(b)
-    depth = np.sort(Z + 0.5 * b.height)          # height of each area sample above the bottom
-    need = b.body_mass() / rho0 / dA            # samples to submerge
-    if need >= depth.size:
-        return b.height                              # it sinks; the validator reports it
-    return float(depth[int(need)])
+    return geometry.archimedes_draft(b.width, b.height, b.corner_radius, b.body_mass(), rho0)
 
 
 def body_state_row(case: Case, b: Body) -> np.ndarray:
@@ -468,10 +455,6 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
             rp[L.R_ABSORB_GAIN], rp[L.R_ABSORB_CU], rp[L.R_ABSORB_CX] = co["gain"], co["c_u"], co["c_x"]
             rp[L.R_ABSORB_TWO_COS], rp[L.R_ABSORB_GAP] = co["two_cos_kd"], gap
             rp[L.R_ABSORB_TAU] = 10.0 * wm.period   # drift pull: 1/(w tau) = 1.6% of the correction
-    ab = case.absorber
-    if ab.type == "damping":
-        length = ab.length if ab.length is not None else case.wavelength if wm.type != "none" else 0.25 * case.tank.length
-        rp[L.R_DAMP_X0] = case.tank.length - length
-        rp[L.R_DAMP_X1] = case.tank.length
-        rp[L.R_DAMP_RATE] = ab.rate if ab.rate is not None else 10.0 / wm.period
+    if case.absorber.type == "damping":
+        rp[L.R_DAMP_X0], rp[L.R_DAMP_X1], rp[L.R_DAMP_RATE] = case.damping_zone
     return rp, ip
