@@ -59,6 +59,25 @@ def analyse(path: Path, window_start: float | None = None) -> list[str]:
     return rows
 
 
+def gauge_heights(path: Path, window_start: float | None = None) -> tuple[dict[str, float], float]:
+    """({gauge: zero-crossing height / target}, wall seconds per simulated second) of a run,
+    with analyse()'s windows."""
+    from sphflume.wave_analysis import zero_crossing_stats
+    from sphflume.waves import group_speed
+    with h5py.File(path) as f:
+        H, T, depth = f.attrs["wave_height"], f.attrs["wave_period"], f.attrs["still_water_level"]
+        ramp, cg = f.attrs["ramp_time"], group_speed(f.attrs["wave_period"], f.attrs["still_water_level"])
+        out = {}
+        for name in f["gauges"]:
+            x = f["gauges"][name].attrs["x"]
+            t, eta = f["gauges"][name]["time"][:], f["gauges"][name]["eta"][:]
+            t0 = ramp + x / cg + T if window_start is None else window_start
+            out[name] = zero_crossing_stats(t[t >= t0], eta[t >= t0]).height / H
+        wall = float(f.attrs.get("wall_seconds", float("nan")))
+        t_end = float(f["snapshots/time"][-1])
+    return out, wall / t_end
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--case", default=str(ROOT / "cases" / "piston_flume.toml"))
