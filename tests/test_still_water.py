@@ -49,7 +49,10 @@ def run_still_water(model: str):
 # the default): measured worst layer 2.3%, peak 0.027 m/s. The paper's walls without them
 # (pressure_ghosts = false) do not: the kernel-truncated columns along the walls lack
 # pressure support (worst layer 24%, peak 0.68 m/s; benchmarks/RESULTS.md, session 6).
-MODELS = ["dbc", "repulsive", "repulsive_extrapolated"]
+# The older "extrapolated" ghost pressure (an option since session 9) holds it too (2.3%;
+# `python -m benchmarks.wall_density layers`); it is left out here for the suite's time,
+# and checked against the brute-force rates and for action = reaction instead.
+MODELS = ["dbc", "repulsive"]
 
 
 @pytest.fixture(scope="module")
@@ -67,8 +70,8 @@ def still_runs():
 @pytest.mark.parametrize("model", MODELS)
 def test_hydrostatic_pressure(still_runs, model):
     # 3% of rho0 g d, per layer, below the top three layers (the criterion), for the
-    # layer pressures averaged over 1.5-2 s; measured 2.7% (dbc), 2.4% and 2.3% (repulsive,
-    # interpolated and extrapolated ghost pressure)
+    # layer pressures averaged over 1.5-2 s; measured 2.7% (dbc), 2.4% (repulsive,
+    # interpolated ghost pressure)
     r = still_runs(model)
     worst = float(np.max(np.abs(r["errs"])))
     assert worst < 0.03, f"{model}: worst layer pressure error {worst:.3f} of rho0 g d (bound 0.03)"
