@@ -222,7 +222,7 @@ def run_sweep(sweep: Sweep, workers: int | None = None, threads: int | None = No
         for sc in sweep.cases:
             futures[client.submit(run_one, str(sweep.case_file), sc.overrides, str(sc.run_file), pure=False)] = ("case", sc)
         status: dict[int, dict] = {}
-        done = failed = 0
+        done = failed = reused = 0
         t0 = time.perf_counter()
         total = len(futures)
         for fut in as_completed(list(futures)):
@@ -233,13 +233,16 @@ def run_sweep(sweep: Sweep, workers: int | None = None, threads: int | None = No
                 st = dict(status="failed", message=f"{type(exc).__name__}: {exc}", wall_seconds=float("nan"))
             done += 1
             failed += st["status"] != "completed"
+            reused += bool(st.get("skipped"))
             if kind == "case":
                 status[what.index] = st
             elapsed = time.perf_counter() - t0
-            eta = elapsed / done * (total - done)
+            # runs reused from an earlier sitting take no time: estimate from the ones run
+            ran = done - reused
+            eta_text = f"ETA {elapsed / ran * (total - done):.0f} s" if ran else "ETA -"
             label = what.name if kind == "case" else f"companion {Path(sweep.companions[what][1]).name}"
             echo(f"  [{done}/{total}] {label}: {st['status']}{' (reused)' if st.get('skipped') else ''}"
-                 f"{': ' + st['message'] if st['message'] else ''}; {failed} failed, ETA {eta:.0f} s")
+                 f"{': ' + st['message'] if st['message'] else ''}; {failed} failed, {eta_text}")
     finally:
         client.close()
         if cluster is not None:
