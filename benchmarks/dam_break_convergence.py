@@ -66,12 +66,8 @@ def read_reference() -> tuple[float, np.ndarray]:
     return dx, data[:, 1]
 
 
-def case_fluid(case) -> int:
-    from sphflume.scene import build_scene
-    return int(build_scene(case).fluid.shape[0])
-
-
 def main() -> None:
+    from benchmarks.dam_break_diagnosis import case_fluid
     from sphflume.diagnostics import front_rms_error
     from sphflume.run import run_case
 

@@ -20,29 +20,41 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def analyse(path: Path, window_start: float | None = None) -> list[str]:
-    from sphflume.wave_analysis import reflection_two_gauges, zero_crossing_stats
-    from sphflume.waves import group_speed, wavenumber
-
-    rows = []
+def windowed_gauges(path: Path, window_start: float | None = None):
+    """The run's wave attributes and, per gauge (by x), (x, window start, t, eta, stats) over
+    the analysis window: from one period after the ramped wave reaches the gauge at the
+    group speed (or from window_start) to the end of the run."""
+    from sphflume.wave_analysis import zero_crossing_stats
+    from sphflume.waves import group_speed
     with h5py.File(path) as f:
-        H, T, depth = f.attrs["wave_height"], f.attrs["wave_period"], f.attrs["still_water_level"]
-        L = f.attrs["wavelength"]
-        ramp = f.attrs["ramp_time"]
-        cg = group_speed(T, depth)
+        attrs = {k: f.attrs[k] for k in ("wave_height", "wave_period", "still_water_level", "wavelength",
+                                          "ramp_time")}
+        attrs["wall_seconds"] = float(f.attrs.get("wall_seconds", float("nan")))
+        attrs["t_end"] = float(f["snapshots/time"][-1])
         gauges = {name: (f["gauges"][name].attrs["x"], f["gauges"][name]["time"][:], f["gauges"][name]["eta"][:])
                   for name in f["gauges"]}
-        t_end = f["snapshots/time"][-1]
-        wall = f.attrs.get("wall_seconds", float("nan"))
-    rows.append(f"target H = {H:.4g} m, T = {T:g} s, L = {L:.4g} m, depth {depth:g} m; wall time {wall:.0f} s")
-    rows.append("| gauge | x [m] | x/L | window [s] | H measured [m] | H / target | T measured [s] | T error |")
-    rows.append("|---|---|---|---|---|---|---|---|")
-    stats = {}
+    T, cg = attrs["wave_period"], group_speed(attrs["wave_period"], attrs["still_water_level"])
+    out = {}
     for name, (x, t, eta) in sorted(gauges.items(), key=lambda kv: kv[1][0]):
-        t0 = ramp + x / cg + T if window_start is None else window_start
+        t0 = attrs["ramp_time"] + x / cg + T if window_start is None else window_start
         sel = t >= t0
-        s = zero_crossing_stats(t[sel], eta[sel])
-        stats[name] = (x, t[sel], eta[sel], s)
+        out[name] = (x, t0, t[sel], eta[sel], zero_crossing_stats(t[sel], eta[sel]))
+    return attrs, out
+
+
+def analyse(path: Path, window_start: float | None = None) -> list[str]:
+    from sphflume.wave_analysis import reflection_two_gauges
+    from sphflume.waves import wavenumber
+
+    attrs, gauges = windowed_gauges(path, window_start)
+    H, T, depth, L = attrs["wave_height"], attrs["wave_period"], attrs["still_water_level"], attrs["wavelength"]
+    t_end, wall = attrs["t_end"], attrs["wall_seconds"]
+    rows = [f"target H = {H:.4g} m, T = {T:g} s, L = {L:.4g} m, depth {depth:g} m; wall time {wall:.0f} s",
+            "| gauge | x [m] | x/L | window [s] | H measured [m] | H / target | T measured [s] | T error |",
+            "|---|---|---|---|---|---|---|---|"]
+    stats = {}
+    for name, (x, t0, t, eta, s) in gauges.items():
+        stats[name] = (x, t, eta, s)
         rows.append(f"| {name} | {x:g} | {x / L:.2f} | {t0:.2f}-{t_end:.2f} | {s.height:.4g} | "
                     f"{s.height / H:.3f} | {s.period:.4g} | {100 * (s.period / T - 1):+.2f}% |")
     # the two gauges furthest along (ahead of the absorber) give the reflection
@@ -62,20 +74,9 @@ def analyse(path: Path, window_start: float | None = None) -> list[str]:
 def gauge_heights(path: Path, window_start: float | None = None) -> tuple[dict[str, float], float]:
     """({gauge: zero-crossing height / target}, wall seconds per simulated second) of a run,
     with analyse()'s windows."""
-    from sphflume.wave_analysis import zero_crossing_stats
-    from sphflume.waves import group_speed
-    with h5py.File(path) as f:
-        H, T, depth = f.attrs["wave_height"], f.attrs["wave_period"], f.attrs["still_water_level"]
-        ramp, cg = f.attrs["ramp_time"], group_speed(f.attrs["wave_period"], f.attrs["still_water_level"])
-        out = {}
-        for name in f["gauges"]:
-            x = f["gauges"][name].attrs["x"]
-            t, eta = f["gauges"][name]["time"][:], f["gauges"][name]["eta"][:]
-            t0 = ramp + x / cg + T if window_start is None else window_start
-            out[name] = zero_crossing_stats(t[t >= t0], eta[t >= t0]).height / H
-        wall = float(f.attrs.get("wall_seconds", float("nan")))
-        t_end = float(f["snapshots/time"][-1])
-    return out, wall / t_end
+    attrs, gauges = windowed_gauges(path, window_start)
+    heights = {name: g[4].height / attrs["wave_height"] for name, g in gauges.items()}
+    return heights, attrs["wall_seconds"] / attrs["t_end"]
 
 
 def main() -> None:
