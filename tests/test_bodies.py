@@ -118,7 +118,7 @@ def settle(density: float, start_draft: float, model: str = "dbc", dx: float = 0
     row sits dx/2 below it) in 0.3 m of water for 3 s (the draft from the last second;
     python -m benchmarks.buoyancy gives both dx for both wall models). At dx = 0.01 the
     tank is 0.6 m long instead of 1 m, to halve the cost: the box's faces stay 0.2 m
-    (6h) from the walls and the gauges 0.11 m from the box."""
+    (12 h) from the walls and the gauges 0.11 m from the box."""
     narrow = ["tank.length=0.6", "water[0].width=0.6", "body[0].x=0.3"] if dx < 0.015 else []
     return settled_draft(box_case(*BUOYANCY, f"resolution.dx={dx}", *narrow, f"body[0].density={density}",
                                   f"body[0].draft={start_draft}", f'boundary.model="{model}"'))
@@ -126,8 +126,9 @@ def settle(density: float, start_draft: float, model: str = "dbc", dx: float = 0
 
 # Monaghan-Kos walls at dx = 0.01: with the default interpolated ghost pressure the box's
 # draft is -3.4% / -2.0% (density 500 / 300) off Archimedes' at dx = 0.02 (2.5 dx of draft)
-# and -0.5% / -0.9% at dx = 0.01 (benchmarks/RESULTS.md, session 9): a resolution error, so
-# the wall model is checked where the draft is resolved
+# and -0.5% / -0.9% at dx = 0.01 (benchmarks/RESULTS.md, session 9; -1.4% at density 500 in
+# the 0.6 m tank used here): a resolution error, so the wall model is checked where the
+# draft is resolved
 @pytest.fixture(scope="module", params=[(500.0, 0.04, "dbc", 0.02), (300.0, 0.02, "dbc", 0.02),
                                         (500.0, 0.04, "repulsive", 0.01)],
                 ids=["rho500", "rho300", "rho500-repulsive-dx0.01"])
