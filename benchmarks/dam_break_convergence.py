@@ -24,10 +24,8 @@ from __future__ import annotations
 
 import argparse
 import subprocess
-import time
 from pathlib import Path
 
-import h5py
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -67,9 +65,8 @@ def read_reference() -> tuple[float, np.ndarray]:
 
 
 def main() -> None:
-    from benchmarks.dam_break_diagnosis import case_fluid
+    from benchmarks.dam_break_diagnosis import case_fluid, run_or_read
     from sphflume.diagnostics import front_rms_error
-    from sphflume.run import run_case
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, nargs="+", default=[0.02, 0.01, 0.005])
@@ -85,19 +82,7 @@ def main() -> None:
     for dx in dxs:
         case = case_at(dx)
         out = OUT / f"dam_break_{dx:g}.h5"
-        done = False
-        if out.exists():
-            with h5py.File(out, "r") as f:
-                done = f.attrs.get("status") == "completed" and "benchmark_wall_s" in f.attrs
-        if not done:
-            t0 = time.perf_counter()
-            run_case(case, out, progress=False)
-            with h5py.File(out, "a") as f:
-                f.attrs["benchmark_wall_s"] = time.perf_counter() - t0
-        with h5py.File(out, "r") as f:
-            wall = float(f.attrs["benchmark_wall_s"])
-            total, pot = f["series/total"][:], f["series/potential"][:]
-        lost = (total[0] - total[-1]) / (pot[0] - pot[-1])
+        wall, lost = run_or_read(case, out)
         rms = front_rms_error(out, EXPERIMENT, 1.0, T_MAX)
         print(f"| a/{1 / dx:.0f} | {case_fluid(case)} | {rms:.3f} | {lost:.3f} | {wall:.0f} |", flush=True)
         runs[dx] = out

@@ -55,7 +55,6 @@ ROWS = {
 def main() -> None:
     from sphflume.case import load_case
     from sphflume.diagnostics import front_rms_error
-    from sphflume.run import run_case
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, nargs="+", default=[0.02, 0.01])
@@ -72,23 +71,9 @@ def main() -> None:
                              BASE + [f'physics.kernel="{args.kernel}"', f"resolution.dx={dx}",
                                      f"time.t_end={t_end}"] + ROWS[row])
             out = OUT / f"dam_break_{args.kernel}_{row}_{dx:g}.h5"
-            done = False
-            if out.exists():
-                with h5py.File(out, "r") as f:
-                    done = f.attrs.get("status") == "completed" and "benchmark_wall_s" in f.attrs
-            if not done and row == "float32":
+            if row == "float32" and not benchmark_done(out):
                 single_precision_positions(case, out)
-            elif not done:
-                t0 = time.perf_counter()
-                run_case(case, out, progress=False)
-                with h5py.File(out, "a") as f:
-                    f.attrs["benchmark_wall_s"] = time.perf_counter() - t0
-            with h5py.File(out, "r") as f:
-                wall = float(f.attrs["benchmark_wall_s"])
-                total, pot = f["series/total"][:], f["series/potential"][:]
-            # numerical friction: the share of the potential energy released by T = 3.3 that
-            # is no longer in the flow (kinetic + potential + elastic); inviscid flow keeps it all
-            lost = (total[0] - total[-1]) / (pot[0] - pot[-1])
+            wall, lost = run_or_read(case, out)
             rms = front_rms_error(out, REFERENCE, 1.0, 3.3)
             print(f"| {row} | a/{1 / dx:.0f} | {case_fluid(case)} | {rms:.3f} | {lost:.3f} | {wall:.0f} |",
                   flush=True)
@@ -142,6 +127,29 @@ def single_precision_positions(case, out: Path, sample_every: float = 0.005) -> 
             f[f"series/{name}"] = a[:, k]
         f.attrs["status"] = "completed"
         f.attrs["benchmark_wall_s"] = time.perf_counter() - t0
+
+
+def benchmark_done(out: Path) -> bool:
+    if not out.exists():
+        return False
+    with h5py.File(out, "r") as f:
+        return f.attrs.get("status") == "completed" and "benchmark_wall_s" in f.attrs
+
+
+def run_or_read(case, out: Path) -> tuple[float, float]:
+    """Run the case into out unless a completed benchmark run is there; (wall seconds, the
+    share of the potential energy released by the end that is no longer in the flow:
+    kinetic + potential + elastic, which inviscid flow keeps, i.e. numerical friction)."""
+    from sphflume.run import run_case
+    if not benchmark_done(out):
+        t0 = time.perf_counter()
+        run_case(case, out, progress=False)
+        with h5py.File(out, "a") as f:
+            f.attrs["benchmark_wall_s"] = time.perf_counter() - t0
+    with h5py.File(out, "r") as f:
+        wall = float(f.attrs["benchmark_wall_s"])
+        total, pot = f["series/total"][:], f["series/potential"][:]
+    return wall, float((total[0] - total[-1]) / (pot[0] - pot[-1]))
 
 
 def case_fluid(case) -> int:
