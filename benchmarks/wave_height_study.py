@@ -106,8 +106,8 @@ def report() -> None:
         print(f"no runs in {OUT}; start one with: python -m benchmarks.wave_height_study run ...")
         return
     print("| candidate | paddle | H/dx | fluid N | " + " | ".join(f"H/target at {n} L" for n in DISTANCES)
-          + " | worst error 1-4 L | wall [s] | wall per simulated s |")
-    print("|---|---|---|---|" + "---|" * len(DISTANCES) + "---|---|---|")
+          + " | worst error 1-4 L | first harmonic 1-4 L | wall [s] | wall per simulated s |")
+    print("|---|---|---|---|" + "---|" * len(DISTANCES) + "---|---|---|---|")
     for p in runs:
         try:
             m = heights(p)
@@ -117,8 +117,11 @@ def report() -> None:
         hs = [m["heights"][n][0] for n in DISTANCES]
         print(f"| {m['candidate']} | {m['paddle']} | {m['h_over_dx']:g} | {m['n_fluid']:,} | "
               + " | ".join(f"{h:.3f}" for h in hs)
-              + f" | {max(abs(h - 1) for h in hs):.1%} | {m['wall']:.0f} | {m['wall_per_sim_s']:.0f} |")
-    print("(zero-crossing heights; 5% at every distance is the issue's criterion)")
+              + f" | {max(abs(h - 1) for h in hs):.1%} | "
+              + " / ".join(f"{m['heights'][n][1]:.3f}" for n in DISTANCES)
+              + f" | {m['wall']:.0f} | {m['wall_per_sim_s']:.0f} |")
+    print("(zero-crossing heights, and the first harmonic's over the same windows; 5% at every distance "
+          "is the issue's criterion)")
 
 
 def plot() -> None:

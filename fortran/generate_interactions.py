@@ -33,7 +33,8 @@ XSPH = Axis("xsph_on", (("0", "plain"), ("1", "xsph")), {"xsph": ("XSPH",)})
 DELTA = Axis("delta_on", (("0", "nodiff"), ("1", "delta")), {"delta": ("DELTA",)})
 # kernel gradient correction is offered with repulsive walls, where truncated kernels need it
 KGC = Axis("kgc_on", (("0", "std"), ("1", "kgc")), {"kgc": ("KGC",)})
-FILTER = Axis("prm%filter", (("FILTER_SHEPARD", "shepard"), ("FILTER_MLS", "mls")))
+FILTER = Axis("prm%filter", (("FILTER_SHEPARD", "shepard"), ("FILTER_MLS", "mls"),
+                             ("FILTER_SHEPARD_HYDRO", "shephyd")))
 RATE_AXES = (VISCOSITY, BOUNDARY, XSPH, DELTA, KGC)   # per kernel
 
 
@@ -86,7 +87,7 @@ module interactions
   use kinds, only: dp
   use kernels, only: kernel_alpha, KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
   use params, only: sim_params
-  use layout, only: FILTER_SHEPARD, FILTER_MLS
+  use layout, only: FILTER_SHEPARD, FILTER_MLS, FILTER_SHEPARD_HYDRO
   use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS, HALF_ROWS
   use walls, only: repulsive_magnitude, GHOSTS_INTERPOLATED
   !$ use omp_lib, only: omp_get_thread_num, omp_get_num_threads
@@ -164,7 +165,7 @@ def main() -> None:
     end select
   end subroutine compute_kgc
 
-  !> Density re-initialisation by the filter in prm (Shepard or MLS) into rho_new(1:nact).
+  !> Density re-initialisation by the filter in prm (Shepard, MLS or hydrostatic Shepard) into rho_new(1:nact).
   subroutine compute_density_filter(SHEPARD_ARGS)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
@@ -234,7 +235,9 @@ def main() -> None:
         for _, bc in BOUNDARY.options:
             flag = BOUNDARY.flags(bc)[0]
             out += [f"#define {flag}", f"#define SHEPARD_NAME shepard_{name}_{bc}",
-                    '#include "shepard.inc"', f"#define MLS_NAME mls_{name}_{bc}", '#include "mls.inc"',
+                    '#include "shepard.inc"', "#undef SHEPARD_NAME", "#define SHEPARD_HYDRO",
+                    f"#define SHEPARD_NAME shephyd_{name}_{bc}", '#include "shepard.inc"', "#undef SHEPARD_HYDRO",
+                    f"#define MLS_NAME mls_{name}_{bc}", '#include "mls.inc"',
                     f"#define KGC_NAME kgc_{name}_{bc}", '#include "kgc.inc"',
                     f"#undef {flag}", "#undef SHEPARD_NAME", "#undef MLS_NAME", "#undef KGC_NAME"]
         for combo in variants((VISCOSITY, BOUNDARY)):

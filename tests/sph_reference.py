@@ -204,7 +204,8 @@ def repulsive(fluid, boundary, rp, c_fluid, ip_kernel, ghosts=False):
 
 def density_filter(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, kernel_name: str, bc: str,
                    method: str) -> np.ndarray:
-    """Shepard (rho_a = sum W / sum W/rho_b) or MLS (rho_a = sum rho_b V_b W^MLS_ab with
+    """Shepard (rho_a = sum W / sum W/rho_b), the hydrostatic Shepard (the same average of
+    rho_b + (rho0/c0^2) g.(r_a - r_b)) or MLS (rho_a = sum rho_b V_b W^MLS_ab with
     W^MLS = (beta . (1, x_ab, z_ab)) W, beta = A^-1 e_1, A = sum V_b W (1, x, z)(1, x, z)^T)
     over fluid neighbours and, with DBC, boundary neighbours; brute force, with the
     moment matrix solved by numpy, not by cofactors."""
@@ -222,6 +223,10 @@ def density_filter(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, kern
     shepard = np.sum(m * Wk, axis=1) / np.sum(V * Wk, axis=1)
     if method == "shepard":
         return shepard
+    if method == "shepard_hydrostatic":
+        # each rho_b carried to a's height along the hydrostatic gradient rho0 g / c0^2
+        carried = R[None, :] + rp[L.R_RHO0] / rp[L.R_C0] ** 2 * (rp[L.R_GX] * dx + rp[L.R_GZ] * dz)
+        return np.sum(V * Wk * carried, axis=1) / np.sum(V * Wk, axis=1)
     out = np.empty(len(x))
     for a in range(len(x)):
         P = np.stack([np.ones_like(dx[a]), dx[a], dz[a]])          # (3, n)

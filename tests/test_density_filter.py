@@ -1,9 +1,10 @@
-"""The density filters (docs/equations.md, "Density filters"): the compiled Shepard
-and MLS filters against a brute-force numpy implementation, for every kernel and
-both boundary models, on a disordered block of water next to a wall; and the
-property that sets MLS apart: a density field linear in x and z comes back
+"""The density filters (docs/equations.md, "Density filters"): the compiled Shepard,
+hydrostatic Shepard and MLS filters against a brute-force numpy implementation, for
+every kernel and both boundary models, on a disordered block of water next to a wall;
+the property that sets MLS apart: a density field linear in x and z comes back
 unchanged (first-order consistency), at the free surface and the walls too, where
-Shepard's zeroth-order sum does not."""
+Shepard's zeroth-order sum does not; and the one that sets the hydrostatic Shepard
+apart: a hydrostatic density field comes back unchanged."""
 import numpy as np
 import pytest
 
@@ -33,7 +34,7 @@ def block(kernel: str, bc: str, method: str, seed: int = 0, jitter: float = 0.2)
 
 @pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
 @pytest.mark.parametrize("bc", ["dbc", "repulsive"])
-@pytest.mark.parametrize("method", ["shepard", "mls"])
+@pytest.mark.parametrize("method", ["shepard", "mls", "shepard_hydrostatic"])
 def test_filter_equals_brute_force(kernel, bc, method):
     sim = block(kernel, bc, method)
     got = sim.filtered_density()
@@ -63,6 +64,33 @@ def test_mls_keeps_a_linear_density_field(bc):
     # require > 1e-4, so the test shows the difference the first-order filter makes
     shepard = reference_filter(sim.fluid_state(), sim.boundary_state(), sim.rp, "wendland", bc, "shepard")
     assert np.max(np.abs(shepard / exact - 1)) > 1e-4
+
+
+@pytest.mark.parametrize("bc", ["dbc", "repulsive"])
+def test_hydrostatic_shepard_keeps_a_hydrostatic_field(bc):
+    sim = block("wendland", bc, "shepard_hydrostatic", jitter=0.2)
+    f, rp = sim.fluid, sim.rp
+    # rho linear in depth with the filter's own gradient rho0 |g| / c0^2 (the linearised
+    # Tait column), on fluid and (DBC) wall particles alike
+    slope = rp[L.R_RHO0] * abs(rp[L.R_GZ]) / rp[L.R_C0] ** 2
+    column = lambda z: rp[L.R_RHO0] + slope * (0.16 - z)
+    f[:, L.FRHO] = column(f[:, L.FZ])
+    sim.boundary[:, L.BRHO] = column(sim.boundary[:, L.BZ])
+    exact = column(f[:, L.FZ])
+    # exact up to round-off for any neighbour set (each carried rho_b equals rho_a);
+    # 1e-12 relative is round-off in sums of ~40 terms of O(rho0)
+    np.testing.assert_allclose(sim.filtered_density(), exact, rtol=1e-12)
+    # the plain filter, on the same state, lifts the top row's density: its one-sided
+    # average takes in the denser water below (of order h |grad rho|: slope 0.6 kg/m^3
+    # per cm here); require the effect to be at least 1e-6 relative, a hundred times
+    # round-off, so the test shows what the correction removes
+    top = f[:, L.FZ] > f[:, L.FZ].max() - 0.5 * sim_dx(sim)
+    shepard = reference_filter(sim.fluid_state(), sim.boundary_state(), rp, "wendland", bc, "shepard")
+    assert np.min(shepard[top] / exact[top] - 1) > 1e-6
+
+
+def sim_dx(sim: Simulation) -> float:
+    return float(sim.rp[L.R_DX])
 
 
 def test_mls_falls_back_to_shepard_for_a_lone_particle():

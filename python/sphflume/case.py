@@ -140,7 +140,9 @@ class Physics:
     shepard_every: int = _spec(30, int, "the density filter's period in steps (0 = off)", ge=0, le=100000)
     density_filter: str = _spec(
         "shepard", str, "density re-initialisation every shepard_every steps: zeroth-order Shepard, "
-        "first-order MLS (Colagrossi & Landrini 2003), or none", choices=("shepard", "mls", "none"))
+        "first-order MLS (Colagrossi & Landrini 2003), Shepard of the densities carried hydrostatically "
+        "to each particle's height (shepard_hydrostatic: no free-surface rise in long runs), or none",
+        choices=("shepard", "mls", "shepard_hydrostatic", "none"))
     rho0: float = _spec(1000.0, float, "reference density [kg/m^3]", gt=0.0)
     coef_sound: float = _spec(10.0, float, "c0 = coef_sound * sqrt(g * still-water depth)", gt=0.0, le=1000.0)
     gamma: float = _spec(7.0, float, "Tait exponent", gt=1.0, le=20.0)

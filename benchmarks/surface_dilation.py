@@ -1,0 +1,86 @@
+"""The free-surface dilation of still water: how far the top particles rise above the
+filled level in a long run, per numerical setting (issues 11 / 12; found in session 11).
+
+    python -m benchmarks.surface_dilation [--t-end 10] [--dx 0.01] [--rows base shepard0 ...]
+
+The column is the wave flumes' (0.25 m deep, 2 m long, dx = 0.01 or --dx, alpha = 0.01,
+Verlet, DBC, Wendland, h = 1.7 dx, Shepard every 30 steps, XSPH 0.5) with no
+wavemaker. For each row the mean over the 2 dx wide columns between 0.2 and 1.8 m of
+(top particle + dx/2) minus the filled level is printed at every snapshot, with the
+SPH volume sum(m / rho) per metre of flume (which a dilation at constant particle
+volume leaves unchanged) and the largest speed. A rise is the particles spreading
+apart, not water being added: the particle count and mass are fixed."""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "benchmarks" / "out" / "surface_dilation"
+BASE = ["tank.length=2.0", "tank.height=0.45", "water[0].width=2.0", "water[0].height=0.25",
+        "resolution.dx=0.01", "physics.alpha=0.01", 'time.scheme="verlet"', "output.progress=false"]
+ROWS = {
+    "base": [],
+    "shepard0": ["physics.shepard_every=0"],
+    "xsph0": ["physics.xsph=0"],
+    "mls": ['physics.density_filter="mls"'],
+    "shepard_hydrostatic": ['physics.density_filter="shepard_hydrostatic"'],
+    "delta0.1": ["physics.density_diffusion=0.1", "physics.shepard_every=0"],
+}
+
+
+def top_level(x: np.ndarray, z: np.ndarray, dx: float, lo: float = 0.2, hi: float = 1.8) -> float:
+    """Mean over 2 dx wide columns of the highest particle's z + dx/2."""
+    edges = np.arange(lo, hi + 1e-12, 2 * dx)
+    col = np.digitize(x, edges) - 1
+    keep = (col >= 0) & (col < len(edges) - 1)
+    tops = np.full(len(edges) - 1, -np.inf)
+    np.maximum.at(tops, col[keep], z[keep])
+    return float(np.mean(tops[np.isfinite(tops)]) + dx / 2)
+
+
+def run_row(name: str, t_end: float, dx: float = 0.01) -> tuple[Path, float]:
+    from sphflume.case import load_case
+    from sphflume.run import run_case
+    sets = BASE + [f"resolution.dx={dx:g}", f"time.t_end={t_end:g}", f"output.snapshot_every={t_end / 4:g}"] + ROWS[name]
+    case = load_case(ROOT / "cases" / "still_water.toml", sets)
+    OUT.mkdir(parents=True, exist_ok=True)
+    out = OUT / f"{name}_dx{dx:g}_t{t_end:g}.h5"
+    t0 = time.perf_counter()
+    run_case(case, out, progress=False)
+    return out, time.perf_counter() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--t-end", type=float, default=10.0)
+    ap.add_argument("--rows", nargs="+", default=list(ROWS), choices=list(ROWS))
+    ap.add_argument("--dx", type=float, default=0.01)
+    args = ap.parse_args()
+    print("| row | overrides | t [s] -> top particle level - filled level [mm] | sum(m/rho) per m [mm] first / last | largest speed at the end [m/s] | wall [s] |")
+    print("|---|---|---|---|---|---|")
+    for name in args.rows:
+        out, wall = run_row(name, args.t_end, args.dx)
+        with h5py.File(out) as f:
+            dx, level, mass = float(f.attrs["dx"]), float(f.attrs["still_water_level"]), float(f.attrs["particle_mass"])
+            fluid = f["particles/kind"][:] == 0
+            snaps = f["snapshots"]
+            cells, volumes = [], []
+            times = snaps["time"][:]
+            for i, t in enumerate(times):
+                if i > 0 and t <= times[i - 1]:   # the final state is written again at the end
+                    continue
+                x, z = snaps["x"][i][fluid], snaps["z"][i][fluid]
+                cells.append(f"{t:g}: {1000 * (top_level(x, z, dx) - level):+.2f}")
+                volumes.append(1000 * np.sum(mass / snaps["rho"][i][fluid]) / 2.0)
+            speed = float(np.max(np.hypot(snaps["u"][-1][fluid], snaps["w"][-1][fluid])))
+        print(f"| {name} | {' '.join(ROWS[name]) or '-'} | {', '.join(cells)} | {volumes[0]:.1f} / {volumes[-1]:.1f} | "
+              f"{speed:.3f} | {wall:.0f} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
