@@ -6,7 +6,9 @@ dissipation on the way; one already there at the paddle is generation.
     python -m benchmarks.wave_height_decay [--dx 0.0075] [--set physics.alpha=0.001] [--tag NAME]
 
 Prints the height (zero crossings and first harmonic) over target at each gauge,
-in the window from one period after the fully ramped wave arrives to the end."""
+in the window from one period after the fully ramped wave arrives to the end, and an
+estimate of the part of a deficit that first-order theory itself leaves out (Stokes's
+third-order amplitude dispersion in the transfer function)."""
 from __future__ import annotations
 
 import argparse
@@ -18,6 +20,21 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "out"
+
+
+def third_order_stroke_change(height: float, period: float, depth: float, paddle: str, g: float = 9.81) -> tuple[float, float]:
+    """An estimate of what first-order theory leaves out: Stokes's third-order amplitude
+    dispersion, omega^2 = g k tanh(kh) (1 + (ka)^2 D), D = (9 - 10 t^2 + 9 t^4) / (8 t^4),
+    t = tanh kh, a = H/2, lengthens the wave at the paddle's frequency, and the
+    first-order H/S at that kh is lower. Returns (kh with dispersion, relative change of H/S)."""
+    import math
+    from sphflume.waves import height_to_stroke, wavenumber
+    k0 = wavenumber(period, depth, g)
+    omega, k = 2 * math.pi / period, k0
+    for _ in range(100):   # fixed point: converges in a few steps for ka << 1
+        t = math.tanh(k * depth)
+        k = omega ** 2 / (g * t * (1 + (k * height / 2) ** 2 * (9 - 10 * t * t + 9 * t ** 4) / (8 * t ** 4)))
+    return k * depth, height_to_stroke(k * depth, paddle) / height_to_stroke(k0 * depth, paddle) - 1
 
 
 def main() -> None:
@@ -42,6 +59,9 @@ def main() -> None:
     cg = group_speed(T, h)
     print(f"{args.tag}: dx = {args.dx:g} (H/dx = {H / args.dx:.3g}), {' '.join(args.set) or 'case defaults'}; "
           f"wall {wall:.0f} s")
+    kh3, dm = third_order_stroke_change(H, T, h, case.wavemaker.type, case.physics.gravity)
+    print(f"estimate: third-order Stokes dispersion moves kh from {2 * np.pi / L * h:.4f} "
+          f"to {kh3:.4f} and H/S of first-order theory by {dm:+.2%}")
     print("| x / L | window [s] | H zero-crossing / target | H first harmonic / target |")
     print("|---|---|---|---|")
     with h5py.File(out) as f:
