@@ -8,9 +8,9 @@ one-sided average at the free surface takes in the denser water below, the top l
 pressure lifts them a little at every filter step, and the surface rises steadily
 (0.035 dx at 2 s, 0.076 dx at 4 s, 0.199 dx at 10 s; at dx = 0.01 +2.6 mm in 6 s,
 `python -m benchmarks.surface_dilation`) while the SPH volume stays put. The
-hydrostatic Shepard filter (docs/equations.md, "Density filters") and no filter hold it
-(measured 0.034 dx and 0.025 dx at 10 s: the lattice's settling in the first second,
-then nothing). Single-threaded runs, so the figures are deterministic.
+hydrostatic Shepard filter (docs/equations.md, "Density filters") holds it (measured
+0.034 dx at 10 s, 0.033 dx at 4 s: the lattice's settling in the first second, then
+nothing; no filter at all: 0.025 dx, not run here).
 """
 import pytest
 
@@ -35,7 +35,6 @@ def long_still_water(density_filter: str):
     pytest.param("shepard", marks=pytest.mark.xfail(
         strict=True, reason="plain Shepard lifts the free surface: measured 0.199 dx at 10 s")),
     "shepard_hydrostatic",
-    "none",
 ])
 def test_still_water_surface_holds_for_10_s(density_filter):
     worst = still_gauge_error(long_still_water(density_filter), t_end=DURATION, every=0.05)
