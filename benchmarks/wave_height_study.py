@@ -17,6 +17,8 @@ Candidates (chosen from physics, not fitted to the target; the comparison decide
     alpha_scaled  alpha = 0.01 * dx / dx_4, dx_4 = H/4: vanishes with the resolution (the
                   artificial viscosity's effective nu ~ alpha h c0 / 8 then falls as dx^2)
     laminar_delta laminar viscosity nu = 1e-6 (water) with delta-SPH density diffusion 0.1
+    laminar_delta_noxsph  the same without XSPH (the least height lost at H/dx = 4 in
+                  benchmarks.wave_height_decay, RESULTS session 12)
     cubic         the cubic spline instead of Wendland (alpha = 0.01)
     h141          h = 1.41 dx (coef_h = 1.0) instead of 1.7 dx (alpha = 0.01)
 Each run is one process (run them side by side with OMP_NUM_THREADS=1 each)."""
@@ -40,6 +42,8 @@ CANDIDATES: dict[str, list[str]] = {
     "base": [],
     "alpha_scaled": ["ALPHA_SCALED"],
     "laminar_delta": ['physics.viscosity="laminar"', "physics.nu=1e-6", "physics.density_diffusion=0.1"],
+    "laminar_delta_noxsph": ['physics.viscosity="laminar"', "physics.nu=1e-6", "physics.density_diffusion=0.1",
+                             "physics.xsph=0"],
     "cubic": ['physics.kernel="cubic"'],
     "h141": ["resolution.coef_h=1.0"],
 }
