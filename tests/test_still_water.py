@@ -16,10 +16,27 @@ H, DX, G = 1.0, 0.02, 9.81
 MEAN_FROM = 1.5   # the layer pressures are averaged over 1.5-2 s (every 0.02 s)
 
 
+def paper_numerics() -> list[str]:
+    """The numerics of cases/floating_breakwater_paper.toml (the paper's: Monaghan-Kos
+    walls, laminar viscosity, XSPH, Shepard) as overrides, read from the case file, so
+    that this test follows the case."""
+    paper = load_case(ROOT / "cases" / "floating_breakwater_paper.toml")
+    ph, bd = paper.physics, paper.boundary
+    return [f'boundary.model="{bd.model}"', f"boundary.k_perp={bd.k_perp}",
+            f'physics.viscosity="{ph.viscosity}"', f"physics.nu={ph.nu}", f"physics.alpha={ph.alpha}",
+            f"physics.xsph={ph.xsph}", f"physics.shepard_every={ph.shepard_every}",
+            f'physics.density_filter="{ph.density_filter}"', f'physics.kernel="{ph.kernel}"',
+            f"resolution.coef_h={paper.resolution.coef_h}"]
+
+
 def run_still_water(model: str):
     # "repulsive": Monaghan-Kos walls, ghost pressures interpolated (the default);
-    # "repulsive_extrapolated": with boundary.ghost_pressure = "extrapolated"
-    over = [f'boundary.model="{model.split("_")[0]}"']
+    # "repulsive_extrapolated": with boundary.ghost_pressure = "extrapolated";
+    # "paper": the paper case's numerics (paper_numerics)
+    if model == "paper":
+        over = paper_numerics()
+    else:
+        over = [f'boundary.model="{model.split("_")[0]}"']
     if model.endswith("_extrapolated"):
         over.append('boundary.ghost_pressure="extrapolated"')
     case = load_case(ROOT / "cases" / "still_water.toml", over)
@@ -53,6 +70,16 @@ def run_still_water(model: str):
 # `python -m benchmarks.wall_density layers`); it is left out here for the suite's time,
 # and checked against the brute-force rates and for action = reaction instead.
 MODELS = ["dbc", "repulsive"]
+# The paper's numerics (cases/floating_breakwater_paper.toml: Monaghan-Kos walls with their
+# ghosts, laminar viscosity nu = 1e-6, XSPH 0.5, Shepard every 30, h = 1.7 dx) keep the
+# layers hydrostatic (measured 2.4%) but not the water still: with almost no viscosity
+# nothing damps the start lattice's rearrangement in the deep, compressed water, and the
+# peak speed grows to 0.04 sqrt(gH) by 0.6 s and stays there (measured 5.2% over 2 s;
+# DBC with the same viscosity 5.4%). At h = 1.41 dx (coef_h = 1.0) the same numerics hold
+# it (2.5%, peak 0.92%; DBC 2.9%, 0.96%; RESULTS session 12): a strict xfail until the
+# case's h is changed, which waits for its waves-and-body check.
+PAPER_PEAK_XFAIL = pytest.mark.xfail(strict=True, reason="the paper's numerics at h = 1.7 dx: peak speed "
+                                                         "measured 5.2% of sqrt(gH) (bound 2%)")
 
 
 @pytest.fixture(scope="module")
@@ -67,7 +94,7 @@ def still_runs():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS)
+@pytest.mark.parametrize("model", MODELS + ["paper"])
 def test_hydrostatic_pressure(still_runs, model):
     # 3% of rho0 g d, per layer, below the top three layers (the issue's criterion), for the
     # layer pressures averaged over 1.5-2 s; measured 2.7% (dbc), 2.4% (repulsive,
@@ -78,7 +105,7 @@ def test_hydrostatic_pressure(still_runs, model):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS)
+@pytest.mark.parametrize("model", MODELS + [pytest.param("paper", marks=PAPER_PEAK_XFAIL)])
 def test_peak_speed_small(still_runs, model):
     # peak speed over the 2 s under 2% of sqrt(gH) (the issue's criterion)
     r = still_runs(model)
