@@ -7,6 +7,10 @@ validator's warning for smaller values.
 
     python -m benchmarks.smoothing_length [--dx 0.02] [--coef-h 0.92 1.0 1.1 1.2 1.4]
         [--kernels wendland cubic]
+    python -m benchmarks.smoothing_length --paper-numerics [--coef-h 1.0 1.2]
+        the same still water with the paper case's numerics (cases/floating_breakwater_paper.toml:
+        Monaghan-Kos walls, laminar viscosity, XSPH, Shepard; and with DBC walls), as
+        tests/test_still_water.py measures it (layer errors averaged over 1.5-2 s)
     python -m benchmarks.smoothing_length --moments
         the compiled kernels' lattice sums instead (no run): sum V W (partition of unity,
         1) and the first moment sum V x dW/dx (-1 for an exact linear gradient)"""
@@ -48,6 +52,23 @@ def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0) -> di
                 worst=float(np.max(np.abs(errs))), wall=time.perf_counter() - t0, failed=failed)
 
 
+def paper_numerics_rows(coef_hs: list[float]) -> None:
+    import sys
+    sys.path.insert(0, str(ROOT / "tests"))
+    from test_still_water import run_still_water
+    print("still water 1 m deep, dx = 0.02, 2 s, the paper case's numerics; bounds: peak < 0.02 sqrt(gH), "
+          "worst layer (mean over 1.5-2 s) < 0.03")
+    print("| walls | coef_h | h/dx | peak speed / sqrt(gH) | worst layer error | holds | wall [s] |")
+    print("|---|---|---|---|---|---|---|")
+    for c in coef_hs:
+        for walls, extra in (("Monaghan-Kos (the paper case's)", ()), ("DBC", ('boundary.model="dbc"',))):
+            t0 = time.perf_counter()
+            r = run_still_water("paper", extra + (f"resolution.coef_h={c}",))
+            peak, worst = r["peak"] / np.sqrt(G * 1.0), float(np.max(np.abs(r["errs"])))
+            print(f"| {walls} | {c:g} | {c * np.sqrt(2):.2f} | {peak:.4f} | {worst:.4f} | "
+                  f"{'yes' if peak < 0.02 and worst < 0.03 else 'no'} | {time.perf_counter() - t0:.0f} |", flush=True)
+
+
 def lattice_moments(coef_hs: list[float]) -> None:
     from sphflume import _core
     from sphflume.layout import KERNELS
@@ -72,7 +93,11 @@ def main() -> None:
     ap.add_argument("--coef-h", type=float, nargs="+", default=[0.92, 1.0, 1.1, 1.2, 1.4])
     ap.add_argument("--kernels", nargs="+", default=["wendland", "cubic"])
     ap.add_argument("--moments", action="store_true", help="print the kernels' lattice sums and stop")
+    ap.add_argument("--paper-numerics", action="store_true", help="the paper case's numerics, both wall models")
     args = ap.parse_args()
+    if args.paper_numerics:
+        paper_numerics_rows(args.coef_h)
+        return
     if args.moments:
         lattice_moments(args.coef_h)
         return

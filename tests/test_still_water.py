@@ -29,7 +29,7 @@ def paper_numerics() -> list[str]:
             f"resolution.coef_h={paper.resolution.coef_h}"]
 
 
-def run_still_water(model: str):
+def run_still_water(model: str, extra: tuple[str, ...] = ()):
     # "repulsive": Monaghan-Kos walls, ghost pressures interpolated (the default);
     # "repulsive_extrapolated": with boundary.ghost_pressure = "extrapolated";
     # "paper": the paper case's numerics (paper_numerics)
@@ -39,7 +39,7 @@ def run_still_water(model: str):
         over = [f'boundary.model="{model.split("_")[0]}"']
     if model.endswith("_extrapolated"):
         over.append('boundary.ghost_pressure="extrapolated"')
-    case = load_case(ROOT / "cases" / "still_water.toml", over)
+    case = load_case(ROOT / "cases" / "still_water.toml", over + list(extra))
     sim = Simulation(build_scene(case))
     peak = 0.0
     layers = (np.arange(int(H / DX)) + 0.5) * DX
