@@ -35,6 +35,8 @@ def run_still_water(model: str, extra: tuple[str, ...] = ()):
     # "paper": the paper case's numerics (paper_numerics)
     if model == "paper":
         over = paper_numerics()
+    elif model == "wave_alpha":
+        over = ['boundary.model="dbc"', f"physics.alpha={WAVE_CASE_ALPHA}"]
     else:
         over = [f'boundary.model="{model.split("_")[0]}"']
     if model.endswith("_extrapolated"):
@@ -78,6 +80,14 @@ MODELS = ["dbc", "repulsive"]
 # DBC with the same viscosity 5.4%). At h = 1.41 dx (coef_h = 1.0) the same numerics hold
 # it (2.5%, peak 0.92%; DBC 2.9%, 0.96%; RESULTS session 12): a strict xfail until the
 # case's h is changed, which waits for its waves-and-body check.
+# "wave_alpha": DBC at the artificial viscosity of every wave and body case (alpha = 0.01,
+# read from cases/floating_breakwater.toml) instead of still_water.toml's SPHysics-like 0.1:
+# the same story, peak 4.8% at h = 1.7 dx (the default coef_h = 1.2; Monaghan-Kos walls
+# 3.6%), 0.54% at h = 1.41 dx (both walls; RESULTS session 12). Strict xfail until the
+# default h changes.
+WAVE_CASE_ALPHA = load_case(ROOT / "cases" / "floating_breakwater.toml").physics.alpha
+WAVE_PEAK_XFAIL = pytest.mark.xfail(strict=True, reason="alpha = 0.01 at h = 1.7 dx: peak speed measured "
+                                                        "4.8% of sqrt(gH) (bound 2%)")
 PAPER_PEAK_XFAIL = pytest.mark.xfail(strict=True, reason="the paper's numerics at h = 1.7 dx: peak speed "
                                                          "measured 5.2% of sqrt(gH) (bound 2%)")
 
@@ -94,7 +104,7 @@ def still_runs():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS + ["paper"])
+@pytest.mark.parametrize("model", MODELS + ["paper", "wave_alpha"])
 def test_hydrostatic_pressure(still_runs, model):
     # 3% of rho0 g d, per layer, below the top three layers (the issue's criterion), for the
     # layer pressures averaged over 1.5-2 s; measured 2.7% (dbc), 2.4% (repulsive,
@@ -105,7 +115,8 @@ def test_hydrostatic_pressure(still_runs, model):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS + [pytest.param("paper", marks=PAPER_PEAK_XFAIL)])
+@pytest.mark.parametrize("model", MODELS + [pytest.param("paper", marks=PAPER_PEAK_XFAIL),
+                                            pytest.param("wave_alpha", marks=WAVE_PEAK_XFAIL)])
 def test_peak_speed_small(still_runs, model):
     # peak speed over the 2 s under 2% of sqrt(gH) (the issue's criterion)
     r = still_runs(model)
