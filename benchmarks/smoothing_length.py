@@ -11,6 +11,8 @@ validator's warning for smaller values.
         the same still water with the paper case's numerics (cases/floating_breakwater_paper.toml:
         Monaghan-Kos walls, laminar viscosity, XSPH, Shepard; and with DBC walls), as
         tests/test_still_water.py measures it (layer errors averaged over 1.5-2 s)
+    python -m benchmarks.smoothing_length --wave-alpha [--coef-h 1.0 1.2]
+        the same at the wave and body cases' alpha = 0.01, both wall models
     python -m benchmarks.smoothing_length --moments
         the compiled kernels' lattice sums instead (no run): sum V W (partition of unity,
         1) and the first moment sum V x dW/dx (-1 for an exact linear gradient)"""
@@ -52,18 +54,25 @@ def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0) -> di
                 worst=float(np.max(np.abs(errs))), wall=time.perf_counter() - t0, failed=failed)
 
 
-def paper_numerics_rows(coef_hs: list[float]) -> None:
+def test_style_rows(coef_hs: list[float], numerics: str) -> None:
+    """numerics "paper": the paper case's (Monaghan-Kos walls as in its file, and DBC);
+    "wave_alpha": still_water.toml at the wave cases' alpha = 0.01, both wall models."""
     import sys
     sys.path.insert(0, str(ROOT / "tests"))
-    from test_still_water import run_still_water
-    print("still water 1 m deep, dx = 0.02, 2 s, the paper case's numerics; bounds: peak < 0.02 sqrt(gH), "
+    from test_still_water import WAVE_CASE_ALPHA, run_still_water
+    if numerics == "paper":
+        rows = (("Monaghan-Kos (the paper case's)", "paper", ()), ("DBC", "paper", ('boundary.model="dbc"',)))
+    else:
+        alpha = (f"physics.alpha={WAVE_CASE_ALPHA}",)
+        rows = (("DBC", "dbc", alpha), ("Monaghan-Kos", "repulsive", alpha))
+    print(f"still water 1 m deep, dx = 0.02, 2 s, {numerics} numerics; bounds: peak < 0.02 sqrt(gH), "
           "worst layer (mean over 1.5-2 s) < 0.03")
     print("| walls | coef_h | h/dx | peak speed / sqrt(gH) | worst layer error | holds | wall [s] |")
     print("|---|---|---|---|---|---|---|")
     for c in coef_hs:
-        for walls, extra in (("Monaghan-Kos (the paper case's)", ()), ("DBC", ('boundary.model="dbc"',))):
+        for walls, model, extra in rows:
             t0 = time.perf_counter()
-            r = run_still_water("paper", extra + (f"resolution.coef_h={c}",))
+            r = run_still_water(model, extra + (f"resolution.coef_h={c}",))
             peak, worst = r["peak"] / np.sqrt(G * 1.0), float(np.max(np.abs(r["errs"])))
             print(f"| {walls} | {c:g} | {c * np.sqrt(2):.2f} | {peak:.4f} | {worst:.4f} | "
                   f"{'yes' if peak < 0.02 and worst < 0.03 else 'no'} | {time.perf_counter() - t0:.0f} |", flush=True)
@@ -94,9 +103,10 @@ def main() -> None:
     ap.add_argument("--kernels", nargs="+", default=["wendland", "cubic"])
     ap.add_argument("--moments", action="store_true", help="print the kernels' lattice sums and stop")
     ap.add_argument("--paper-numerics", action="store_true", help="the paper case's numerics, both wall models")
+    ap.add_argument("--wave-alpha", action="store_true", help="the wave cases' alpha = 0.01, both wall models")
     args = ap.parse_args()
-    if args.paper_numerics:
-        paper_numerics_rows(args.coef_h)
+    if args.paper_numerics or args.wave_alpha:
+        test_style_rows(args.coef_h, "paper" if args.paper_numerics else "wave_alpha")
         return
     if args.moments:
         lattice_moments(args.coef_h)
