@@ -54,7 +54,7 @@ def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0) -> di
                 worst=float(np.max(np.abs(errs))), wall=time.perf_counter() - t0, failed=failed)
 
 
-def test_style_rows(coef_hs: list[float], numerics: str) -> None:
+def rows_as_tested(coef_hs: list[float], numerics: str) -> None:
     """numerics "paper": the paper case's (Monaghan-Kos walls as in its file, and DBC);
     "wave_alpha": still_water.toml at the wave cases' alpha = 0.01, both wall models."""
     import sys
@@ -106,7 +106,7 @@ def main() -> None:
     ap.add_argument("--wave-alpha", action="store_true", help="the wave cases' alpha = 0.01, both wall models")
     args = ap.parse_args()
     if args.paper_numerics or args.wave_alpha:
-        test_style_rows(args.coef_h, "paper" if args.paper_numerics else "wave_alpha")
+        rows_as_tested(args.coef_h, "paper" if args.paper_numerics else "wave_alpha")
         return
     if args.moments:
         lattice_moments(args.coef_h)
