@@ -30,6 +30,8 @@ ROWS = {
     "mls": ['physics.density_filter="mls"'],
     "shepard_hydrostatic": ['physics.density_filter="shepard_hydrostatic"'],
     "delta0.1": ["physics.density_diffusion=0.1", "physics.shepard_every=0"],
+    "h1.41": ["resolution.coef_h=1.0"],
+    "h1.41_hydrostatic": ["resolution.coef_h=1.0", 'physics.density_filter="shepard_hydrostatic"'],
 }
 
 
@@ -72,7 +74,7 @@ def main() -> None:
             cells, volumes = [], []
             times = snaps["time"][:]
             for i, t in enumerate(times):
-                if i > 0 and t <= times[i - 1]:   # the final state is written again at the end
+                if i > 0 and t - times[i - 1] < 1e-6:   # the final state is written again at the end
                     continue
                 x, z = snaps["x"][i][fluid], snaps["z"][i][fluid]
                 cells.append(f"{t:g}: {1000 * (top_level(x, z, dx) - level):+.2f}")
