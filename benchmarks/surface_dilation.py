@@ -23,6 +23,8 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "out" / "surface_dilation"
 BASE = ["tank.length=2.0", "tank.height=0.45", "water[0].width=2.0", "water[0].height=0.25",
         "resolution.dx=0.01", "physics.alpha=0.01", 'time.scheme="verlet"', "output.progress=false"]
+PAPER = ['boundary.model="repulsive"', "boundary.k_perp=20", 'physics.viscosity="laminar"', "physics.nu=1e-6",
+         "physics.xsph=0.5", "physics.shepard_every=30"]
 ROWS = {
     "base": [],
     "shepard0": ["physics.shepard_every=0"],
@@ -32,6 +34,11 @@ ROWS = {
     "delta0.1": ["physics.density_diffusion=0.1", "physics.shepard_every=0"],
     "h1.41": ["resolution.coef_h=1.0"],
     "h1.41_hydrostatic": ["resolution.coef_h=1.0", 'physics.density_filter="shepard_hydrostatic"'],
+    # the paper case's numerics (cases/floating_breakwater_paper.toml)
+    "paper": PAPER,
+    "paper_hydrostatic": PAPER + ['physics.density_filter="shepard_hydrostatic"'],
+    "paper_h1.41": PAPER + ["resolution.coef_h=1.0"],
+    "paper_h1.41_hydrostatic": PAPER + ["resolution.coef_h=1.0", 'physics.density_filter="shepard_hydrostatic"'],
 }
 
 
