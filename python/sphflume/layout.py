@@ -60,7 +60,7 @@ CODE_GROUPS: dict[str, dict[str, int]] = {
     "KERNEL_": {"GAUSSIAN": 1, "CUBIC": 2, "WENDLAND": 3},                 # ip(I_KERNEL)
     "VISC_": {"ARTIFICIAL": 1, "LAMINAR": 2},                              # ip(I_VISC)
     "BC_": {"DBC": 1, "REPULSIVE": 2},                                     # ip(I_BC)
-    "FILTER_": {"SHEPARD": 1, "MLS": 2, "SHEPARD_HYDRO": 3},                                   # ip(I_FILTER); period ip(I_SHEPARD), 0 = off
+    "FILTER_": {"SHEPARD": 1, "MLS": 2, "SHEPARD_HYDRO": 3},               # ip(I_FILTER); period ip(I_SHEPARD), 0 = off
     "SCHEME_": {"SYMPLECTIC": 1, "PC": 2, "VERLET": 3},                    # ip(I_SCHEME)
     "PADDLE_": {"NONE": 0, "PISTON": 1, "FLAP": 2},                        # ip(I_PADDLE)
     "GHOSTS_": {"NONE": 0, "EXTRAPOLATED": 1, "INTERPOLATED": 2},          # ip(I_WALL_GHOSTS)
@@ -85,7 +85,8 @@ globals().update(_define())
 KERNELS = {"gaussian": KERNEL_GAUSSIAN, "cubic": KERNEL_CUBIC, "wendland": KERNEL_WENDLAND}  # noqa: F821
 VISCOSITIES = {"artificial": VISC_ARTIFICIAL, "laminar": VISC_LAMINAR}  # noqa: F821
 BOUNDARIES = {"dbc": BC_DBC, "repulsive": BC_REPULSIVE}  # noqa: F821
-DENSITY_FILTERS = {"shepard": FILTER_SHEPARD, "mls": FILTER_MLS, "shepard_hydrostatic": FILTER_SHEPARD_HYDRO}  # noqa: F821  ("none": period 0)
+DENSITY_FILTERS = {"shepard": FILTER_SHEPARD, "mls": FILTER_MLS,  # noqa: F821  ("none": period 0)
+                   "shepard_hydrostatic": FILTER_SHEPARD_HYDRO}  # noqa: F821
 SCHEMES = {"symplectic": SCHEME_SYMPLECTIC, "predictor_corrector": SCHEME_PC, "verlet": SCHEME_VERLET}  # noqa: F821
 PADDLE_TYPES = {"none": PADDLE_NONE, "piston": PADDLE_PISTON, "flap": PADDLE_FLAP,  # noqa: F821
                 "flap_offset": PADDLE_FLAP}  # noqa: F821
