@@ -2,6 +2,7 @@
 filled level in a long run, per numerical setting (issues 11 / 12; found in session 11).
 
     python -m benchmarks.surface_dilation [--t-end 10] [--dx 0.01] [--rows base shepard0 ...]
+    python -m benchmarks.surface_dilation --bands RUN.h5 [--x 0.5 1.5] [--times 0 4 8 12]
 
 The column is the wave flumes' (0.25 m deep, 2 m long, dx = 0.01 or --dx, alpha = 0.01,
 Verlet, DBC, Wendland, h = 1.7 dx, Shepard every 30 steps, XSPH 0.5) with no
@@ -9,7 +10,13 @@ wavemaker. For each row the mean over the 2 dx wide columns between 0.2 and 1.8 
 (top particle + dx/2) minus the filled level is printed at every snapshot, with the
 SPH volume sum(m / rho) per metre of flume (which a dilation at constant particle
 volume leaves unchanged) and the largest speed. A rise is the particles spreading
-apart, not water being added: the particle count and mass are fixed."""
+apart, not water being added: the particle count and mass are fixed.
+
+--bands reads any run file instead: in horizontal bands of the water (x between --x),
+sum(m / rho) over the particles in the band divided by the band's area — 1 where the
+particles' SPH volumes fill the band, below 1 where they have spread apart (gaps the
+density does not know about), above 1 where they crowd; the start lattice reads
+rho0 / rho (0.99-1.00, the hydrostatic compression)."""
 from __future__ import annotations
 
 import argparse
@@ -64,12 +71,43 @@ def run_row(name: str, t_end: float, dx: float = 0.01) -> tuple[Path, float]:
     return out, time.perf_counter() - t0
 
 
+def volume_bands(path: Path, x_range: tuple[float, float], times: list[float]) -> None:
+    with h5py.File(path, "r", locking=False) as f:
+        fluid = f["particles/kind"][:] == 0
+        mass, level = float(f.attrs["particle_mass"]), float(f.attrs["still_water_level"])
+        snaps = f["snapshots"]
+        t_all = snaps["time"][:]
+        dx = float(f.attrs["dx"])
+        # band edges on lattice lines, so that the start lattice reads its compression only
+        edges = [round(e / dx) * dx for e in (0.0, 0.1 * level, 0.45 * level, 0.85 * level, level - 0.08)]
+        bands = list(zip(edges[:-1], edges[1:]))
+        print(f"{path.name}: sum(m/rho) / band area for x in [{x_range[0]:g}, {x_range[1]:g}] m")
+        print("| t [s] | " + " | ".join(f"z {lo:.2f}-{hi:.2f} m" for lo, hi in bands) + " |")
+        print("|---|" + "---|" * len(bands))
+        for t in times:
+            i = int(np.argmin(np.abs(t_all - t)))
+            if abs(t_all[i] - t) > 0.1:
+                continue
+            x, z, rho = snaps["x"][i][fluid], snaps["z"][i][fluid], snaps["rho"][i][fluid]
+            cells = []
+            for lo, hi in bands:
+                sel = (x > x_range[0]) & (x < x_range[1]) & (z > lo) & (z < hi)
+                cells.append(f"{np.sum(mass / rho[sel]) / ((x_range[1] - x_range[0]) * (hi - lo)):.4f}")
+            print(f"| {t_all[i]:.1f} | " + " | ".join(cells) + " |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--t-end", type=float, default=10.0)
     ap.add_argument("--rows", nargs="+", default=list(ROWS), choices=list(ROWS))
     ap.add_argument("--dx", type=float, default=0.01)
+    ap.add_argument("--bands", type=Path, help="a run file: SPH volume against area in depth bands")
+    ap.add_argument("--x", type=float, nargs=2, default=(0.5, 1.5))
+    ap.add_argument("--times", type=float, nargs="+", default=[0, 4, 8, 12])
     args = ap.parse_args()
+    if args.bands:
+        volume_bands(args.bands, tuple(args.x), args.times)
+        return
     print("| row | overrides | t [s] -> top particle level - filled level [mm] | sum(m/rho) per m [mm] first / last | largest speed at the end [m/s] | wall [s] |")
     print("|---|---|---|---|---|---|")
     for name in args.rows:
