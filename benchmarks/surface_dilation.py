@@ -94,6 +94,19 @@ def volume_bands(path: Path, x_range: tuple[float, float], times: list[float]) -
                 sel = (x > x_range[0]) & (x < x_range[1]) & (z > lo) & (z < hi)
                 cells.append(f"{np.sum(mass / rho[sel]) / ((x_range[1] - x_range[0]) * (hi - lo)):.4f}")
             print(f"| {t_all[i]:.1f} | " + " | ".join(cells) + " |")
+        # what a user sees of it: the gauges' and bodies' mean over successive 2 s
+        spans = np.arange(0.0, float(t_all[-1]) - 1.0, 2.0)
+        print()
+        print("| mean over [s] | " + " | ".join(f"{a:g}-{a + 2:g}" for a in spans) + " |")
+        print("|---|" + "---|" * len(spans))
+        for name, grp in list(f.get("gauges", {}).items()):
+            t, eta = grp["time"][:], grp["eta"][:]
+            print(f"| gauge {name} eta [cm] | " + " | ".join(
+                f"{100 * np.nanmean(eta[(t >= a) & (t < a + 2)]):+.2f}" for a in spans) + " |")
+        for name, grp in list(f.get("bodies", {}).items()):
+            t, z = grp["time"][:], grp["z"][:]
+            print(f"| body {name} z - z0 [cm] | " + " | ".join(
+                f"{100 * (np.mean(z[(t >= a) & (t < a + 2)]) - grp.attrs['z0']):+.2f}" for a in spans) + " |")
 
 
 def main() -> None:
