@@ -28,10 +28,20 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "out" / "surface_dilation"
-BASE = ["tank.length=2.0", "tank.height=0.45", "water[0].width=2.0", "water[0].height=0.25",
+LENGTH = 2.0   # m
+BASE = [f"tank.length={LENGTH}", "tank.height=0.45", f"water[0].width={LENGTH}", "water[0].height=0.25",
         "resolution.dx=0.01", "physics.alpha=0.01", 'time.scheme="verlet"', "output.progress=false"]
-PAPER = ['boundary.model="repulsive"', "boundary.k_perp=20", 'physics.viscosity="laminar"', "physics.nu=1e-6",
-         "physics.xsph=0.5", "physics.shepard_every=30"]
+
+
+def _paper_numerics() -> list[str]:
+    """The paper case's numerics, read from its file by the still-water test's helper."""
+    import sys
+    sys.path.insert(0, str(ROOT / "tests"))
+    from test_still_water import paper_numerics
+    return paper_numerics()
+
+
+PAPER = _paper_numerics()
 ROWS = {
     "base": [],
     "shepard0": ["physics.shepard_every=0"],
@@ -136,7 +146,7 @@ def main() -> None:
                     continue
                 x, z = snaps["x"][i][fluid], snaps["z"][i][fluid]
                 cells.append(f"{t:g}: {1000 * (top_level(x, z, dx) - level):+.2f}")
-                volumes.append(1000 * np.sum(mass / snaps["rho"][i][fluid]) / 2.0)
+                volumes.append(1000 * np.sum(mass / snaps["rho"][i][fluid]) / LENGTH)
             speed = float(np.max(np.hypot(snaps["u"][-1][fluid], snaps["w"][-1][fluid])))
         print(f"| {name} | {' '.join(ROWS[name]) or '-'} | {', '.join(cells)} | {volumes[0]:.1f} / {volumes[-1]:.1f} | "
               f"{speed:.3f} | {wall:.0f} |", flush=True)
