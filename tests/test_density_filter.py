@@ -84,13 +84,9 @@ def test_hydrostatic_shepard_keeps_a_hydrostatic_field(bc):
     # average takes in the denser water below (of order h |grad rho|: slope 0.6 kg/m^3
     # per cm here); require the effect to be at least 1e-6 relative, a hundred times
     # round-off, so the test shows what the correction removes
-    top = f[:, L.FZ] > f[:, L.FZ].max() - 0.5 * sim_dx(sim)
+    top = f[:, L.FZ] > f[:, L.FZ].max() - 0.5 * rp[L.R_DX]
     shepard = reference_filter(sim.fluid_state(), sim.boundary_state(), rp, "wendland", bc, "shepard")
     assert np.min(shepard[top] / exact[top] - 1) > 1e-6
-
-
-def sim_dx(sim: Simulation) -> float:
-    return float(sim.rp[L.R_DX])
 
 
 def test_mls_falls_back_to_shepard_for_a_lone_particle():
