@@ -6,12 +6,12 @@ still-water test's 2% of sqrt(gH) and the worst layer pressure error against its
 validator's warning for smaller values.
 
     python -m benchmarks.smoothing_length [--dx 0.02] [--coef-h 0.92 1.0 1.1 1.2 1.4]
-        [--kernels wendland cubic]
-    python -m benchmarks.smoothing_length --paper-numerics [--coef-h 1.0 1.2]
+        [--kernels wendland cubic] [--set physics.alpha=0.01 ...]
+    python -m benchmarks.smoothing_length --paper-numerics [--coef-h 1.0 1.2] [--dx 0.02]
         the same still water with the paper case's numerics (cases/floating_breakwater_paper.toml:
         Monaghan-Kos walls, laminar viscosity, XSPH, Shepard; and with DBC walls), as
         tests/test_still_water.py measures it (layer errors averaged over 1.5-2 s)
-    python -m benchmarks.smoothing_length --wave-alpha [--coef-h 1.0 1.2]
+    python -m benchmarks.smoothing_length --wave-alpha [--coef-h 1.0 1.2] [--dx 0.02]
         the same at the wave and body cases' alpha = 0.01, both wall models
     python -m benchmarks.smoothing_length --moments
         the compiled kernels' lattice sums instead (no run): sum V W (partition of unity,
@@ -28,14 +28,14 @@ ROOT = Path(__file__).resolve().parents[1]
 G = 9.81
 
 
-def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0) -> dict:
+def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0, extra: tuple[str, ...] = ()) -> dict:
     from sphflume import layout as L
     from sphflume.case import load_case
     from sphflume.core import Simulation
     from sphflume.diagnostics import layer_pressure_errors
     from sphflume.scene import build_scene
     case = load_case(ROOT / "cases" / "still_water.toml", [
-        f'physics.kernel="{kernel}"', f"resolution.coef_h={coef_h}", f"resolution.dx={dx}"])
+        f'physics.kernel="{kernel}"', f"resolution.coef_h={coef_h}", f"resolution.dx={dx}", *extra])
     depth = case.still_water_level
     sim = Simulation(build_scene(case))
     peak, t0, failed = 0.0, time.perf_counter(), ""
@@ -54,7 +54,7 @@ def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0) -> di
                 worst=float(np.max(np.abs(errs))), wall=time.perf_counter() - t0, failed=failed)
 
 
-def rows_as_tested(coef_hs: list[float], numerics: str) -> None:
+def rows_as_tested(coef_hs: list[float], numerics: str, dx: float = 0.02) -> None:
     """numerics "paper": the paper case's (Monaghan-Kos walls as in its file, and DBC);
     "wave_alpha": still_water.toml at the wave cases' alpha = 0.01, both wall models."""
     import sys
@@ -65,14 +65,14 @@ def rows_as_tested(coef_hs: list[float], numerics: str) -> None:
     else:
         alpha = (f"physics.alpha={WAVE_CASE_ALPHA}",)
         rows = (("DBC", "dbc", alpha), ("Monaghan-Kos", "repulsive", alpha))
-    print(f"still water 1 m deep, dx = 0.02, 2 s, {numerics} numerics; bounds: peak < 0.02 sqrt(gH), "
+    print(f"still water 1 m deep, dx = {dx:g}, 2 s, {numerics} numerics; bounds: peak < 0.02 sqrt(gH), "
           "worst layer (mean over 1.5-2 s) < 0.03")
     print("| walls | coef_h | h/dx | peak speed / sqrt(gH) | worst layer error | holds | wall [s] |")
     print("|---|---|---|---|---|---|---|")
     for c in coef_hs:
         for walls, model, extra in rows:
             t0 = time.perf_counter()
-            r = run_still_water(model, extra + (f"resolution.coef_h={c}",))
+            r = run_still_water(model, extra + (f"resolution.coef_h={c}",), dx=dx)
             peak, worst = r["peak"] / np.sqrt(G * 1.0), float(np.max(np.abs(r["errs"])))
             print(f"| {walls} | {c:g} | {c * np.sqrt(2):.2f} | {peak:.4f} | {worst:.4f} | "
                   f"{'yes' if peak < 0.02 and worst < 0.03 else 'no'} | {time.perf_counter() - t0:.0f} |", flush=True)
@@ -104,20 +104,22 @@ def main() -> None:
     ap.add_argument("--moments", action="store_true", help="print the kernels' lattice sums and stop")
     ap.add_argument("--paper-numerics", action="store_true", help="the paper case's numerics, both wall models")
     ap.add_argument("--wave-alpha", action="store_true", help="the wave cases' alpha = 0.01, both wall models")
+    ap.add_argument("--set", action="append", default=[], metavar="SECTION.FIELD=VALUE",
+                    help="a case override for the kernel rows, e.g. physics.alpha=0.01 (repeatable)")
     args = ap.parse_args()
     if args.paper_numerics or args.wave_alpha:
-        rows_as_tested(args.coef_h, "paper" if args.paper_numerics else "wave_alpha")
+        rows_as_tested(args.coef_h, "paper" if args.paper_numerics else "wave_alpha", args.dx)
         return
     if args.moments:
         lattice_moments(args.coef_h)
         return
-    print(f"still water 1 m deep, dx = {args.dx:g}, DBC, alpha = 0.1, 2 s; bounds: peak < 0.02 sqrt(gH), "
-          "worst layer < 0.03")
+    print(f"still water 1 m deep, dx = {args.dx:g}, DBC, 2 s, cases/still_water.toml (alpha = 0.1) with "
+          f"{' '.join(args.set) or 'no overrides'}; bounds: peak < 0.02 sqrt(gH), worst layer < 0.03")
     print("| kernel | coef_h | h/dx | peak speed / sqrt(gH) | worst layer error | holds | wall [s] |")
     print("|---|---|---|---|---|---|---|")
     for kernel in args.kernels:
         for c in args.coef_h:
-            r = still_water(kernel, c, args.dx)
+            r = still_water(kernel, c, args.dx, extra=tuple(args.set))
             ok = not r["failed"] and r["peak"] < 0.02 and r["worst"] < 0.03
             print(f"| {kernel} | {c:g} | {r['h_over_dx']:.2f} | {r['peak']:.4f} | {r['worst']:.4f} | "
                   f"{'yes' if ok else 'no' + (' (stopped)' if r['failed'] else '')} | {r['wall']:.0f} |", flush=True)

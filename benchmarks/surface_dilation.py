@@ -5,8 +5,8 @@ filled level in a long run, per numerical setting (issues 11 / 12; found in sess
     python -m benchmarks.surface_dilation --bands RUN.h5 [--x 0.5 1.5] [--times 0 4 8 12]
 
 The column is the wave flumes' (0.25 m deep, 2 m long, dx = 0.01 or --dx, alpha = 0.01,
-Verlet, DBC, Wendland, h = 1.7 dx, Shepard every 30 steps, XSPH 0.5) with no
-wavemaker. For each row the mean over the 2 dx wide columns between 0.2 and 1.8 m of
+Verlet, DBC, Wendland, h = 1.98 dx (the default since session 13; row "h1.70" has
+session 12's 1.7 dx), Shepard every 30 steps, XSPH 0.5) with no wavemaker. For each row the mean over the 2 dx wide columns between 0.2 and 1.8 m of
 (top particle + dx/2) minus the filled level is printed at every snapshot, with the
 SPH volume sum(m / rho) per metre of flume (which a dilation at constant particle
 volume leaves unchanged) and the largest speed. A rise is the particles spreading
@@ -50,6 +50,8 @@ ROWS = {
     "shepard_hydrostatic": ['physics.density_filter="shepard_hydrostatic"'],
     "delta0.1": ["physics.density_diffusion=0.1", "physics.shepard_every=0"],
     "h1.41": ["resolution.coef_h=1.0"],
+    "h1.70": ["resolution.coef_h=1.2"],
+    "h1.70_hydrostatic": ["resolution.coef_h=1.2", 'physics.density_filter="shepard_hydrostatic"'],
     "h1.41_hydrostatic": ["resolution.coef_h=1.0", 'physics.density_filter="shepard_hydrostatic"'],
     # the paper case's numerics (cases/floating_breakwater_paper.toml)
     "paper": PAPER,

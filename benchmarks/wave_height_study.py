@@ -13,14 +13,17 @@ end of the run (three periods later at 4 L).
     python -m benchmarks.wave_height_study plot        # height error at 3 L against wall time
 
 Candidates (chosen from physics, not fitted to the target; the comparison decides):
-    base          artificial viscosity alpha = 0.01 (the wave cases' setting), Wendland, h = 1.7 dx
+    base          artificial viscosity alpha = 0.01 (the wave cases' setting), Wendland, h = 1.98 dx
+                  (coef_h = 1.4, the test flume's; runs before session 13 had h = 1.7 dx: the
+                  report's h/dx column says which)
     alpha_scaled  alpha = 0.01 * dx / dx_4, dx_4 = H/4: vanishes with the resolution (the
                   artificial viscosity's effective nu ~ alpha h c0 / 8 then falls as dx^2)
     laminar_delta laminar viscosity nu = 1e-6 (water) with delta-SPH density diffusion 0.1
     laminar_delta_noxsph  the same without XSPH (the least height lost at H/dx = 4 in
                   benchmarks.wave_height_decay, RESULTS session 12)
     cubic         the cubic spline instead of Wendland (alpha = 0.01)
-    h141          h = 1.41 dx (coef_h = 1.0) instead of 1.7 dx (alpha = 0.01)
+    h141          h = 1.41 dx (coef_h = 1.0) instead of 1.98 dx (alpha = 0.01)
+    h170          h = 1.70 dx (coef_h = 1.2, the default before session 13; alpha = 0.01)
 Each run is one process (run them side by side with OMP_NUM_THREADS=1 each)."""
 from __future__ import annotations
 
@@ -46,6 +49,7 @@ CANDIDATES: dict[str, list[str]] = {
                              "physics.xsph=0"],
     "cubic": ['physics.kernel="cubic"'],
     "h141": ["resolution.coef_h=1.0"],
+    "h170": ["resolution.coef_h=1.2"],
 }
 
 
@@ -57,7 +61,7 @@ def flume_case(candidate: str, paddle: str, h_over_dx: float):
     dx = H / h_over_dx
     overrides = [f"resolution.dx={dx}", f'wavemaker.type="{paddle}"', f"tank.length={length}",
                  f"water[0].width={length}", "output.progress=false", "output.snapshot_every=1.0",
-                 "resolution.coef_h=1.2", "physics.alpha=0.01"]
+                 "physics.alpha=0.01"]
     for o in CANDIDATES[candidate]:
         overrides.append(f"physics.alpha={0.01 * dx / (H / 4):.6g}" if o == "ALPHA_SCALED" else o)
     from sphflume.waves import group_speed
@@ -92,6 +96,7 @@ def heights(path: Path) -> dict:
     with h5py.File(path) as f:
         meta = json.loads(f.attrs["benchmark"])
         ramp, target = float(f.attrs["ramp_time"]), float(f.attrs["wave_height"])
+        meta["h_over_dx_kernel"] = float(f.attrs["h"]) / float(f.attrs["dx"])
         cg = group_speed(float(f.attrs["wave_period"]), float(f.attrs["still_water_level"]))
         rows = {}
         for n in DISTANCES:
@@ -109,9 +114,9 @@ def report() -> None:
     if not runs:
         print(f"no runs in {OUT}; start one with: python -m benchmarks.wave_height_study run ...")
         return
-    print("| candidate | paddle | H/dx | fluid N | " + " | ".join(f"H/target at {n} L" for n in DISTANCES)
+    print("| candidate | paddle | H/dx | h/dx | fluid N | " + " | ".join(f"H/target at {n} L" for n in DISTANCES)
           + " | worst error 1-4 L | first harmonic 1-4 L | wall [s] | wall per simulated s |")
-    print("|---|---|---|---|" + "---|" * len(DISTANCES) + "---|---|---|---|")
+    print("|---|---|---|---|---|" + "---|" * len(DISTANCES) + "---|---|---|---|")
     for p in runs:
         try:
             m = heights(p)
@@ -119,7 +124,7 @@ def report() -> None:
             print(f"| {p.stem}: incomplete |")
             continue
         hs = [m["heights"][n][0] for n in DISTANCES]
-        print(f"| {m['candidate']} | {m['paddle']} | {m['h_over_dx']:g} | {m['n_fluid']:,} | "
+        print(f"| {m['candidate']} | {m['paddle']} | {m['h_over_dx']:g} | {m['h_over_dx_kernel']:.2f} | {m['n_fluid']:,} | "
               + " | ".join(f"{h:.3f}" for h in hs)
               + f" | {max(abs(h - 1) for h in hs):.1%} | "
               + " / ".join(f"{m['heights'][n][1]:.3f}" for n in DISTANCES)

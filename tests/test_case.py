@@ -45,14 +45,19 @@ def test_water_outside_tank():
 
 def test_defaults():
     # SPHysics's settings (XSPH 0.5, Shepard every 30, CFL 0.2, k = 20 as in the paper), except
-    # h = 1.2 sqrt(2) dx: SPHysics's 0.92 does not hold still water with Wendland (a warning)
+    # h = 1.4 sqrt(2) dx: SPHysics's 0.92, and 1.1-1.35 with little viscosity, let the Wendland
+    # start lattice rearrange in still water (benchmarks.smoothing_length; a warning)
     case = case_from_dict(base_case_dict())
     assert case.physics.kernel == "wendland" and case.physics.xsph == 0.5
     assert case.physics.shepard_every == 30 and case.time.cfl == 0.2 and case.boundary.k_perp == 20
-    assert case.h == pytest.approx(1.2 * 2 ** 0.5 * 0.02)
+    assert case.h == pytest.approx(1.4 * 2 ** 0.5 * 0.02)
     assert not any("coef_h" in w for w in case.warnings)
     low = case_from_dict(base_case_dict(resolution={"dx": 0.02, "coef_h": 0.92}))
     assert any(w.startswith("resolution.coef_h: 0.92") for w in low.warnings), low.warnings
+    band = case_from_dict(base_case_dict(resolution={"dx": 0.02, "coef_h": 1.2}, physics={"alpha": 0.01}))
+    assert any(w.startswith("resolution.coef_h: 1.2") for w in band.warnings), band.warnings
+    damped = case_from_dict(base_case_dict(resolution={"dx": 0.02, "coef_h": 1.2}, physics={"alpha": 0.3}))
+    assert not any("coef_h" in w for w in damped.warnings), damped.warnings
     assert case.c0 == pytest.approx(10 * (9.81 * 1.0) ** 0.5)
 
 

@@ -29,22 +29,22 @@ def paper_numerics() -> list[str]:
             f"resolution.coef_h={paper.resolution.coef_h}"]
 
 
-def run_still_water(model: str, extra: tuple[str, ...] = ()):
+def run_still_water(model: str, extra: tuple[str, ...] = (), dx: float = DX):
     # "repulsive": Monaghan-Kos walls, ghost pressures interpolated (the default);
     # "repulsive_extrapolated": with boundary.ghost_pressure = "extrapolated";
     # "paper": the paper case's numerics (paper_numerics)
     if model == "paper":
         over = paper_numerics()
     elif model == "wave_alpha":
-        over = ['boundary.model="dbc"', f"physics.alpha={WAVE_CASE_ALPHA}"]
+        over = ['boundary.model="dbc"', f"physics.alpha={WAVE_CASE_ALPHA}", f"resolution.coef_h={WAVE_CASE_COEF_H}"]
     else:
         over = [f'boundary.model="{model.split("_")[0]}"']
     if model.endswith("_extrapolated"):
         over.append('boundary.ghost_pressure="extrapolated"')
-    case = load_case(ROOT / "cases" / "still_water.toml", over + list(extra))
+    case = load_case(ROOT / "cases" / "still_water.toml", over + list(extra) + [f"resolution.dx={dx}"])
     sim = Simulation(build_scene(case))
     peak = 0.0
-    layers = (np.arange(int(H / DX)) + 0.5) * DX
+    layers = (np.arange(int(round(H / dx))) + 0.5) * dx
     samples = []
     while sim.t < 2.0:
         rep = sim.advance(min(sim.t + 0.02, 2.0))
@@ -54,7 +54,7 @@ def run_still_water(model: str, extra: tuple[str, ...] = ()):
         if sim.t >= MEAN_FROM - 1e-9:
             fs = sim.fluid_state()
             samples.append(layer_pressure_errors(fs[:, L.FZ], sim.eos(fs[:, L.FRHO])[0], layers[:-3], H,
-                                                 case.physics.rho0, G, DX))
+                                                 case.physics.rho0, G, dx))
     f = sim.fluid_state()
     # the layers' pressure errors averaged over the last half second: the column rings
     # acoustically (period 4H/c0 ~ 0.13 s), and a single instant's worst layer swings between
@@ -73,23 +73,18 @@ def run_still_water(model: str, extra: tuple[str, ...] = ()):
 # and checked against the brute-force rates and for action = reaction instead.
 MODELS = ["dbc", "repulsive"]
 # The paper's numerics (cases/floating_breakwater_paper.toml: Monaghan-Kos walls with their
-# ghosts, laminar viscosity nu = 1e-6, XSPH 0.5, Shepard every 30, h = 1.7 dx) keep the
-# layers hydrostatic (measured 2.4%) but not the water still: with almost no viscosity
-# nothing damps the start lattice's rearrangement in the deep, compressed water, and the
-# peak speed grows to 0.04 sqrt(gH) by 0.6 s and stays there (measured 5.2% over 2 s;
-# DBC with the same viscosity 5.4%). At h = 1.41 dx (coef_h = 1.0) the same numerics hold
-# it (2.5%, peak 0.92%; DBC 2.9%, 0.96%; RESULTS session 12): a strict xfail until the
-# case's h is changed, which waits for its waves-and-body check.
-# "wave_alpha": DBC at the artificial viscosity of every wave and body case (alpha = 0.01,
-# read from cases/floating_breakwater.toml) instead of still_water.toml's SPHysics-like 0.1:
-# the same story, peak 4.8% at h = 1.7 dx (the default coef_h = 1.2; Monaghan-Kos walls
-# 3.6%), 0.54% at h = 1.41 dx (both walls; RESULTS session 12). Strict xfail until the
-# default h changes.
-WAVE_CASE_ALPHA = load_case(ROOT / "cases" / "floating_breakwater.toml").physics.alpha
-WAVE_PEAK_XFAIL = pytest.mark.xfail(strict=True, reason="alpha = 0.01 at h = 1.7 dx: peak speed measured "
-                                                        "4.8% of sqrt(gH) (bound 2%)")
-PAPER_PEAK_XFAIL = pytest.mark.xfail(strict=True, reason="the paper's numerics at h = 1.7 dx: peak speed "
-                                                         "measured 5.2% of sqrt(gH) (bound 2%)")
+# ghosts, laminar viscosity nu = 1e-6, XSPH 0.5, Shepard every 30) and "wave_alpha" (DBC at
+# the artificial viscosity of every wave and body case, alpha = 0.01, read from
+# cases/floating_breakwater.toml, instead of still_water.toml's SPHysics-like 0.1) are
+# weakly damped: whether the square start lattice stays put then depends on h. At the
+# default h = 1.98 dx (coef_h = 1.4) both hold it (peak 0.55% / 0.72% of sqrt(gH); at
+# dx = 0.01 0.44% for wave_alpha); at h = 1.56-1.70 dx (coef_h 1.1-1.2, the default until
+# session 13) the lattice rearranges (peak 2.6-5.2%), and with laminar viscosity also at
+# 1.84-1.91 dx (benchmarks.smoothing_length --wave-alpha / --paper-numerics, RESULTS
+# session 13). Both read h from their case files, so this test follows them.
+WAVE_CASE = load_case(ROOT / "cases" / "floating_breakwater.toml")
+WAVE_CASE_ALPHA = WAVE_CASE.physics.alpha
+WAVE_CASE_COEF_H = WAVE_CASE.resolution.coef_h
 
 
 @pytest.fixture(scope="module")
@@ -115,8 +110,7 @@ def test_hydrostatic_pressure(still_runs, model):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS + [pytest.param("paper", marks=PAPER_PEAK_XFAIL),
-                                            pytest.param("wave_alpha", marks=WAVE_PEAK_XFAIL)])
+@pytest.mark.parametrize("model", MODELS + ["paper", "wave_alpha"])
 def test_peak_speed_small(still_runs, model):
     # peak speed over the 2 s under 2% of sqrt(gH) (the issue's criterion)
     r = still_runs(model)

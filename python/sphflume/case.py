@@ -119,9 +119,11 @@ def lattice_count(length: float, dx: float) -> int:
 @dataclass(kw_only=True)
 class Resolution:
     dx: float = _spec(dataclasses.MISSING, float, "initial particle spacing [m]", gt=0.0)
-    # 1.2 (h = 1.7 dx): holds still water on the square start lattice with Wendland and cubic;
-    # SPHysics's 0.92 (h = 1.3 dx) does not with Wendland (python -m benchmarks.smoothing_length)
-    coef_h: float = _spec(1.2, float, "h = coef_h * sqrt(2) * dx", gt=0.5, le=2.0)
+    # 1.4 (h = 1.98 dx): with the Wendland kernel the square start lattice holds still at the
+    # wave cases' alpha = 0.01 and with laminar viscosity, both wall models, dx = 0.02 and 0.01;
+    # 1.1-1.2 (and 1.3-1.35 with laminar viscosity) let it rearrange (peak speed 2-5% of sqrt(gH)),
+    # as does SPHysics's 0.92 (python -m benchmarks.smoothing_length --wave-alpha / --paper-numerics)
+    coef_h: float = _spec(1.4, float, "h = coef_h * sqrt(2) * dx", gt=0.5, le=2.0)
 
 
 @dataclass(kw_only=True)
@@ -436,11 +438,14 @@ class Case:
                                  "speed 2.0-2.9% of sqrt(gH) and worst layer pressure 3-5% off hydrostatic, "
                                  "against 0.3-1.1% and 2.5-2.9% with Wendland); \"wendland\" or \"cubic\" are "
                                  "the validated kernels")
-        if ph.kernel == "wendland" and self.resolution.coef_h < 1.0:
-            self.warnings.append(f"resolution.coef_h: {self.resolution.coef_h:g} (h = "
-                                 f"{self.resolution.coef_h * math.sqrt(2):.2f} dx) is below 1.0; with the Wendland "
-                                 "kernel the square start lattice goes unstable at h = 1.3 dx (still water 1 m deep: "
-                                 "peak speed 5.3% of sqrt(gH) in 2 s); 1.0-1.2 hold it (the default is 1.2)")
+        coef_h = self.resolution.coef_h
+        weakly_damped = ph.viscosity == "laminar" or ph.alpha < 0.05
+        if ph.kernel == "wendland" and (coef_h < 1.0 or (weakly_damped and 1.02 < coef_h < 1.38)):
+            self.warnings.append(f"resolution.coef_h: {coef_h:g} (h = {coef_h * math.sqrt(2):.2f} dx) lets the "
+                                 "square start lattice rearrange with the Wendland kernel"
+                                 + (" at this little viscosity" if coef_h >= 1.0 else "")
+                                 + " (still water 1 m deep, 2 s: peak speed 2-5% of sqrt(gH) at coef_h 0.92 and "
+                                 "1.1-1.35); 1.4 (the default) holds it with artificial and laminar viscosity")
         if (self.boundary.model == "repulsive" and self.bodies and self.wavemaker.type != "none"
                 and not (self.boundary.pressure_ghosts and self.boundary.ghost_pressure == "interpolated")):
             self.warnings.append("boundary.model: a floating body with Monaghan-Kos walls drifts down in waves "
