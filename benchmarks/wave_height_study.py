@@ -11,6 +11,7 @@ end of the run (three periods later at 4 L).
     python -m benchmarks.wave_height_study run --candidate base --paddle piston --H-over-dx 8
     python -m benchmarks.wave_height_study report      # tables of every run in benchmarks/out/waves/
     python -m benchmarks.wave_height_study plot        # height error at 3 L against wall time
+    python -m benchmarks.wave_height_study waves RUN.h5  # each wave's height at each gauge
 
 Candidates (chosen from physics, not fitted to the target; the comparison decides):
     base          artificial viscosity alpha = 0.01 (the wave cases' setting), Wendland, h = 1.98 dx
@@ -133,6 +134,26 @@ def report() -> None:
           "is the issue's criterion)")
 
 
+def wave_by_wave(path: Path) -> None:
+    """Zero-up-crossing height of every wave at each gauge, from the ramped front's arrival
+    (at the linear group speed) on: does a gauge's height settle, or keep falling?"""
+    from sphflume.waves import group_speed
+    with h5py.File(path) as f:
+        ramp, target = float(f.attrs["ramp_time"]), float(f.attrs["wave_height"])
+        period = float(f.attrs["wave_period"])
+        cg = group_speed(period, float(f.attrs["still_water_level"]))
+        print(f"{path.name}: H / target of each wave (zero up-crossing start time [s]: height); "
+              "* = inside the report's window")
+        for n in DISTANCES:
+            g = f["gauges"][f"L{n}"]
+            t, eta, x = g["time"][:], g["eta"][:], float(g.attrs["x"])
+            lo = ramp + x / cg + period
+            up = np.flatnonzero((eta[:-1] < 0) & (eta[1:] >= 0))
+            cells = [f"{t[a]:.2f}{'*' if t[a] >= lo else ''}: {(eta[a:b].max() - eta[a:b].min()) / target:.3f}"
+                     for a, b in zip(up[:-1], up[1:]) if t[a] >= ramp + x / cg - period]
+            print(f"  {n} L: " + ", ".join(cells))
+
+
 def plot() -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -170,11 +191,15 @@ def main() -> None:
     r.add_argument("--H-over-dx", dest="h_over_dx", type=float, default=8.0)
     sub.add_parser("report", help="tabulate the runs in benchmarks/out/waves")
     sub.add_parser("plot", help="height error at 3 L against wall time")
+    w = sub.add_parser("waves", help="each wave's height at each gauge of one run")
+    w.add_argument("run_file", type=Path)
     args = ap.parse_args()
     if args.what == "run":
         run(args.candidate, args.paddle, args.h_over_dx)
     elif args.what == "report":
         report()
+    elif args.what == "waves":
+        wave_by_wave(args.run_file)
     else:
         plot()
 
