@@ -2,8 +2,10 @@
 water (cases/still_water.toml, DBC, alpha = 0.1), 2 s, for each kernel and coef_h
 (h = coef_h * sqrt(2) * dx). Reports the peak speed over the run against the
 still-water test's 2% of sqrt(gH) and the worst layer pressure error against its 3%
-(below the top three layers). The table behind the default `resolution.coef_h` and the
-validator's warning for smaller values.
+(below the top three layers) at the end of the run — a single instant, which the column's
+acoustic ringing moves by several per cent; --as-tested, --wave-alpha and --paper-numerics
+average the layers over 1.5-2 s as the test does. The tables behind the default
+`resolution.coef_h` and the validator's warnings.
 
     python -m benchmarks.smoothing_length [--dx 0.02] [--coef-h 0.92 1.0 1.1 1.2 1.4]
         [--kernels wendland cubic] [--set physics.alpha=0.01 ...]
@@ -12,6 +14,8 @@ validator's warning for smaller values.
         Monaghan-Kos walls, laminar viscosity, XSPH, Shepard; and with DBC walls), as
         tests/test_still_water.py measures it (layer errors averaged over 1.5-2 s)
     python -m benchmarks.smoothing_length --wave-alpha [--coef-h 1.0 1.2] [--dx 0.02]
+    python -m benchmarks.smoothing_length --as-tested [--coef-h 1.2 1.4]
+        cases/still_water.toml itself (alpha = 0.1), both wall models, as the test measures it
         the same at the wave and body cases' alpha = 0.01, both wall models
     python -m benchmarks.smoothing_length --moments
         the compiled kernels' lattice sums instead (no run): sum V W (partition of unity,
@@ -56,12 +60,15 @@ def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0, extra
 
 def rows_as_tested(coef_hs: list[float], numerics: str, dx: float = 0.02) -> None:
     """numerics "paper": the paper case's (Monaghan-Kos walls as in its file, and DBC);
-    "wave_alpha": still_water.toml at the wave cases' alpha = 0.01, both wall models."""
+    "wave_alpha": still_water.toml at the wave cases' alpha = 0.01, both wall models;
+    "case": still_water.toml as it is (alpha = 0.1), both wall models."""
     import sys
     sys.path.insert(0, str(ROOT / "tests"))
     from test_still_water import WAVE_CASE_ALPHA, run_still_water
     if numerics == "paper":
         rows = (("Monaghan-Kos (the paper case's)", "paper", ()), ("DBC", "paper", ('boundary.model="dbc"',)))
+    elif numerics == "case":
+        rows = (("DBC", "dbc", ()), ("Monaghan-Kos", "repulsive", ()))
     else:
         alpha = (f"physics.alpha={WAVE_CASE_ALPHA}",)
         rows = (("DBC", "dbc", alpha), ("Monaghan-Kos", "repulsive", alpha))
@@ -104,11 +111,15 @@ def main() -> None:
     ap.add_argument("--moments", action="store_true", help="print the kernels' lattice sums and stop")
     ap.add_argument("--paper-numerics", action="store_true", help="the paper case's numerics, both wall models")
     ap.add_argument("--wave-alpha", action="store_true", help="the wave cases' alpha = 0.01, both wall models")
+    ap.add_argument("--as-tested", action="store_true",
+                    help="cases/still_water.toml as tests/test_still_water.py runs it (layer errors averaged "
+                         "over 1.5-2 s), both wall models")
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.FIELD=VALUE",
                     help="a case override for the kernel rows, e.g. physics.alpha=0.01 (repeatable)")
     args = ap.parse_args()
-    if args.paper_numerics or args.wave_alpha:
-        rows_as_tested(args.coef_h, "paper" if args.paper_numerics else "wave_alpha", args.dx)
+    if args.paper_numerics or args.wave_alpha or args.as_tested:
+        rows_as_tested(args.coef_h, "paper" if args.paper_numerics else "wave_alpha" if args.wave_alpha else "case",
+                       args.dx)
         return
     if args.moments:
         lattice_moments(args.coef_h)
