@@ -124,7 +124,7 @@ def main() -> None:
     if args.moments:
         lattice_moments(args.coef_h)
         return
-    print(f"still water 1 m deep, dx = {args.dx:g}, DBC, 2 s, cases/still_water.toml (alpha = 0.1) with "
+    print(f"still water 1 m deep, dx = {args.dx:g}, 2 s, cases/still_water.toml (DBC, alpha = 0.1) with "
           f"{' '.join(args.set) or 'no overrides'}; bounds: peak < 0.02 sqrt(gH), worst layer < 0.03")
     print("| kernel | coef_h | h/dx | peak speed / sqrt(gH) | worst layer error | holds | wall [s] |")
     print("|---|---|---|---|---|---|---|")
