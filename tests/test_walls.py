@@ -13,8 +13,9 @@ def probe_force_along_floor(offsets_x, psi, spacing=0.5):
     """Acceleration (minus gravity) of lone fluid particles at height psi above the
     floor's wall line, at several x; other fluid is removed so only the wall acts.
     The paper's force (range 2h, no pressure ghosts)."""
-    case = make_case(tank={"length": 4.0, "height": 0.5},
-                     water=[{"x": 0.0, "z": 0.0, "width": 4.0, "height": 0.4}],
+    length = max(4.0, float(np.max(offsets_x)) + 0.5)   # the probes stay 0.5 m from the far corner
+    case = make_case(tank={"length": length, "height": 0.5},
+                     water=[{"x": 0.0, "z": 0.0, "width": length, "height": 0.4}],
                      boundary={"model": "repulsive", "spacing": spacing, "pressure_ghosts": False})
     scene = build_scene(case)
     floor = scene.boundary[np.isclose(scene.boundary[:, L.BNZ], 1.0)]
@@ -31,7 +32,7 @@ def probe_force_along_floor(offsets_x, psi, spacing=0.5):
 
 
 def test_force_constant_while_sliding_parallel_to_wall():
-    # Probes 10 h apart (no mutual interaction) scan one wall spacing, away from the corners.
+    # Probes 5 h apart (beyond the 2h reach: no mutual interaction) scan one wall spacing, away from the corners.
     case = make_case()
     db = 0.5 * case.resolution.dx
     xs = 0.5 + np.linspace(0.0, 1.0, 21) * db + np.arange(21) * 5 * case.h
