@@ -79,7 +79,7 @@ MODELS = ["dbc", "repulsive"]
 # weakly damped: whether the square start lattice stays put then depends on h. At the
 # default h = 1.98 dx (coef_h = 1.4) both hold it (peak 0.55% / 0.72% of sqrt(gH); at
 # dx = 0.01 0.44% for wave_alpha); at h = 1.56-1.70 dx (coef_h 1.1-1.2, the default until
-# session 13) the lattice rearranges (peak 2.6-5.2%), and with laminar viscosity also at
+# session 13) the lattice rearranges (peak 2.4-5.4%), and with laminar viscosity also at
 # 1.84-1.91 dx (benchmarks.smoothing_length --wave-alpha / --paper-numerics, RESULTS
 # session 13). Both read h from their case files, so this test follows them.
 WAVE_CASE = load_case(ROOT / "cases" / "floating_breakwater.toml")
