@@ -58,6 +58,11 @@ def test_defaults():
     assert any(w.startswith("resolution.coef_h: 1.2") for w in band.warnings), band.warnings
     damped = case_from_dict(base_case_dict(resolution={"dx": 0.02, "coef_h": 1.2}, physics={"alpha": 0.3}))
     assert not any("coef_h" in w for w in damped.warnings), damped.warnings
+    # the cubic spline does not hold still water at small viscosity at either h (a warning)
+    cubic = case_from_dict(base_case_dict(physics={"kernel": "cubic", "alpha": 0.01}))
+    assert any(w.startswith("physics.kernel: with the cubic spline") for w in cubic.warnings), cubic.warnings
+    cubic_damped = case_from_dict(base_case_dict(physics={"kernel": "cubic", "alpha": 0.1}))
+    assert not any(w.startswith("physics.kernel") for w in cubic_damped.warnings), cubic_damped.warnings
     assert case.c0 == pytest.approx(10 * (9.81 * 1.0) ** 0.5)
 
 

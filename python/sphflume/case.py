@@ -446,6 +446,10 @@ class Case:
                                  + (" at this little viscosity" if coef_h >= 1.0 else "")
                                  + " (still water 1 m deep, 2 s: peak speed 2-5% of sqrt(gH) at coef_h 0.92 and "
                                  "1.1-1.35); 1.4 (the default) holds it with artificial and laminar viscosity")
+        if ph.kernel == "cubic" and weakly_damped:
+            self.warnings.append("physics.kernel: with the cubic spline and this little viscosity the square start "
+                                 "lattice rearranges in still water (1 m deep, 2 s, alpha = 0.01: peak speed 7.8% / "
+                                 "5.5% of sqrt(gH) at h = 1.70 / 1.98 dx; Wendland at 1.98 dx: 0.7%)")
         if (self.boundary.model == "repulsive" and self.bodies and self.wavemaker.type != "none"
                 and not (self.boundary.pressure_ghosts and self.boundary.ghost_pressure == "interpolated")):
             self.warnings.append("boundary.model: a floating body with Monaghan-Kos walls drifts down in waves "
