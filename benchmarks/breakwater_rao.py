@@ -1,7 +1,8 @@
 """The floating breakwater's heave RAO against resolution and time scheme (issues 11, 13).
 
     python -m benchmarks.breakwater_rao [--dx 0.02 0.01] [--scheme symplectic verlet]
-        [--t-end 9] [--jobs 2] [--threads N] [--no-companion DX ...] [--report]
+        [--t-end 9] [--jobs 2] [--threads N] [--no-companion DX ...] [--standalone DX ...]
+        [--report]
 
 Runs `cases/floating_breakwater.toml` (the body run) and, unless its dx is listed after
 --no-companion, its companion without the body, for every dx and scheme, as separate
@@ -11,11 +12,15 @@ a completed run is read, not rerun, and an interrupted one (Ctrl-C, SIGTERM) is 
 from its checkpoint. t_end = 9 s covers the heave window (it ends at 8.83 s, when the
 body's reflection can be back from the flap). Then the table of `benchmarks.floating_body
 breakwater` for every run, and the change of the RAO between successive resolutions of
-each scheme (the convergence the issue asks for: <= 5% from 0.01 to 0.005)."""
+each scheme (the convergence the issue asks for: <= 5% from 0.01 to 0.005). A dx listed
+after --standalone runs through the compiled solver instead (`sphflume prepare`, then
+`sphflume solve`, resumed with `solve --resume`), the way to make a long run: the same
+Fortran, no Python in the step loop, and checkpoints every 60 wall seconds."""
 from __future__ import annotations
 
 import argparse
 import os
+import shlex
 import subprocess
 import sys
 import time
@@ -37,9 +42,11 @@ def completed(path: Path) -> bool:
         return False
     try:
         with h5py.File(path, "r", locking=False) as f:
-            return f.attrs.get("status") == "completed"
+            status = f.attrs.get("status")
     except OSError:
         return False
+    # the standalone solver writes fixed-length strings, which h5py gives as bytes
+    return (status.decode() if isinstance(status, bytes) else status) == "completed"
 
 
 def companion_case() -> Path:
@@ -50,9 +57,18 @@ def companion_case() -> Path:
     return path
 
 
-def command(dx: float, scheme: str, t_end: float, incident: bool) -> list[str]:
+def command(dx: float, scheme: str, t_end: float, incident: bool, standalone: bool = False,
+            threads: int = 1) -> list[str]:
     out = run_path(dx, scheme, incident)
     case = companion_case() if incident else CASE
+    if standalone:
+        solve = [sys.executable, "-m", "sphflume", "solve", str(out), "--threads", str(threads)]
+        if out.exists() and Path(str(out) + ".checkpoint").exists():
+            return solve + ["--resume"]
+        prepare = [sys.executable, "-m", "sphflume", "prepare", str(case), "--dx", str(dx), "--t-end",
+                   str(t_end), "--set", f'time.scheme="{scheme}"', "-o", str(out), "--overwrite"]
+        # one process line per run: prepare, then solve the file it wrote
+        return ["sh", "-c", shlex.join(prepare) + " && " + shlex.join(solve)]
     cmd = [sys.executable, "-m", "sphflume", "run", str(case), "--dx", str(dx), "--t-end", str(t_end),
            "--set", f'time.scheme="{scheme}"', "-o", str(out), "--no-progress"]
     if out.exists() and Path(str(out) + ".checkpoint").exists():
@@ -62,7 +78,8 @@ def command(dx: float, scheme: str, t_end: float, incident: bool) -> list[str]:
     return cmd
 
 
-def run_all(jobs: list[tuple[float, str, bool]], t_end: float, parallel: int, threads: int | None) -> None:
+def run_all(jobs: list[tuple[float, str, bool]], t_end: float, parallel: int, threads: int | None,
+            standalone: tuple[float, ...] = ()) -> None:
     threads = threads or max(1, (os.cpu_count() or 1) // parallel)
     env = {**os.environ, "OMP_NUM_THREADS": str(threads)}
     todo = [j for j in sorted(jobs, key=lambda j: j[0]) if not completed(run_path(*j))]
@@ -71,7 +88,8 @@ def run_all(jobs: list[tuple[float, str, bool]], t_end: float, parallel: int, th
         while todo and len(running) < parallel:
             job = todo.pop(0)
             log = open(run_path(*job).with_suffix(".log"), "a")
-            p = subprocess.Popen(command(job[0], job[1], t_end, job[2]), env=env, cwd=ROOT, stdout=log,
+            p = subprocess.Popen(command(job[0], job[1], t_end, job[2], job[0] in standalone, threads),
+                                 env=env, cwd=ROOT, stdout=log,
                                  stderr=subprocess.STDOUT)
             running.append((p, job, time.perf_counter()))
             print(f"started {run_path(*job).name} ({threads} threads)", flush=True)
@@ -124,13 +142,15 @@ def main() -> None:
     ap.add_argument("--threads", type=int, help="OpenMP threads per run (default: cores // jobs)")
     ap.add_argument("--no-companion", type=float, nargs="*", default=[], metavar="DX",
                     help="resolutions whose companion run is left out (the split's incident wave only)")
+    ap.add_argument("--standalone", type=float, nargs="*", default=[], metavar="DX",
+                    help="resolutions run by the compiled solver (prepare + solve) instead of 'sphflume run'")
     ap.add_argument("--report", action="store_true", help="only the table of the runs already there")
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if not args.report:
         jobs = [(dx, s, inc) for s in args.scheme for dx in args.dx for inc in (False, True)
                 if not (inc and dx in args.no_companion)]
-        run_all(jobs, args.t_end, args.jobs, args.threads)
+        run_all(jobs, args.t_end, args.jobs, args.threads, tuple(args.standalone))
     report(args.dx, args.scheme)
 
 

@@ -58,21 +58,26 @@ def still_water(kernel: str, coef_h: float, dx: float, t_end: float = 2.0, extra
                 worst=float(np.max(np.abs(errs))), wall=time.perf_counter() - t0, failed=failed)
 
 
-def rows_as_tested(coef_hs: list[float], numerics: str, dx: float = 0.02) -> None:
+def rows_as_tested(coef_hs: list[float], numerics: str, dx: float = 0.02, extra: tuple[str, ...] = ()) -> None:
     """numerics "paper": the paper case's (Monaghan-Kos walls as in its file, and DBC);
-    "wave_alpha": still_water.toml at the wave cases' alpha = 0.01, both wall models;
-    "case": still_water.toml as it is (alpha = 0.1), both wall models."""
+    "wave_case": cases/floating_breakwater.toml's (the wave and body cases'), both wall models;
+    "wave_alpha": still_water.toml at alpha = 0.01 (the wave cases' until session 14), both walls;
+    "case": still_water.toml as it is (alpha = 0.1), both wall models. extra: overrides applied
+    to every row after the numerics'."""
     import sys
     sys.path.insert(0, str(ROOT / "tests"))
-    from test_still_water import WAVE_CASE_ALPHA, run_still_water
+    from test_still_water import case_numerics, run_still_water
     if numerics == "paper":
         rows = (("Monaghan-Kos (the paper case's)", "paper", ()), ("DBC", "paper", ('boundary.model="dbc"',)))
     elif numerics == "case":
         rows = (("DBC", "dbc", ()), ("Monaghan-Kos", "repulsive", ()))
+    elif numerics == "wave_case":
+        rows = (("DBC (the wave case's)", "wave_case", ()), ("Monaghan-Kos", "wave_case", ('boundary.model="repulsive"',)))
     else:
-        alpha = (f"physics.alpha={WAVE_CASE_ALPHA}",)
+        alpha = ("physics.alpha=0.01",)
         rows = (("DBC", "dbc", alpha), ("Monaghan-Kos", "repulsive", alpha))
-    print(f"still water 1 m deep, dx = {dx:g}, 2 s, {numerics} numerics; bounds: peak < 0.02 sqrt(gH), "
+    rows = tuple((w, m, e + tuple(extra)) for w, m, e in rows)
+    print(f"still water 1 m deep, dx = {dx:g}, 2 s, {numerics} numerics {' '.join(extra)}; bounds: peak < 0.02 sqrt(gH), "
           "worst layer (mean over 1.5-2 s) < 0.03")
     print("| walls | coef_h | h/dx | peak speed / sqrt(gH) | worst layer error | holds | wall [s] |")
     print("|---|---|---|---|---|---|---|")
@@ -110,16 +115,20 @@ def main() -> None:
     ap.add_argument("--kernels", nargs="+", default=["wendland", "cubic"])
     ap.add_argument("--moments", action="store_true", help="print the kernels' lattice sums and stop")
     ap.add_argument("--paper-numerics", action="store_true", help="the paper case's numerics, both wall models")
-    ap.add_argument("--wave-alpha", action="store_true", help="the wave cases' alpha = 0.01, both wall models")
+    ap.add_argument("--wave-alpha", action="store_true", help="alpha = 0.01 (the wave cases' until session 14), "
+                    "both wall models")
+    ap.add_argument("--wave-case", action="store_true",
+                    help="cases/floating_breakwater.toml's numerics (the wave and body cases'), both wall models")
     ap.add_argument("--as-tested", action="store_true",
                     help="cases/still_water.toml as tests/test_still_water.py runs it (layer errors averaged "
                          "over 1.5-2 s), both wall models")
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.FIELD=VALUE",
-                    help="a case override for the kernel rows, e.g. physics.alpha=0.01 (repeatable)")
+                    help="a case override for every row, e.g. physics.alpha=0.01 (repeatable)")
     args = ap.parse_args()
-    if args.paper_numerics or args.wave_alpha or args.as_tested:
-        rows_as_tested(args.coef_h, "paper" if args.paper_numerics else "wave_alpha" if args.wave_alpha else "case",
-                       args.dx)
+    if args.paper_numerics or args.wave_alpha or args.wave_case or args.as_tested:
+        numerics = ("paper" if args.paper_numerics else "wave_alpha" if args.wave_alpha
+                    else "wave_case" if args.wave_case else "case")
+        rows_as_tested(args.coef_h, numerics, args.dx, tuple(args.set))
         return
     if args.moments:
         lattice_moments(args.coef_h)

@@ -4,12 +4,21 @@ resolution, with the wall time per simulated second.
 
 The flume is the test flume's water (h = 0.15 m, T = 0.8 s, H = 0.03 m, L = 0.818 m,
 kh = 1.15) made long enough for four wavelengths plus a one-wavelength damping zone
-(4.1 m). Heights are zero-crossing means (and first harmonics) in the window from one
-period after the fully ramped wave reaches the gauge at the linear group speed to the
-end of the run (three periods later at 4 L).
+(4.1 m). Heights are zero-crossing means (and first harmonics) in each gauge's steady
+window: from the first wave after which first-order theory of the same ramped paddle
+motion (sphflume.waves.ramped_paddle_wave: each frequency with its own transfer function
+and wavenumber, so the train's front disperses) keeps every wave within 1% of the target
+height (steady_wave_time: 3.8 / 5.4 / 7.0 / 8.6 s at 1-4 L for the piston), to the end of
+the run, N_STEADY = 6 periods after the 4 L gauge's window opens (13.4 s; the damping
+zone's ~2.5% reflection, re-reflected by the paddle, is back at 4 L after ~15 s). Runs
+made before session 14 ended 4 periods after the linear group-speed arrival at 4 L (9.17
+s), inside the front's overshoot there (linear theory: 1.11 / 1.04 / 0.97 H for the last
+waves at 4 L); they are kept in benchmarks/out/waves/short/ behind the RESULTS tables of
+sessions 13-14 and the report skips them.
 
     python -m benchmarks.wave_height_study run --candidate base --paddle piston --H-over-dx 8
     python -m benchmarks.wave_height_study report      # tables of every run in benchmarks/out/waves/
+    python -m benchmarks.wave_height_study report --dir benchmarks/out/waves/short --window arrival
     python -m benchmarks.wave_height_study plot        # height error at 3 L against wall time
     python -m benchmarks.wave_height_study waves RUN.h5  # each wave's height at each gauge
 
@@ -22,6 +31,9 @@ Candidates (chosen from physics, not fitted to the target; the comparison decide
     laminar_delta laminar viscosity nu = 1e-6 (water) with delta-SPH density diffusion 0.1
     laminar_delta_noxsph  the same without XSPH (the least height lost at H/dx = 4 in
                   benchmarks.wave_height_decay, RESULTS session 12)
+    laminar_delta_nofilter / _c20 / _h212  laminar_delta_noxsph with one numerical parameter
+                  moved toward its converged limit: no Shepard filter (delta-SPH alone),
+                  c0 = 20 sqrt(gh) instead of 10, h = 2.12 dx (coef_h = 1.5)
     cubic         the cubic spline instead of Wendland (alpha = 0.01)
     h141          h = 1.41 dx (coef_h = 1.0) instead of 1.98 dx (alpha = 0.01)
     h170          h = 1.70 dx (coef_h = 1.2, the default before session 13; alpha = 0.01)
@@ -42,12 +54,26 @@ OUT = ROOT / "benchmarks" / "out" / "waves"
 H, T, DEPTH = 0.03, 0.8, 0.15
 DISTANCES = (1, 2, 3, 4)   # wavelengths from the paddle
 
+# every candidate starts from these, not from the case file's numerics, so that a run keeps
+# its meaning when the shipped cases' defaults change
+BASE_NUMERICS = ['physics.kernel="wendland"', 'physics.viscosity="artificial"', "physics.alpha=0.01",
+                 "physics.xsph=0.5", "physics.density_diffusion=0", "resolution.coef_h=1.4",
+                 "physics.shepard_every=30", 'physics.density_filter="shepard"']
 CANDIDATES: dict[str, list[str]] = {
     "base": [],
     "alpha_scaled": ["ALPHA_SCALED"],
     "laminar_delta": ['physics.viscosity="laminar"', "physics.nu=1e-6", "physics.density_diffusion=0.1"],
     "laminar_delta_noxsph": ['physics.viscosity="laminar"', "physics.nu=1e-6", "physics.density_diffusion=0.1",
                              "physics.xsph=0"],
+    # the same, each with one numerical parameter moved toward its converged limit (where does
+    # the loss over 4 L come from?): no periodic density filter (delta-SPH alone), twice the
+    # speed of sound (less compressible), h = 2.12 dx (more neighbours)
+    "laminar_delta_nofilter": ['physics.viscosity="laminar"', "physics.nu=1e-6", "physics.density_diffusion=0.1",
+                               "physics.xsph=0", "physics.shepard_every=0"],
+    "laminar_delta_c20": ['physics.viscosity="laminar"', "physics.nu=1e-6", "physics.density_diffusion=0.1",
+                          "physics.xsph=0", "physics.coef_sound=20"],
+    "laminar_delta_h212": ['physics.viscosity="laminar"', "physics.nu=1e-6", "physics.density_diffusion=0.1",
+                           "physics.xsph=0", "resolution.coef_h=1.5"],
     "cubic": ['physics.kernel="cubic"'],
     "h141": ["resolution.coef_h=1.0"],
     "h170": ["resolution.coef_h=1.2"],
@@ -62,15 +88,23 @@ def flume_case(candidate: str, paddle: str, h_over_dx: float):
     dx = H / h_over_dx
     overrides = [f"resolution.dx={dx}", f'wavemaker.type="{paddle}"', f"tank.length={length}",
                  f"water[0].width={length}", "output.progress=false", "output.snapshot_every=1.0",
-                 "physics.alpha=0.01"]
+                 *BASE_NUMERICS]
     for o in CANDIDATES[candidate]:
         overrides.append(f"physics.alpha={0.01 * dx / (H / 4):.6g}" if o == "ALPHA_SCALED" else o)
-    from sphflume.waves import group_speed
-    cg = group_speed(T, DEPTH)
-    t_end = 2 * T + max(DISTANCES) * L / cg + 4 * T
+    t_end = steady_from(paddle, max(DISTANCES) * L) + N_STEADY * T
     case = load_case(ROOT / "cases" / "test_flume.toml", overrides + [f"time.t_end={t_end:.3f}"])
     case.gauges[:] = [Gauge(name=f"L{n}", x=n * L) for n in DISTANCES]
     return case
+
+
+N_STEADY = 6          # periods of steady record at the farthest gauge
+RAMP_PERIODS = 2      # the test flume's wavemaker.ramp_periods
+
+
+def steady_from(paddle: str, x: float) -> float:
+    """When the first-order wave train has settled within 1% at x (theory, not the run)."""
+    from sphflume.waves import steady_wave_time
+    return steady_wave_time(x, H, T, DEPTH, RAMP_PERIODS * T, paddle)
 
 
 def run_file(candidate: str, paddle: str, h_over_dx: float) -> Path:
@@ -91,27 +125,36 @@ def run(candidate: str, paddle: str, h_over_dx: float) -> None:
     print(f"wrote {out}")
 
 
-def heights(path: Path) -> dict:
+def heights(path: Path, window: str = "steady") -> dict:
+    """window "steady": from steady_from (theory) to the end; "arrival": from one period after
+    the ramped wave's arrival at the linear group speed (the window of the runs before
+    session 14, kept to reproduce their tables)."""
     from sphflume.wave_analysis import harmonic_fit, zero_crossing_stats
     from sphflume.waves import group_speed
-    with h5py.File(path) as f:
+    with h5py.File(path, "r", locking=False) as f:
         meta = json.loads(f.attrs["benchmark"])
         ramp, target = float(f.attrs["ramp_time"]), float(f.attrs["wave_height"])
+        assert abs(ramp - RAMP_PERIODS * T) < 1e-9, ramp
         meta["h_over_dx_kernel"] = float(f.attrs["h"]) / float(f.attrs["dx"])
-        cg = group_speed(float(f.attrs["wave_period"]), float(f.attrs["still_water_level"]))
         rows = {}
         for n in DISTANCES:
             g = f["gauges"][f"L{n}"]
             t, eta, x = g["time"][:], g["eta"][:], float(g.attrs["x"])
-            s = t >= ramp + x / cg + T
-            rows[n] = (zero_crossing_stats(t[s], eta[s]).height / target, 2 * abs(harmonic_fit(t[s], eta[s], T)) / target)
+            if window == "steady":
+                s = t >= steady_from(meta["paddle"], x)
+            else:
+                s = t >= ramp + x / group_speed(T, DEPTH) + T
+            st = zero_crossing_stats(t[s], eta[s])
+            if window == "steady" and st.count < N_STEADY - 1:
+                raise KeyError(f"{path.name}: {st.count} steady waves at {n} L (the run is too short)")
+            rows[n] = (st.height / target, 2 * abs(harmonic_fit(t[s], eta[s], T)) / target)
     meta["heights"] = rows
     meta["wall_per_sim_s"] = meta["wall"] / meta["t_end"]
     return meta
 
 
-def report() -> None:
-    runs = sorted(OUT.glob("*_H*dx.h5"))
+def report(folder: Path = OUT, window: str = "steady") -> None:
+    runs = sorted(folder.glob("*_H*dx.h5"))
     if not runs:
         print(f"no runs in {OUT}; start one with: python -m benchmarks.wave_height_study run ...")
         return
@@ -120,9 +163,9 @@ def report() -> None:
     print("|---|---|---|---|---|" + "---|" * len(DISTANCES) + "---|---|---|---|")
     for p in runs:
         try:
-            m = heights(p)
-        except (KeyError, OSError):
-            print(f"| {p.stem}: incomplete |")
+            m = heights(p, window)
+        except (KeyError, OSError) as exc:
+            print(f"| {p.stem}: incomplete ({exc}) |")
             continue
         hs = [m["heights"][n][0] for n in DISTANCES]
         print(f"| {m['candidate']} | {m['paddle']} | {m['h_over_dx']:g} | {m['h_over_dx_kernel']:.2f} | {m['n_fluid']:,} | "
@@ -136,21 +179,33 @@ def report() -> None:
 
 def wave_by_wave(path: Path) -> None:
     """Zero-up-crossing height of every wave at each gauge, from the ramped front's arrival
-    (at the linear group speed) on: does a gauge's height settle, or keep falling?"""
-    from sphflume.waves import group_speed
-    with h5py.File(path) as f:
+    (at the linear group speed) on, beside first-order theory's height for the same wave
+    (ramped_paddle_wave, the wave that starts nearest in time): does a gauge's height
+    settle, or keep falling, and how much of the front is linear dispersion?"""
+    from sphflume.waves import group_speed, ramped_paddle_wave
+    with h5py.File(path, "r", locking=False) as f:
         ramp, target = float(f.attrs["ramp_time"]), float(f.attrs["wave_height"])
-        period = float(f.attrs["wave_period"])
-        cg = group_speed(period, float(f.attrs["still_water_level"]))
-        print(f"{path.name}: H / target of each wave (zero up-crossing start time [s]: height); "
-              "* = inside the report's window")
+        period, depth = float(f.attrs["wave_period"]), float(f.attrs["still_water_level"])
+        paddle = json.loads(f.attrs["benchmark"])["paddle"]
+        cg = group_speed(period, depth)
+        print(f"{path.name}: each wave's zero up-crossing start [s]: H / target (first-order theory's "
+              "H / target); * = inside the report's steady window")
         for n in DISTANCES:
             g = f["gauges"][f"L{n}"]
             t, eta, x = g["time"][:], g["eta"][:], float(g.attrs["x"])
-            lo = ramp + x / cg + period
+            lin = ramped_paddle_wave(x, t, target, period, depth, ramp, paddle)
+            lup = np.flatnonzero((lin[:-1] < 0) & (lin[1:] >= 0))
+            lh = {t[a]: (lin[a:b].max() - lin[a:b].min()) / target for a, b in zip(lup[:-1], lup[1:])}
+            lo = steady_from(paddle, x)
             up = np.flatnonzero((eta[:-1] < 0) & (eta[1:] >= 0))
-            cells = [f"{t[a]:.2f}{'*' if t[a] >= lo else ''}: {(eta[a:b].max() - eta[a:b].min()) / target:.3f}"
-                     for a, b in zip(up[:-1], up[1:]) if t[a] >= ramp + x / cg - period]
+            cells = []
+            for a, b in zip(up[:-1], up[1:]):
+                if t[a] < ramp + x / cg - period:
+                    continue
+                near = min(lh, key=lambda s: abs(s - t[a])) if lh else None
+                theory = f" ({lh[near]:.3f})" if near is not None and abs(near - t[a]) < 0.25 * period else ""
+                cells.append(f"{t[a]:.2f}{'*' if t[a] >= lo - 0.05 * period else ''}: "
+                             f"{(eta[a:b].max() - eta[a:b].min()) / target:.3f}{theory}")
             print(f"  {n} L: " + ", ".join(cells))
 
 
@@ -165,11 +220,11 @@ def plot() -> None:
             m = heights(p)
         except (KeyError, OSError):
             continue
-        series.setdefault((m["candidate"], m["paddle"]), []).append((m["wall"], abs(m["heights"][3][0] - 1),
-                                                                     m["h_over_dx"]))
-    for (cand, paddle), pts in sorted(series.items()):
+        key = (m["candidate"], m["paddle"], round(m["h_over_dx_kernel"], 2))
+        series.setdefault(key, []).append((m["wall"], abs(m["heights"][3][0] - 1), m["h_over_dx"]))
+    for (cand, paddle, h), pts in sorted(series.items()):
         pts.sort()
-        ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=f"{cand}, {paddle}")
+        ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=f"{cand}, {paddle}, h = {h:g} dx")
         for w, e, r in pts:
             ax.annotate(f"H/dx={r:g}", (w, 100 * e), fontsize=7)
     ax.set_xscale("log")
@@ -189,7 +244,11 @@ def main() -> None:
     r.add_argument("--candidate", choices=sorted(CANDIDATES), default="base")
     r.add_argument("--paddle", choices=("piston", "flap"), default="piston")
     r.add_argument("--H-over-dx", dest="h_over_dx", type=float, default=8.0)
-    sub.add_parser("report", help="tabulate the runs in benchmarks/out/waves")
+    rp = sub.add_parser("report", help="tabulate the runs in benchmarks/out/waves")
+    rp.add_argument("--dir", type=Path, default=OUT, help="folder of runs (default benchmarks/out/waves)")
+    rp.add_argument("--window", choices=("steady", "arrival"), default="steady",
+                    help="steady: from when first-order theory has settled (default); arrival: one period "
+                         "after the linear group-speed arrival (runs before session 14, in short/)")
     sub.add_parser("plot", help="height error at 3 L against wall time")
     w = sub.add_parser("waves", help="each wave's height at each gauge of one run")
     w.add_argument("run_file", type=Path)
@@ -197,7 +256,7 @@ def main() -> None:
     if args.what == "run":
         run(args.candidate, args.paddle, args.h_over_dx)
     elif args.what == "report":
-        report()
+        report(args.dir, args.window)
     elif args.what == "waves":
         wave_by_wave(args.run_file)
     else:

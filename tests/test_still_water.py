@@ -16,27 +16,27 @@ H, DX, G = 1.0, 0.02, 9.81
 MEAN_FROM = 1.5   # the layer pressures are averaged over 1.5-2 s (every 0.02 s)
 
 
-def paper_numerics() -> list[str]:
-    """The numerics of cases/floating_breakwater_paper.toml (the paper's: Monaghan-Kos
-    walls, laminar viscosity, XSPH, Shepard) as overrides, read from the case file, so
-    that this test follows the case."""
-    paper = load_case(ROOT / "cases" / "floating_breakwater_paper.toml")
-    ph, bd = paper.physics, paper.boundary
+def case_numerics(name: str) -> list[str]:
+    """The numerics of cases/NAME.toml (walls, kernel, viscosity, XSPH, delta-SPH, density
+    filter, h) as overrides, read from the case file, so that this test follows the case."""
+    case = load_case(ROOT / "cases" / f"{name}.toml")
+    ph, bd = case.physics, case.boundary
     return [f'boundary.model="{bd.model}"', f"boundary.k_perp={bd.k_perp}",
             f'physics.viscosity="{ph.viscosity}"', f"physics.nu={ph.nu}", f"physics.alpha={ph.alpha}",
-            f"physics.xsph={ph.xsph}", f"physics.shepard_every={ph.shepard_every}",
+            f"physics.xsph={ph.xsph}", f"physics.density_diffusion={ph.density_diffusion}",
+            f"physics.shepard_every={ph.shepard_every}",
             f'physics.density_filter="{ph.density_filter}"', f'physics.kernel="{ph.kernel}"',
-            f"resolution.coef_h={paper.resolution.coef_h}"]
+            f"resolution.coef_h={case.resolution.coef_h}"]
 
 
 def run_still_water(model: str, extra: tuple[str, ...] = (), dx: float = DX):
     # "repulsive": Monaghan-Kos walls, ghost pressures interpolated (the default);
     # "repulsive_extrapolated": with boundary.ghost_pressure = "extrapolated";
-    # "paper": the paper case's numerics (paper_numerics)
+    # "paper": the paper case's numerics; "wave_case": the breakwater case's (case_numerics)
     if model == "paper":
-        over = paper_numerics()
-    elif model == "wave_alpha":
-        over = ['boundary.model="dbc"', f"physics.alpha={WAVE_CASE_ALPHA}", f"resolution.coef_h={WAVE_CASE_COEF_H}"]
+        over = case_numerics("floating_breakwater_paper")
+    elif model == "wave_case":
+        over = case_numerics("floating_breakwater")
     else:
         over = [f'boundary.model="{model.split("_")[0]}"']
     if model.endswith("_extrapolated"):
@@ -73,18 +73,14 @@ def run_still_water(model: str, extra: tuple[str, ...] = (), dx: float = DX):
 # and checked against the brute-force rates and for action = reaction instead.
 MODELS = ["dbc", "repulsive"]
 # The paper's numerics (cases/floating_breakwater_paper.toml: Monaghan-Kos walls with their
-# ghosts, laminar viscosity nu = 1e-6, XSPH 0.5, Shepard every 30) and "wave_alpha" (DBC at
-# the artificial viscosity of every wave and body case, alpha = 0.01, read from
-# cases/floating_breakwater.toml, instead of still_water.toml's SPHysics-like 0.1) are
-# weakly damped: whether the square start lattice stays put then depends on h. At the
-# default h = 1.98 dx (coef_h = 1.4) both hold it (peak 0.55% / 0.72% of sqrt(gH); at
-# dx = 0.01 0.44% for wave_alpha); at h = 1.56-1.70 dx (coef_h 1.1-1.2, the default until
-# session 13) the lattice rearranges (peak 2.4-5.4%), and with laminar viscosity also at
-# 1.84-1.91 dx (benchmarks.smoothing_length --wave-alpha / --paper-numerics, RESULTS
-# session 13). Both read h from their case files, so this test follows them.
-WAVE_CASE = load_case(ROOT / "cases" / "floating_breakwater.toml")
-WAVE_CASE_ALPHA = WAVE_CASE.physics.alpha
-WAVE_CASE_COEF_H = WAVE_CASE.resolution.coef_h
+# ghosts, laminar viscosity nu = 1e-6, XSPH 0.5, Shepard every 30) and "wave_case" (the
+# numerics of every wave and body case, read from cases/floating_breakwater.toml, instead
+# of still_water.toml's SPHysics-like alpha = 0.1) are weakly damped: whether the square
+# start lattice stays put then depends on h. At the default h = 1.98 dx (coef_h = 1.4) both
+# hold it; at h = 1.56-1.70 dx (coef_h 1.1-1.2, the default until session 13) the lattice
+# rearranges (peak 2.4-5.4% of sqrt(gH)), and with laminar viscosity also at 1.84-1.91 dx
+# (benchmarks.smoothing_length --wave-alpha / --paper-numerics / --wave-case, RESULTS
+# sessions 13-14). Both read their numerics from their case files, so this test follows them.
 
 
 @pytest.fixture(scope="module")
@@ -99,7 +95,7 @@ def still_runs():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS + ["paper", "wave_alpha"])
+@pytest.mark.parametrize("model", MODELS + ["paper", "wave_case"])
 def test_hydrostatic_pressure(still_runs, model):
     # 3% of rho0 g d, per layer, below the top three layers (the issue's criterion), for the
     # layer pressures averaged over 1.5-2 s; measured 2.7% (dbc), 2.4% (repulsive,
@@ -110,7 +106,7 @@ def test_hydrostatic_pressure(still_runs, model):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("model", MODELS + ["paper", "wave_alpha"])
+@pytest.mark.parametrize("model", MODELS + ["paper", "wave_case"])
 def test_peak_speed_small(still_runs, model):
     # peak speed over the 2 s under 2% of sqrt(gH) (the issue's criterion)
     r = still_runs(model)

@@ -71,3 +71,33 @@ def test_group_speed_limits():
     from sphflume.waves import group_speed, phase_speed
     assert group_speed(200.0, 0.1) == pytest.approx(math.sqrt(9.81 * 0.1), rel=1e-3)
     assert group_speed(0.8, 50.0) == pytest.approx(0.5 * phase_speed(0.8, 50.0), rel=1e-9)
+
+
+@pytest.mark.parametrize("paddle", ["piston", "flap"])
+def test_ramped_wave_train_settles_to_the_steady_solution(paddle):
+    # Fourier synthesis of the ramped paddle's wave train against the closed-form steady
+    # first-order wave (paddle_wave, an independent formula): once the train has settled the
+    # two agree within 0.5% of H (the synthesis samples the paddle every T/64 and
+    # interpolates in time: ~0.15% measured); the fastest linear waves travel at sqrt(gh),
+    # so nothing reaches x before x / sqrt(gh) (bound 0.1% of H, the ramp's spectral tail).
+    import numpy as np
+    from sphflume.waves import paddle_wave, ramped_paddle_wave, steady_wave_time
+    H, T, h, ramp = 0.03, 0.8, 0.15, 1.6
+    L = wavelength(T, h)
+    x = 3 * L
+    t_steady = steady_wave_time(x, H, T, h, ramp, paddle)
+    t = np.linspace(t_steady + 2 * T, t_steady + 8 * T, 1500)
+    diff = ramped_paddle_wave(x, t, H, T, h, ramp, paddle) - paddle_wave(x, t, H, T, h, ramp)
+    assert np.abs(diff).max() < 0.005 * H
+    early = np.linspace(0.0, 0.9 * x / math.sqrt(G * h), 400)
+    assert np.abs(ramped_paddle_wave(x, early, H, T, h, ramp, paddle)).max() < 1e-3 * H
+
+
+def test_steady_wave_time_grows_with_distance_past_the_group_arrival():
+    # the front disperses: the train settles later than its group-speed arrival, the more so
+    # the farther it has run
+    from sphflume.waves import group_speed, steady_wave_time
+    H, T, h, ramp = 0.03, 0.8, 0.15, 1.6
+    L = wavelength(T, h)
+    lag = [steady_wave_time(n * L, H, T, h, ramp) - (ramp + n * L / group_speed(T, h)) for n in (1, 2, 4)]
+    assert 0 < lag[0] < lag[1] < lag[2]

@@ -111,6 +111,65 @@ def paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_ti
     return 0.5 * height * ramp * np.cos(w * t - k * x)
 
 
+def ramped_paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_time: float,
+                       paddle: str = "piston", hinge_depth_ratio: float = 0.0, g: float = G):
+    """First-order surface elevation at distance x from a paddle started from rest with
+    the ramp of fortran/paddle.f90, X(t) = ramp(t) (S/2) sin(w t), ramp = (1 - cos(pi t /
+    t_ramp)) / 2: each frequency of the paddle's velocity goes through its own transfer
+    function (H/S)(k h) / w with its own wavenumber, e^{-i k x} (the propagating mode; the
+    local modes have decayed a wavelength out), so the wave train's front disperses as
+    linear theory says. Unlike paddle_wave, whose envelope travels rigidly at the group
+    speed, this shows the front's overshoot and the periods it takes to settle: the
+    reference for a wave height measured while the train is still arriving, and the way to
+    know when it has arrived (steady_wave_time). Fourier synthesis of the paddle signal,
+    sampled every period/64 from t = 0 and zero-padded; t may be any times >= 0."""
+    import numpy as np
+    t = np.asarray(t, float)
+    stroke = stroke_for_height(height, period, depth, paddle, hinge_depth_ratio, g)
+    w0 = 2.0 * math.pi / period
+    dt = period / 64.0
+    span = max(float(t.max(initial=0.0)), ramp_time) + 40.0 * period
+    n = 1 << int(math.ceil(math.log2(2.0 * span / dt)))   # padded: the periodic image stays outside
+    ts = np.arange(n) * dt
+    r = np.where(ts < ramp_time, 0.5 * (1.0 - np.cos(math.pi * np.clip(ts, 0.0, ramp_time) / max(ramp_time, 1e-300))),
+                 1.0) if ramp_time > 0 else np.ones(n)
+    dr = np.where(ts < ramp_time, 0.5 * math.pi / max(ramp_time, 1e-300) * np.sin(math.pi * ts / max(ramp_time, 1e-300)),
+                  0.0) if ramp_time > 0 else np.zeros(n)
+    vel = 0.5 * stroke * (dr * np.sin(w0 * ts) + r * w0 * np.cos(w0 * ts))
+    vel[ts > span] = 0.0          # the paddle stops long after the times asked for
+    spec = np.fft.rfft(vel)
+    freqs = np.fft.rfftfreq(n, dt)
+    transfer = np.zeros(freqs.size, complex)
+    band = (freqs > 0.05 / period) & (freqs < 8.0 / period)   # where the ramped signal has its energy
+    for i in np.flatnonzero(band):
+        T_i = 1.0 / freqs[i]
+        k = wavenumber(T_i, depth, g)
+        transfer[i] = height_to_stroke(k * depth, paddle, hinge_depth_ratio) / (2.0 * math.pi * freqs[i]) \
+            * np.exp(-1j * k * x)
+    eta = np.fft.irfft(transfer * spec, n)
+    return np.interp(t, ts, eta)
+
+
+def steady_wave_time(x: float, height: float, period: float, depth: float, ramp_time: float,
+                     paddle: str = "piston", hinge_depth_ratio: float = 0.0, tolerance: float = 0.01,
+                     g: float = G) -> float:
+    """When the first-order wave train of a ramped paddle (ramped_paddle_wave) has arrived
+    at x: the start of the first wave (zero up-crossing) from which every wave's height is
+    within `tolerance` of the steady height. A measured height is compared with the target
+    only after it, so the front's dispersion is not counted as loss or gain."""
+    import numpy as np
+    cg = group_speed(period, depth, g)
+    t = np.arange(0.0, ramp_time + x / cg + 60.0 * period, period / 200.0)
+    eta = ramped_paddle_wave(x, t, height, period, depth, ramp_time, paddle, hinge_depth_ratio, g)
+    up = np.flatnonzero((eta[:-1] < 0) & (eta[1:] >= 0))
+    heights = np.array([eta[a:b].max() - eta[a:b].min() for a, b in zip(up[:-1], up[1:])])
+    bad = np.flatnonzero(np.abs(heights / height - 1.0) > tolerance)
+    first = 0 if bad.size == 0 else bad[-1] + 1
+    if first >= heights.size - 5:
+        raise ValueError(f"the wave train at x = {x:g} m does not settle within {tolerance:.0%} in 60 periods")
+    return float(t[up[first]])
+
+
 def _paddle_profile(paddle: str, depth: float, hinge_below_bed: float, z):
     """Horizontal paddle velocity at heights z (-h..0), per unit velocity at the still-water level."""
     if paddle == "piston":
