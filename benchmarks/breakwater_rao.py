@@ -37,16 +37,32 @@ def run_path(dx: float, scheme: str, incident: bool = False) -> Path:
     return OUT / f"fb_{scheme}_dx{dx:g}{'_incident' if incident else ''}.h5"
 
 
+def _text(value) -> str:
+    # the standalone solver writes fixed-length strings, which h5py gives as bytes
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
 def completed(path: Path) -> bool:
+    """A finished run made with the numerics cases/floating_breakwater.toml has now; a run
+    from before a change of the case's numerics is stale and is made again."""
     if not path.exists():
         return False
     try:
         with h5py.File(path, "r", locking=False) as f:
-            status = f.attrs.get("status")
+            status, toml = _text(f.attrs.get("status")), _text(f.attrs.get("case_toml", ""))
     except OSError:
         return False
-    # the standalone solver writes fixed-length strings, which h5py gives as bytes
-    return (status.decode() if isinstance(status, bytes) else status) == "completed"
+    if status != "completed":
+        return False
+    import tomllib
+    from sphflume.case import load_case
+    ran, now = tomllib.loads(toml), tomllib.loads(load_case(CASE).to_toml())
+    keys = ("physics", "boundary")
+    if any(ran.get(k) != now.get(k) for k in keys) or \
+            ran["resolution"].get("coef_h") != now["resolution"].get("coef_h"):
+        print(f"{path.name}: made with other numerics than {CASE.name} has now: stale, run again", flush=True)
+        return False
+    return True
 
 
 def companion_case() -> Path:

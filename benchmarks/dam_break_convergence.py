@@ -6,9 +6,8 @@
 (threads: OMP_NUM_THREADS)
 
 cases/dam_break.toml with the settings below (SETTINGS, also used by
-tests/test_dam_break.py): the artificial viscosity every wave case of the project uses
-(alpha = 0.01, the engine's default, chosen on the generated waves, not on this
-experiment) instead of the case's alpha = 0.3 (SPHysics's dam-break value), Verlet time
+tests/test_dam_break.py): the engine's default artificial viscosity (alpha = 0.01, the
+wave cases' until session 14, chosen on the generated waves, not on this experiment) instead of the case's alpha = 0.3 (SPHysics's dam-break value), Verlet time
 stepping (the same front as symplectic within 0.002 in Z at a/100, session 7, at half the
 cost). For each dx: the front's RMS error in Z = x_front/a against Koshizuka & Oka
 (1996) for T <= 3.3, the share of the released potential energy dissipated by then, the

@@ -117,10 +117,13 @@ def run(candidate: str, paddle: str, h_over_dx: float) -> None:
     out = run_file(candidate, paddle, h_over_dx)
     out.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    res = run_case(case, out, progress=True)
+    # an interrupted run (Ctrl-C, SIGTERM, a machine that went away) resumes from its checkpoint
+    resume = Path(str(out) + ".checkpoint").is_file()
+    res = run_case(case, out, progress=True, resume=resume)
     with h5py.File(out, "a") as f:
         f.attrs["benchmark"] = json.dumps(dict(candidate=candidate, paddle=paddle, h_over_dx=h_over_dx,
-                                               wall=time.perf_counter() - t0, steps=res.steps,
+                                               wall=res.wall_seconds if resume else time.perf_counter() - t0,
+                                               steps=res.steps,
                                                n_fluid=res.n_fluid, t_end=case.time.t_end))
     print(f"wrote {out}")
 

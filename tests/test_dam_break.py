@@ -3,8 +3,9 @@
 
 Two sets of numerics:
 - the convergence and validation runs (benchmarks/dam_break_convergence.py SETTINGS):
-  alpha = 0.01, the artificial viscosity every wave case of the project uses, chosen on
-  the generated waves, not on this experiment; Verlet time stepping. The front at a/100
+  alpha = 0.01, the engine's default artificial viscosity (the wave cases' until session 14,
+  when they moved to laminar viscosity), chosen on the generated waves, not on this
+  experiment; Verlet time stepping. The front at a/100
   is compared with the committed a/200 front history
   (tests/reference/dam_break_front_convergence.csv, made by
   `python -m benchmarks.dam_break_convergence --write-reference`), and the error to the

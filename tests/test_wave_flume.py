@@ -7,8 +7,8 @@ The suite runs it at H/dx = 4 (the coarsest the validator accepts without a warn
 with a one-period ramp, two and a half periods of record and the flume shortened to
 1.9 m (the damping zone, one wavelength, then starts 0.26 m behind the gauge; its
 reflection is ~2.5%), which keeps each run to about two minutes on a slow 2-core machine; the measured height at H/dx = 3, 4 and 6
-is flat at 0.93-0.94 H (benchmarks/RESULTS.md), so the coarser run tests the same
-thing. The full-length H/dx = 6 run is `python -m benchmarks.wave_flume --case
+is flat at 0.93-0.94 H (benchmarks/RESULTS.md; at alpha = 0.01, the flume's numerics before
+session 14), so the coarser run tests the same thing. The full-length H/dx = 6 run is `python -m benchmarks.wave_flume --case
 cases/test_flume.toml`."""
 import math
 

@@ -107,7 +107,8 @@ def plot_gauges(run_file: str | Path, out: str | Path) -> Path | None:
         ax.plot(t, eta, lw=1.0, label="sphflume")
         tt, theory = _theory_wave(attrs, x, t)
         if tt.size:
-            ax.plot(tt, theory, "k--", lw=0.8, label="first-order theory (theoretical phase)")
+            ax.plot(tt, theory, "k--", lw=0.8,
+                    label="first-order theory, ramped paddle (theoretical phase, nothing fitted)")
         ax.axhline(0.5 * H, color="0.6", lw=0.6)
         ax.axhline(-0.5 * H, color="0.6", lw=0.6)
         ax.set_ylabel("eta [m]")
@@ -149,13 +150,18 @@ def plot_gauge_spectra(run_file: str | Path, out: str | Path) -> Path | None:
 
 # ---------------------------------------------------------------- floating bodies
 def _theory_wave(attrs, x: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """First-order theory at x with its theoretical phase (paddle motion plus travel at
-    the linear speeds, waves.paddle_wave; nothing fitted), from when the ramped wave
-    front arrives. attrs: the run file's root attributes."""
-    from .waves import group_speed, paddle_wave
+    """First-order theory at x with its theoretical phase (nothing fitted). For a piston or
+    a bed-hinged flap: the ramped paddle's wave train with its dispersing front
+    (waves.ramped_paddle_wave), from t = 0; otherwise the steady wave whose ramp travels at
+    the group speed (waves.paddle_wave), from the front's arrival. attrs: the run file's
+    root attributes."""
+    from .waves import group_speed, paddle_wave, ramped_paddle_wave
     H, T, depth = attrs["wave_height"], attrs["wave_period"], attrs["still_water_level"]
     if attrs.get("spectrum", "none") != "none":   # irregular: compared as spectra (plot_gauge_spectra)
         return t[:0], t[:0]
+    paddle = str(attrs.get("wavemaker", ""))
+    if paddle in ("piston", "flap"):
+        return t, ramped_paddle_wave(x, t, H, T, depth, attrs["ramp_time"], paddle)
     sel = t >= x / group_speed(T, depth)
     tt = t[sel]
     return tt, paddle_wave(x, tt, H, T, depth, attrs["ramp_time"])
@@ -198,7 +204,8 @@ def plot_wave_at_body(run_files: list, labels: list[str], out: str | Path, gauge
                              "incident + reflected)")
             if k == 0:
                 tt, th = _theory_wave(attrs, x, t)
-                ax.plot(tt, th, "k--", lw=0.9, label="first-order theory (theoretical phase)")
+                ax.plot(tt, th, "k--", lw=0.9,
+                        label="first-order theory, ramped paddle (theoretical phase, nothing fitted)")
                 H = attrs["wave_height"]
                 ax.axhline(0.5 * H, color="0.6", lw=0.6)
                 ax.axhline(-0.5 * H, color="0.6", lw=0.6)

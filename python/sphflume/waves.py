@@ -63,13 +63,16 @@ def height_to_stroke(kh: float, paddle: str = "piston", hinge_depth_ratio: float
     flap:         hinged at the bed (the paper's eq. 29)
     flap_offset:  hinged l below the bed, hinge_depth_ratio = l/h (SPHysics paddle type 2)"""
     kh = _check("kh", kh)
-    den = math.sinh(2 * kh) + 2 * kh
+    # divided through by sinh^2(kh), so that deep water (kh in the hundreds, as the high
+    # frequencies of a ramped or irregular signal reach) does not overflow:
+    # (sinh 2kh + 2kh) / sinh^2 kh = 2 / tanh kh + 2 kh / sinh^2 kh
+    den = 2.0 / math.tanh(kh) + (2.0 * kh / math.sinh(kh) ** 2 if kh < 300.0 else 0.0)
     if paddle == "piston":
-        return 4.0 * math.sinh(kh) ** 2 / den
+        return 4.0 / den
     if paddle in ("flap", "flap_offset"):
         ratio = 0.0 if paddle == "flap" else _check("hinge_depth_ratio", hinge_depth_ratio, allow_zero=True)
-        s, c = math.sinh(kh), math.cosh(kh)
-        return 4.0 * s * (s - (c - 1.0) / (kh * (1.0 + ratio))) / den
+        # (cosh kh - 1) / sinh kh = tanh(kh / 2)
+        return 4.0 * (1.0 - math.tanh(0.5 * kh) / (kh * (1.0 + ratio))) / den
     raise ValueError(f"paddle: must be one of {', '.join(PADDLES)}, got {paddle!r}")
 
 
