@@ -3,6 +3,7 @@ import xml.etree.ElementTree as ET
 
 import h5py
 import numpy as np
+import pytest
 
 from sphflume.run import run_case
 
@@ -35,3 +36,18 @@ def test_run_file_layout(tmp_path):
     root = ET.parse(tmp_path / "run.xdmf").getroot()
     grids = root.findall(".//Grid[@GridType='Uniform']")
     assert len(grids) == 3
+
+
+def test_resume_refuses_other_numerics_and_allows_a_longer_run(tmp_path):
+    # a run continued with other numerics than it was started with would be an answer no
+    # case describes: --resume names the first field that differs; t_end may change
+    from sphflume.errors import CaseError
+    from sphflume.run import _check_same_case, run_case
+    from conftest import make_case
+    small = dict(tank={"length": 0.2, "height": 0.3}, water=[{"width": 0.2, "height": 0.1}],
+                 resolution={"dx": 0.02}, time={"t_end": 0.004})
+    out = tmp_path / "r.h5"
+    run_case(make_case(**small), out, progress=False)
+    _check_same_case(out, make_case(**{**small, "time": {"t_end": 0.5}}))
+    with pytest.raises(CaseError, match=r"physics\.alpha = 0\.01.*0\.2"):
+        run_case(make_case(**small, physics={"alpha": 0.2}), out, progress=False, resume=True)

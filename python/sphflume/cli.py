@@ -97,6 +97,8 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("-o", "--output-dir", default="runs/kernels", help="directory for the three runs and plots")
     k.add_argument("--kernels", default="gaussian,cubic,wendland", help="comma-separated kernels to run")
     k.add_argument("--overwrite", action="store_true", help="replace existing runs (default: reuse them)")
+    k.add_argument("--resume", action="store_true",
+                   help="continue runs that were interrupted (from their checkpoints) instead of refusing them")
     k.add_argument("--no-progress", action="store_true", help="no progress bar")
     sw = sub.add_parser("sweep", help="the cross product of --vary values, each case run on Dask; summary.csv/h5")
     _add_case_args(sw)
@@ -232,11 +234,21 @@ def _run_kernels(args: argparse.Namespace) -> int:
         for w in case.warnings:
             print(f"warning: {w}", file=sys.stderr)
         out = outdir / f"{case.case.name}_{kern}.h5"
+        if args.resume and args.overwrite:
+            raise CaseError("--resume and --overwrite: choose one (continue the runs, or start them again)")
+        done = False
         if out.exists() and not args.overwrite:
             from .runfile import check_run_file
-            if str(check_run_file(out, "--output-dir")["status"]) != "completed":
-                raise CaseError(f"--output-dir: {str(out)!r} exists but did not complete; pass --overwrite to rerun it")
+            done = str(check_run_file(out, "--output-dir")["status"]) == "completed"
+            if not done and not args.resume:
+                raise CaseError(f"--output-dir: {str(out)!r} exists but did not complete; pass --resume to continue "
+                                "it or --overwrite to rerun it")
+        if done:
             print(f"{out}: exists, reused (pass --overwrite to rerun)")
+        elif out.exists() and args.resume:
+            print(f"resuming {case.case.name} with the {kern} kernel -> {out}")
+            res = run_case(case, out, progress=not args.no_progress and None, resume=True)
+            print(f"  {res.steps} steps, {res.wall_seconds:.1f} s wall")
         else:
             print(f"running {case.case.name} with the {kern} kernel -> {out}")
             res = run_case(case, out, progress=not args.no_progress and None)

@@ -94,6 +94,45 @@ class _StopRequest:
         self._previous.clear()
 
 
+def _flatten(d: dict, prefix: str = "") -> dict:
+    flat = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            flat.update(_flatten(v, f"{prefix}{k}."))
+        elif isinstance(v, list) and v and all(isinstance(e, dict) for e in v):
+            for i, e in enumerate(v):
+                flat.update(_flatten(e, f"{prefix}{k}[{i}]."))
+        else:
+            flat[f"{prefix}{k}"] = v
+    return flat
+
+
+# fields a resumed run may change: how long it runs and how it reports
+RESUMABLE_CHANGES = ("time.t_end", "output.progress")
+
+
+def _check_same_case(out: Path, case: Case) -> None:
+    """A run resumes only with the case it was started with (up to RESUMABLE_CHANGES):
+    continuing other numerics from its state would give an answer no case describes."""
+    import tomllib
+    import h5py
+    try:
+        with h5py.File(out, "r") as f:
+            stored = f.attrs.get("case_toml")
+    except OSError:
+        return          # unreadable: the caller's own checks say so
+    if stored is None:
+        return
+    stored = stored.decode() if isinstance(stored, bytes) else str(stored)
+    was, now = _flatten(tomllib.loads(stored)), _flatten(tomllib.loads(case.to_toml()))
+    for key in sorted(set(was) | set(now)):
+        if key in RESUMABLE_CHANGES or was.get(key) == now.get(key):
+            continue
+        raise CaseError(f"--resume: {str(out)!r} was started with {key} = {was.get(key, '(unset)')!r}, this case "
+                        f"has {now.get(key, '(unset)')!r}; resume it with the case it was started with "
+                        "(e.g. --set), or start again with --overwrite")
+
+
 def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: bool = False,
              checkpoint_every: float = 60.0, keep_checkpoint: bool = False) -> RunResult:
     """Run a case into `out`. After a snapshot, once checkpoint_every wall seconds have
@@ -108,6 +147,8 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: 
     next_snap, next_sample, next_gauge, next_body = snap_dt, sample_dt, gauge_dt, body_dt
     has_gauges, has_bodies = bool(case.gauges), bool(case.bodies)
     wall_before = 0.0
+    if resume and out.is_file():
+        _check_same_case(out, case)
     if resume and checkpoint_path(out).is_file():
         ck = read_checkpoint(out)
         if ck["fluid"].shape != sim.fluid.shape or ck["boundary"].shape != sim.boundary.shape:
