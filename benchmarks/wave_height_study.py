@@ -19,7 +19,8 @@ sessions 13-14 and the report skips them.
     python -m benchmarks.wave_height_study run --candidate base --paddle piston --H-over-dx 8
     python -m benchmarks.wave_height_study report      # tables of every run in benchmarks/out/waves/
     python -m benchmarks.wave_height_study report --dir benchmarks/out/waves/short --window arrival
-    python -m benchmarks.wave_height_study plot        # height error at 3 L against wall time
+    python -m benchmarks.wave_height_study report --write   # ... and merge them into TABLE
+    python -m benchmarks.wave_height_study plot        # height error at 3 L against wall time, from TABLE
     python -m benchmarks.wave_height_study waves RUN.h5  # each wave's height at each gauge
 
 Candidates (chosen from physics, not fitted to the target; the comparison decides):
@@ -37,10 +38,19 @@ Candidates (chosen from physics, not fitted to the target; the comparison decide
     cubic         the cubic spline instead of Wendland (alpha = 0.01)
     h141          h = 1.41 dx (coef_h = 1.0) instead of 1.98 dx (alpha = 0.01)
     h170          h = 1.70 dx (coef_h = 1.2, the default before session 13; alpha = 0.01)
-Each run is one process (run them side by side with OMP_NUM_THREADS=1 each)."""
+Each run is one process (run them side by side with OMP_NUM_THREADS=1 each).
+
+The run files stay in benchmarks/out/waves/ (not committed); `report --write` merges their
+rows into benchmarks/tables/wave_heights.csv (committed), each row with the commit and date
+it was measured at and how many jobs shared the machine, so that the plot and the README's
+figures can be redrawn from the repository alone."""
 from __future__ import annotations
 
+import csv
+import datetime
 import json
+import os
+import subprocess
 import time
 from pathlib import Path
 
@@ -51,6 +61,7 @@ from benchmarks import subcommand_parser
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "benchmarks" / "out" / "waves"
+TABLE = ROOT / "benchmarks" / "tables" / "wave_heights.csv"
 H, T, DEPTH = 0.03, 0.8, 0.15
 DISTANCES = (1, 2, 3, 4)   # wavelengths from the paddle
 
@@ -124,8 +135,18 @@ def run(candidate: str, paddle: str, h_over_dx: float) -> None:
         f.attrs["benchmark"] = json.dumps(dict(candidate=candidate, paddle=paddle, h_over_dx=h_over_dx,
                                                wall=res.wall_seconds if resume else time.perf_counter() - t0,
                                                steps=res.steps,
-                                               n_fluid=res.n_fluid, t_end=case.time.t_end))
+                                               n_fluid=res.n_fluid, t_end=case.time.t_end,
+                                               threads=int(os.environ.get("OMP_NUM_THREADS", "0") or 0),
+                                               commit=_commit()))
     print(f"wrote {out}")
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                              text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
 
 
 def heights(path: Path, window: str = "steady") -> dict:
@@ -156,28 +177,79 @@ def heights(path: Path, window: str = "steady") -> dict:
     return meta
 
 
-def report(folder: Path = OUT, window: str = "steady") -> None:
+TABLE_FIELDS = ["candidate", "paddle", "H_over_dx", "h_over_dx", "n_fluid", "window",
+                *[f"H_{n}L" for n in DISTANCES], *[f"first_harmonic_{n}L" for n in DISTANCES],
+                "wall_s", "wall_per_sim_s", "threads", "commit", "date", "run_file"]
+
+
+def table_row(path: Path, window: str) -> dict:
+    m = heights(path, window)
+    if "commit" not in m:   # runs started before the benchmark recorded it: the run file's
+        with h5py.File(path, "r", locking=False) as f:
+            m["commit"] = str(f.attrs.get("source_commit", "unknown")) or "unknown"
+    row = dict(candidate=m["candidate"], paddle=m["paddle"], H_over_dx=f"{m['h_over_dx']:g}",
+               h_over_dx=f"{m['h_over_dx_kernel']:.2f}", n_fluid=m["n_fluid"], window=window,
+               wall_s=f"{m['wall']:.0f}", wall_per_sim_s=f"{m['wall_per_sim_s']:.0f}",
+               threads=m.get("threads", ""), commit=m.get("commit", "unknown"),
+               date=datetime.datetime.fromtimestamp(path.stat().st_mtime).strftime("%Y-%m-%d"),
+               run_file=path.name)
+    for n in DISTANCES:
+        row[f"H_{n}L"] = f"{m['heights'][n][0]:.4f}"
+        row[f"first_harmonic_{n}L"] = f"{m['heights'][n][1]:.4f}"
+    return row
+
+
+def read_table(path: Path = TABLE) -> list[dict]:
+    if not path.exists():
+        return []
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(line for line in fh if not line.startswith("#")))
+
+
+def write_table(rows: list[dict], path: Path = TABLE) -> None:
+    """Merge rows into the table: a row replaces the one of the same candidate, paddle,
+    resolution, h/dx and window."""
+    key = lambda r: (r["candidate"], r["paddle"], r["H_over_dx"], r["h_over_dx"], r["window"])
+    merged = {key(r): r for r in read_table(path)}
+    merged.update({key(r): r for r in rows})
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="") as fh:
+        fh.write("# python -m benchmarks.wave_height_study report --write: generated wave height / target "
+                 "(zero-crossing mean, and first harmonic) at 1-4 wavelengths from the paddle; wall_s with "
+                 "`threads` OpenMP threads, other jobs sharing the 2-core machine (RESULTS says how many)\n")
+        w = csv.DictWriter(fh, fieldnames=TABLE_FIELDS)
+        w.writeheader()
+        for k in sorted(merged, key=lambda k: (k[0], k[1], float(k[2]), k[3], k[4])):
+            w.writerow({f: merged[k].get(f, "") for f in TABLE_FIELDS})
+    print(f"wrote {path}")
+
+
+def report(folder: Path = OUT, window: str = "steady", write: bool = False) -> None:
     runs = sorted(folder.glob("*_H*dx.h5"))
     if not runs:
-        print(f"no runs in {OUT}; start one with: python -m benchmarks.wave_height_study run ...")
+        print(f"no runs in {folder}; start one with: python -m benchmarks.wave_height_study run ...")
         return
     print("| candidate | paddle | H/dx | h/dx | fluid N | " + " | ".join(f"H/target at {n} L" for n in DISTANCES)
           + " | worst error 1-4 L | first harmonic 1-4 L | wall [s] | wall per simulated s |")
     print("|---|---|---|---|---|" + "---|" * len(DISTANCES) + "---|---|---|---|")
+    rows = []
     for p in runs:
         try:
-            m = heights(p, window)
+            r = table_row(p, window)
         except (KeyError, OSError) as exc:
             print(f"| {p.stem}: incomplete ({exc}) |")
             continue
-        hs = [m["heights"][n][0] for n in DISTANCES]
-        print(f"| {m['candidate']} | {m['paddle']} | {m['h_over_dx']:g} | {m['h_over_dx_kernel']:.2f} | {m['n_fluid']:,} | "
+        rows.append(r)
+        hs = [float(r[f"H_{n}L"]) for n in DISTANCES]
+        print(f"| {r['candidate']} | {r['paddle']} | {r['H_over_dx']} | {r['h_over_dx']} | {int(r['n_fluid']):,} | "
               + " | ".join(f"{h:.3f}" for h in hs)
               + f" | {max(abs(h - 1) for h in hs):.1%} | "
-              + " / ".join(f"{m['heights'][n][1]:.3f}" for n in DISTANCES)
-              + f" | {m['wall']:.0f} | {m['wall_per_sim_s']:.0f} |")
+              + " / ".join(f"{float(r[f'first_harmonic_{n}L']):.3f}" for n in DISTANCES)
+              + f" | {r['wall_s']} | {r['wall_per_sim_s']} |")
     print("(zero-crossing heights, and the first harmonic's over the same windows; 5% at every distance "
           "is the issue's criterion)")
+    if write:
+        write_table(rows)
 
 
 def wave_by_wave(path: Path) -> None:
@@ -212,31 +284,33 @@ def wave_by_wave(path: Path) -> None:
             print(f"  {n} L: " + ", ".join(cells))
 
 
-def plot() -> None:
+def plot(table: Path = TABLE) -> None:
+    """Height error at 3 L against wall time, one line per candidate, paddle and h/dx through
+    its resolutions, from the committed table (steady-window rows)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
+    rows = [r for r in read_table(table) if r["window"] == "steady"]
+    if not rows:
+        print(f"no steady-window rows in {table}; make them with: report --write")
+        return
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
     series: dict[tuple, list] = {}
-    for p in sorted(OUT.glob("*_H*dx.h5")):
-        try:
-            m = heights(p)
-        except (KeyError, OSError):
-            continue
-        key = (m["candidate"], m["paddle"], round(m["h_over_dx_kernel"], 2))
-        series.setdefault(key, []).append((m["wall"], abs(m["heights"][3][0] - 1), m["h_over_dx"]))
+    for r in rows:
+        series.setdefault((r["candidate"], r["paddle"], r["h_over_dx"]), []).append(
+            (float(r["wall_s"]), abs(float(r["H_3L"]) - 1), float(r["H_over_dx"])))
     for (cand, paddle, h), pts in sorted(series.items()):
         pts.sort()
-        ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=f"{cand}, {paddle}, h = {h:g} dx")
+        ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=f"{cand}, {paddle}, h = {h} dx")
         for w, e, r in pts:
-            ax.annotate(f"H/dx={r:g}", (w, 100 * e), fontsize=7)
+            ax.annotate(f"H/dx={r:g}", (w, 100 * e), fontsize=7, xytext=(3, 3), textcoords="offset points")
     ax.set_xscale("log")
-    ax.set_xlabel("wall time [s] (2-core machine; see RESULTS for threads)")
+    ax.set_xlabel("wall time for 13.4 s simulated [s] (one thread; machine shared, see RESULTS)")
     ax.set_ylabel("|H/H_target - 1| at 3 L [%]")
     ax.axhline(5, color="grey", lw=0.8, ls="--")
     ax.legend(fontsize=7)
     fig.tight_layout()
-    out = OUT / "height_error_vs_wall_time.png"
+    out = table.with_name("height_error_vs_wall_time.png")
     fig.savefig(out, dpi=120)
     print(out)
 
@@ -252,14 +326,15 @@ def main() -> None:
     rp.add_argument("--window", choices=("steady", "arrival"), default="steady",
                     help="steady: from when first-order theory has settled (default); arrival: one period "
                          "after the linear group-speed arrival (runs before session 14, in short/)")
-    sub.add_parser("plot", help="height error at 3 L against wall time")
+    rp.add_argument("--write", action="store_true", help=f"merge the rows into {TABLE.relative_to(ROOT)}")
+    sub.add_parser("plot", help="height error at 3 L against wall time, from the committed table")
     w = sub.add_parser("waves", help="each wave's height at each gauge of one run")
     w.add_argument("run_file", type=Path)
     args = ap.parse_args()
     if args.what == "run":
         run(args.candidate, args.paddle, args.h_over_dx)
     elif args.what == "report":
-        report(args.dir, args.window)
+        report(args.dir, args.window, args.write)
     elif args.what == "waves":
         wave_by_wave(args.run_file)
     else:

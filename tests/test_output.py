@@ -1,5 +1,7 @@
 """The run file layout documented in the README, on a short run."""
+import subprocess
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import h5py
 import numpy as np
@@ -33,6 +35,16 @@ def test_run_file_layout(tmp_path):
         assert abs(s["step_time"][-1] - 0.02) < 1e-12
         assert np.all(s["dt"][:] > 0)
         assert s["time"].shape[0] == 5 and s["kinetic"][0] == 0.0
+        # the code that made the run, against git itself (empty outside a checkout)
+        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(__file__).parent,
+                              capture_output=True, text=True)
+        commit = f.attrs["source_commit"]
+        import sphflume.output
+        repo = Path(__file__).resolve().parents[1]
+        if head.returncode == 0 and repo in Path(sphflume.output.__file__).resolve().parents:
+            assert commit.split("+")[0] == head.stdout.strip(), commit
+        else:
+            assert commit == "", commit
     root = ET.parse(tmp_path / "run.xdmf").getroot()
     grids = root.findall(".//Grid[@GridType='Uniform']")
     assert len(grids) == 3

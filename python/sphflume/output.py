@@ -3,6 +3,7 @@ opens directly. This module is the one place that knows the layout
 (documented in the README, "Output layout").
 
     /                       attrs: layout_version (runfile.LAYOUT_VERSION), case_toml, sphflume_version,
+                                   source_commit (git, "+modified" if changed),
                                    h, c0, particle_mass, dx,
                                    n_fluid, n_boundary, kernel, viscosity, boundary_model,
                                    status, message
@@ -24,6 +25,8 @@ opens directly. This module is the one place that knows the layout
 Every append is flushed, so a killed run leaves a readable file."""
 from __future__ import annotations
 
+import subprocess
+from functools import lru_cache
 from pathlib import Path
 
 import h5py
@@ -55,6 +58,24 @@ def _append(ds: h5py.Dataset, rows: np.ndarray) -> None:
     ds[n:] = rows
 
 
+@lru_cache(maxsize=1)
+def source_commit() -> str:
+    """The git commit of the source this package runs from ("+modified" when its Fortran or
+    Python differs from that commit), so a run file says which code made it; "" outside a
+    git checkout (an installed wheel: sphflume_version says it then)."""
+    here = Path(__file__).resolve().parent
+    try:
+        def git(*args: str) -> subprocess.CompletedProcess:
+            return subprocess.run(["git", *args], cwd=here, capture_output=True, text=True, timeout=10)
+        head = git("rev-parse", "--short", "HEAD")
+        if head.returncode != 0:
+            return ""
+        dirty = git("diff", "--quiet", "HEAD", "--", "../../fortran", "../../python").returncode != 0
+        return head.stdout.strip() + ("+modified" if dirty else "")
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
 class RunWriter:
     def __init__(self, path: str | Path, case: Case, sim: Simulation, resume_counts: list[int] | None = None):
         """A new run file; or, with resume_counts, the existing one with every record cut
@@ -75,6 +96,7 @@ class RunWriter:
         self.n = nf + nb
         f.attrs.update(dict(
             layout_version=LAYOUT_VERSION, case_toml=case.to_toml(), sphflume_version=__version__,
+            source_commit=source_commit(),
             h=case.h, c0=case.c0,
             particle_mass=case.particle_mass, dx=case.resolution.dx, n_fluid=nf, n_boundary=nb,
             kernel=case.physics.kernel, viscosity=case.physics.viscosity,
