@@ -516,7 +516,7 @@ contains
   subroutine restore_checkpoint()
     integer(hid_t) :: ck
     integer, allocatable :: counts(:), st(:)
-    real(dp), allocatable :: clock(:), a(:, :)
+    real(dp), allocatable :: clock(:), a(:, :), old_ps(:)
     logical :: exists
     inquire (file=trim(ckpt_path), exist=exists)
     if (.not. exists) then
@@ -531,7 +531,11 @@ contains
     call read_real_2d(ck, 'boundary', bs)
     call read_int_1d(ck, 'boundary_id', bid)
     call read_real_2d(ck, 'bodies', a)
-    if (has_object(ck, 'paddle')) call read_real_1d(ck, 'paddle', ps)   ! older checkpoints: no absorbing paddle
+    if (has_object(ck, 'paddle')) then   ! older checkpoints: no absorbing paddle, or fewer slots
+      call read_real_1d(ck, 'paddle', old_ps)
+      ps = 0
+      ps(1:min(size(old_ps), N_PADDLE_STATE)) = old_ps(1:min(size(old_ps), N_PADDLE_STATE))
+    end if
     if (nbody > 0) ys = a
     call read_int_1d(ck, 'counts', counts)
     call read_int_1d(ck, 'step', st)

@@ -400,15 +400,18 @@ contains
 
     !> Active absorption (first order, at the design frequency; docs/equations.md):
     !> the surface eta_m measured absorb_gap in front of the paddle's face at the
-    !> still-water level, less what the target motion makes there, is the incoming
-    !> wave and its reflection; the correction velocity cancels that reflection.
-    !> The measured surface is high-passed (its running mean over absorb_tau/5,
-    !> two periods, removed: a mean offset of the surface must not walk the paddle
-    !> away), a slow pull (absorb_tau) keeps the correction centred, and the
-    !> correction stays within half a stroke (the floor reaches that far behind).
+    !> still-water level, less what the paddle's own motion makes there (target and
+    !> correction, near field included), is the incoming wave and its reflection; the
+    !> correction velocity cancels that reflection. The measured surface is high-passed
+    !> (its running mean over absorb_tau/5, two periods, removed: a mean offset of the
+    !> surface must not walk the paddle away), a slow pull (absorb_tau) keeps the
+    !> correction centred, and the correction stays within one stroke (the floor
+    !> reaches that far behind the target's own half stroke: a wave that comes back
+    !> at full height needs a correction as large as the target motion).
     subroutine absorb_update(t_now)
       real(dp), intent(in) :: t_now
-      real(dp) :: xt, ut, xm, eta_m, eta_hp, reach
+      real(dp) :: xt, ut, xm, eta_m, eta_hp, xc_w, reach, rate, w
+      complex(dp) :: rot, amp
       integer, allocatable :: near(:)
       integer :: aa
       call paddle_displacement(prm%paddle_modes, prm%paddle_ramp, t_now, xt, ut)
@@ -417,17 +420,27 @@ contains
                   .and. fs(:, FX) <= prm%xmax .and. fs(:, FZ) >= prm%zmin .and. fs(:, FZ) <= prm%zmax)
       eta_m = line_surface(size(near), fs(near, FX), fs(near, FZ), prm%mass / fs(near, FRHO), xm, prm%h, &
                            prm%kernel, prm%swl_z, prm%dx / 5.0_dp)
+      ! the correction's own near field at the gauge is c_x X_c at the design frequency w:
+      ! X_c's component at w is taken from a running lock-in estimate of U_c's complex
+      ! amplitude (time constant absorb_tau/5), X_c,w = Im(A e^{iwt}) / w, so that the
+      ! correction's drift (zero frequency) does not feed back on itself
+      w = prm%paddle_omega
+      rot = exp(cmplx(0.0_dp, w * t_now, dp))
+      rate = min(1.0_dp, 5.0_dp * dt / prm%absorb_tau)
+      amp = cmplx(ps(PS_UC_RE), ps(PS_UC_IM), dp)
+      amp = amp + (2.0_dp * ps(PS_UC) * conjg(rot) - amp) * rate
+      ps(PS_UC_RE) = real(amp, dp)
+      ps(PS_UC_IM) = aimag(amp)
+      xc_w = aimag(amp * rot) / w
       ps(PS_UC) = -ps(PS_XC) / prm%absorb_tau
       if (eta_m == eta_m) then
         ps(PS_ETA) = eta_m
-        ps(PS_ETA_MEAN) = ps(PS_ETA_MEAN) + (eta_m - ps(PS_ETA_MEAN)) * min(1.0_dp, 5.0_dp * dt / prm%absorb_tau)
+        ps(PS_ETA_MEAN) = ps(PS_ETA_MEAN) + (eta_m - ps(PS_ETA_MEAN)) * rate
         eta_hp = eta_m - ps(PS_ETA_MEAN)
-        ! the correction's own near field (in phase with X_c) is left out: at zero
-        ! frequency it would feed back on the drift
-        ps(PS_UC) = ps(PS_UC) - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * xt) &
+        ps(PS_UC) = ps(PS_UC) - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * (xt + xc_w)) &
                     / (prm%absorb_two_cos - prm%absorb_gain * prm%absorb_cu)
       end if
-      reach = 0.5_dp * prm%paddle_stroke
+      reach = prm%paddle_stroke
       if ((ps(PS_XC) >= reach .and. ps(PS_UC) > 0.0_dp) .or. (ps(PS_XC) <= -reach .and. ps(PS_UC) < 0.0_dp)) &
         ps(PS_UC) = 0
     end subroutine absorb_update

@@ -72,17 +72,7 @@ def incident_heights(absorbing: bool, tmp_path):
     return rows
 
 
-# With the wave cases' numerics since session 14 (laminar viscosity, delta-SPH, no XSPH)
-# the wall's wave comes back to the paddle at ~0.94 H (split at the gauges) instead of
-# being damped on its 3 m round trip as with alpha = 0.01, so what the first-order
-# absorber leaves of it shows: measured "after" up to 1.17 x "before" (1.04 H -> 1.13-1.22 H).
-ABSORBER_RESIDUAL = pytest.mark.xfail(strict=True, reason="absorbing paddle, test flume with a far wall, laminar + "
-                                      "delta-SPH: the incident wave grows to 1.17x its height once the wall's "
-                                      "wave is back (measured; bound 1.1x)")
-
-
 @pytest.mark.slow
-@ABSORBER_RESIDUAL
 def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
     """Linear group speed 0.75 m/s: the ramped wave (2 periods) is at the gauges by
     ~2.4 s, off the wall at 2 s, back at the paddle at 4 s and, re-reflected by a
@@ -90,11 +80,14 @@ def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
     (incident height that of the paddle); "after" the windows from 5.6 s on. An
     absorbing paddle keeps the incident wave within 10% of "before"; a plain paddle
     re-reflects the wall's wave and the incident height swings away from it
-    (`python -m benchmarks.absorbing_paddle wall` runs both; measured, before / after:
-    absorbing 0.999-1.003 / 1.045-1.063 H, plain 0.984-0.988 / 0.533-0.623 H, with
-    alpha = 0.01 before session 14; see ABSORBER_RESIDUAL for the present numerics). 10% is the
-    absorber's first-order error at the gauge gap (the correction's own near field is
-    left out) plus the split's noise on two periods."""
+    (`python -m benchmarks.absorbing_paddle wall` runs both; measured at the wave cases'
+    numerics, session 15, before / after: absorbing 1.031-1.032 / 1.081-1.121 H, i.e.
+    after / before 1.05-1.09; plain 1.022-1.041 / 0.668-0.730 H). 10% is the split's
+    noise on two periods plus what a first-order absorber tuned to one frequency leaves
+    of a wave that is not linear (H/h = 0.2 here) and of the SPH paddle's own wave
+    where it differs from theory; until session 15 the correction's own near field was
+    left out, which alone leaves 17% of the returning wave unabsorbed here
+    (docs/equations.md, "Absorbing paddle"), and this test was a strict xfail at 1.17."""
     rows = incident_heights(True, tmp_path)
     before = [h for lo, h, _ in rows if lo + 1.6 <= 4.7]
     after = [h for lo, h, _ in rows if lo >= 5.6]

@@ -84,11 +84,13 @@ def solve(path, *extra, **popen):
 
 @needs_solver
 @pytest.mark.parametrize("scheme, flume", [("symplectic", "floating_breakwater"), ("verlet", "floating_breakwater"),
-                                           ("verlet", "irregular_piston")])
+                                           ("verlet", "irregular_piston"), ("symplectic", "absorbing_piston")])
 def test_solver_matches_python_driver(tmp_path, scheme, flume):
-    # irregular_piston: a JONSWAP sea, so the paddle's modes travel in the parameter array
-    extra = ([] if flume == "floating_breakwater" else
-             ['wavemaker.spectrum="jonswap"', "wavemaker.components=50", "wavemaker.ramp_periods=0.5"])
+    # irregular_piston: a JONSWAP sea, so the paddle's modes travel in the parameter array;
+    # absorbing_piston: the absorbing paddle's state (correction, running means) in both drivers
+    extra = {"floating_breakwater": [], "absorbing_piston": ["wavemaker.absorbing=true"],
+             "irregular_piston": ['wavemaker.spectrum="jonswap"', "wavemaker.components=50",
+                                  "wavemaker.ramp_periods=0.5"]}[flume]
     case = load_case(ROOT / "cases" / ("floating_breakwater.toml" if flume == "floating_breakwater"
                                        else "piston_flume.toml"),
                      OVERRIDES + ["time.t_end=0.6", f'time.scheme="{scheme}"', *extra])

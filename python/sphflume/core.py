@@ -94,7 +94,10 @@ class Simulation:
         self.boundary = np.asfortranarray(state["boundary"], dtype=np.float64)
         self.boundary_id = np.ascontiguousarray(state["boundary_id"], dtype=np.int32)
         self.bodies = np.asfortranarray(state["bodies"].reshape(self.bodies.shape), dtype=np.float64)
-        self.paddle = np.array(state.get("paddle", np.zeros(L.N_PADDLE_STATE)), dtype=np.float64)
+        # checkpoints before session 15 hold the first four slots only (no XC_MEAN)
+        self.paddle = np.zeros(L.N_PADDLE_STATE)
+        old = np.asarray(state.get("paddle", []), dtype=np.float64)[:L.N_PADDLE_STATE]
+        self.paddle[:old.size] = old
         self._t = np.array(float(state["t"]))
         self._dt = np.array(float(state["dt"]))
         self._step = np.array(int(state["step"]), dtype=np.int32)

@@ -77,8 +77,8 @@ def _floor_behind_paddle(case: Case) -> int:
     """Extra floor columns behind a paddle, so that it never uncovers the bed."""
     if case.wavemaker.type == "none":
         return 0
-    # an absorbing paddle may add up to half a stroke of correction (fortran/stepper.f90)
-    reach = case.paddle_stroke if case.wavemaker.absorbing else 0.5 * case.paddle_stroke
+    # an absorbing paddle may add up to a full stroke of correction (fortran/stepper.f90)
+    reach = 1.5 * case.paddle_stroke if case.wavemaker.absorbing else 0.5 * case.paddle_stroke
     return int(np.ceil(reach / case.resolution.dx)) + 1
 
 
