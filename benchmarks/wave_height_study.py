@@ -285,8 +285,9 @@ def wave_by_wave(path: Path) -> None:
 
 
 def plot(table: Path = TABLE) -> None:
-    """Height error at 3 L against wall time, one line per candidate, paddle and h/dx through
-    its resolutions, from the committed table (steady-window rows)."""
+    """Height error at 3 L (signed; the issue's criterion is +-5%) against wall time, one
+    line per candidate, paddle and h/dx through its resolutions, from the committed table
+    (steady-window rows)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -294,20 +295,27 @@ def plot(table: Path = TABLE) -> None:
     if not rows:
         print(f"no steady-window rows in {table}; make them with: report --write")
         return
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     series: dict[tuple, list] = {}
     for r in rows:
         series.setdefault((r["candidate"], r["paddle"], r["h_over_dx"]), []).append(
-            (float(r["wall_s"]), abs(float(r["H_3L"]) - 1), float(r["H_over_dx"])))
+            (float(r["wall_s"]), float(r["H_3L"]) - 1, float(r["H_over_dx"])))
     for (cand, paddle, h), pts in sorted(series.items()):
         pts.sort()
         ax.plot([p[0] for p in pts], [100 * p[1] for p in pts], "o-", label=f"{cand}, {paddle}, h = {h} dx")
         for w, e, r in pts:
             ax.annotate(f"H/dx={r:g}", (w, 100 * e), fontsize=7, xytext=(3, 3), textcoords="offset points")
     ax.set_xscale("log")
+    walls = [p[0] for pts in series.values() for p in pts]
+    ax.set_xticks([t for t in (30, 100, 300, 1000, 3000, 10000, 30000) if min(walls) / 2 <= t <= max(walls) * 2])
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("wall time for 13.4 s simulated [s] (one thread; machine shared, see RESULTS)")
-    ax.set_ylabel("|H/H_target - 1| at 3 L [%]")
-    ax.axhline(5, color="grey", lw=0.8, ls="--")
+    ax.set_ylabel("H/H_target - 1 at 3 L [%] (zero-crossing height)")
+    for y in (-5, 5):
+        ax.axhline(y, color="grey", lw=0.8, ls="--")
+    ax.axhline(0, color="grey", lw=0.5)
     ax.legend(fontsize=7)
     fig.tight_layout()
     out = table.with_name("height_error_vs_wall_time.png")
