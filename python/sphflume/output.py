@@ -26,7 +26,6 @@ Every append is flushed, so a killed run leaves a readable file."""
 from __future__ import annotations
 
 import subprocess
-from functools import lru_cache
 from pathlib import Path
 
 import h5py
@@ -58,11 +57,12 @@ def _append(ds: h5py.Dataset, rows: np.ndarray) -> None:
     ds[n:] = rows
 
 
-@lru_cache(maxsize=1)
 def source_commit() -> str:
     """The git commit of the source this package runs from ("+modified" when its Fortran or
     Python differs from that commit), so a run file says which code made it; "" outside a
-    git checkout (an installed wheel: sphflume_version says it then)."""
+    git checkout (an installed wheel: sphflume_version says it then). Asked afresh for every
+    run file (two git calls, milliseconds), so a long-lived process records the commit of
+    the moment."""
     here = Path(__file__).resolve().parent
     try:
         def git(*args: str) -> subprocess.CompletedProcess:
