@@ -12,6 +12,20 @@ from sphflume.run import run_case
 from conftest import make_case
 
 
+def _head_if_source_in_checkout() -> str | None:
+    """HEAD of this checkout if the sphflume being tested runs from it (an editable
+    install), else None (an installed wheel records no commit)."""
+    import sphflume.output
+    repo = Path(__file__).resolve().parents[1]
+    if repo not in Path(sphflume.output.__file__).resolve().parents:
+        return None
+    head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=repo, capture_output=True, text=True)
+    return head.stdout.strip() if head.returncode == 0 else None
+
+
+HEAD_AT_IMPORT = _head_if_source_in_checkout()
+
+
 def test_run_file_layout(tmp_path):
     case = make_case(tank={"length": 0.4, "height": 0.4},
                      water=[{"x": 0.0, "z": 0.0, "width": 0.2, "height": 0.2}],
@@ -35,14 +49,11 @@ def test_run_file_layout(tmp_path):
         assert abs(s["step_time"][-1] - 0.02) < 1e-12
         assert np.all(s["dt"][:] > 0)
         assert s["time"].shape[0] == 5 and s["kinetic"][0] == 0.0
-        # the code that made the run, against git itself (empty outside a checkout)
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(__file__).parent,
-                              capture_output=True, text=True)
+        # the code that made the run, against git itself (asked when this module was
+        # imported, with sphflume: a commit made while the suite runs does not count)
         commit = f.attrs["source_commit"]
-        import sphflume.output
-        repo = Path(__file__).resolve().parents[1]
-        if head.returncode == 0 and repo in Path(sphflume.output.__file__).resolve().parents:
-            assert commit.split("+")[0] == head.stdout.strip(), commit
+        if HEAD_AT_IMPORT is not None:
+            assert commit.split("+")[0] == HEAD_AT_IMPORT, commit
         else:
             assert commit == "", commit
     root = ET.parse(tmp_path / "run.xdmf").getroot()

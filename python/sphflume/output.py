@@ -60,9 +60,9 @@ def _append(ds: h5py.Dataset, rows: np.ndarray) -> None:
 def source_commit() -> str:
     """The git commit of the source this package runs from ("+modified" when its Fortran or
     Python differs from that commit), so a run file says which code made it; "" outside a
-    git checkout (an installed wheel: sphflume_version says it then). Asked afresh for every
-    run file (two git calls, milliseconds), so a long-lived process records the commit of
-    the moment."""
+    git checkout (an installed wheel: sphflume_version says it then). Read once, when this
+    module is imported: the code a process runs is the code it loaded then, whatever is
+    committed later."""
     here = Path(__file__).resolve().parent
     try:
         def git(*args: str) -> subprocess.CompletedProcess:
@@ -74,6 +74,9 @@ def source_commit() -> str:
         return head.stdout.strip() + ("+modified" if dirty else "")
     except (OSError, subprocess.SubprocessError):
         return ""
+
+
+SOURCE_COMMIT = source_commit()
 
 
 class RunWriter:
@@ -96,7 +99,7 @@ class RunWriter:
         self.n = nf + nb
         f.attrs.update(dict(
             layout_version=LAYOUT_VERSION, case_toml=case.to_toml(), sphflume_version=__version__,
-            source_commit=source_commit(),
+            source_commit=SOURCE_COMMIT,
             h=case.h, c0=case.c0,
             particle_mass=case.particle_mass, dx=case.resolution.dx, n_fluid=nf, n_boundary=nb,
             kernel=case.physics.kernel, viscosity=case.physics.viscosity,
