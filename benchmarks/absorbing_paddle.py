@@ -11,6 +11,8 @@ reflection comes back, with and without `wavemaker.absorbing`.
         wavelength from the two-gauge split (1.18 and 1.43 m)
     --paddle plain|absorbing|both|none  run one half (e.g. two processes side by side),
         both, or only tabulate the runs already in benchmarks/out
+    --no-near-field  the absorbing run without the correction's near-field term
+        (wavemaker.absorbing_near_field = false; its own file, *_on_no_near_field_*)
 
 Each prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
@@ -44,17 +46,19 @@ def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, 
 
 
 def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, float]], tag: str, start: float,
-             paddles: tuple[bool, ...] = (False, True), step_periods: float = 1.0):
+             paddles: tuple[bool, ...] = (False, True), step_periods: float = 1.0, near_field: bool = True):
     """Run the plain and/or absorbing paddle (each may run in its own process; the
     wall time is stored in the run file), then tabulate whichever files exist."""
     from sphflume.case import Gauge, load_case
     from sphflume.run import run_case
     results = {}
     for absorbing in (False, True):
+        extra = ["wavemaker.absorbing_near_field=false"] if absorbing and not near_field else []
         case = load_case(case_file, base + [f"wavemaker.absorbing={'true' if absorbing else 'false'}",
-                                             "output.progress=false"])
+                                             "output.progress=false", *extra])
         case.gauges[:] = [Gauge(name=n, x=x) for n, x in extra_gauges]
-        out = OUT / f"absorbing_{tag}_{'on' if absorbing else 'off'}_dx{case.resolution.dx:g}.h5"
+        kind = ("on" if near_field else "on_no_near_field") if absorbing else "off"
+        out = OUT / f"absorbing_{tag}_{kind}_dx{case.resolution.dx:g}.h5"
         out.parent.mkdir(parents=True, exist_ok=True)
         if absorbing in paddles:
             t0 = time.perf_counter()
@@ -94,6 +98,9 @@ def main() -> None:
     ap.add_argument("--paddle", choices=("plain", "absorbing", "both", "none"), default="both",
                     help="which paddle to run now (two processes with OMP_NUM_THREADS=1 use both cores "
                          "better than one after the other); 'none' only tabulates existing runs")
+    ap.add_argument("--no-near-field", action="store_true",
+                    help="the absorbing paddle without its correction's near-field term "
+                         "(wavemaker.absorbing_near_field = false, the absorber before session 15)")
     args = ap.parse_args()
     paddles = {"plain": (False,), "absorbing": (True,), "both": (False, True), "none": ()}[args.paddle]
     if args.which == "wall":
@@ -101,12 +108,13 @@ def main() -> None:
         run_pair([f"resolution.dx={dx}", 'absorber.type="none"', f"time.t_end={args.t_end}",
                   f"tank.length={args.length}", f"water[0].width={args.length}"],
                  ROOT / "cases" / "test_flume.toml", [("g1", 0.5), ("g2", 0.65)], f"wall_{args.length:g}", 2.4, paddles,
-                 step_periods=0.5)
+                 step_periods=0.5, near_field=not args.no_near_field)
     else:
         dx = args.dx or 0.02
         t_end = 2 * 0.87 + args.periods * 0.87
         run_pair([f"resolution.dx={dx}", 'body[0].dof="none"', f"time.t_end={t_end}", "output.snapshot_every=0.5"],
-                 ROOT / "cases" / "floating_breakwater.toml", [("one_wavelength", 1.18), ("pair", 1.43)], "box", 2.5, paddles)
+                 ROOT / "cases" / "floating_breakwater.toml", [("one_wavelength", 1.18), ("pair", 1.43)], "box", 2.5, paddles,
+                 near_field=not args.no_near_field)
 
 
 if __name__ == "__main__":

@@ -27,7 +27,7 @@ module params
     ! the paddle's modes, one row (amplitude [m], omega [rad/s], phase [rad]) each (paddle.f90)
     real(dp), allocatable :: paddle_modes(:, :)
     ! active absorption at the paddle (python/sphflume/waves.py absorption_coefficients)
-    real(dp) :: absorb_gain, absorb_cu, absorb_cx, absorb_two_cos, absorb_gap, absorb_tau
+    real(dp) :: absorb_gain, absorb_cu, absorb_cx, absorb_two_cos, absorb_gap, absorb_tau, absorb_near
     integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb, filter, dbc_every, scheme, wall_ghosts
   end type sim_params
 
@@ -91,6 +91,7 @@ contains
     prm%absorb_two_cos = rp(R_ABSORB_TWO_COS)
     prm%absorb_gap = rp(R_ABSORB_GAP)
     prm%absorb_tau = rp(R_ABSORB_TAU)
+    prm%absorb_near = rp(R_ABSORB_NEAR)
     prm%kernel = ip(I_KERNEL)
     prm%viscosity = ip(I_VISC)
     prm%boundary = ip(I_BC)

@@ -437,7 +437,7 @@ contains
         ps(PS_ETA) = eta_m
         ps(PS_ETA_MEAN) = ps(PS_ETA_MEAN) + (eta_m - ps(PS_ETA_MEAN)) * rate
         eta_hp = eta_m - ps(PS_ETA_MEAN)
-        ps(PS_UC) = ps(PS_UC) - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * (xt + xc_w)) &
+        ps(PS_UC) = ps(PS_UC) - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * (xt + prm%absorb_near * xc_w)) &
                     / (prm%absorb_two_cos - prm%absorb_gain * prm%absorb_cu)
       end if
       reach = prm%paddle_stroke

@@ -221,6 +221,9 @@ class Wavemaker:
     absorbing: bool = _spec(False, bool, "active absorption: the paddle also cancels the waves coming back "
                             "to it, from the surface it measures 2h in front of its face (first order, tuned to "
                             "the wave period)")
+    absorbing_near_field: bool = _spec(True, bool, "absorbing paddle: also subtract the near field of its own "
+                                       "correction from the surface it measures (first-order theory; false: "
+                                       "only the target motion's, as before session 15)")
     order: int = _spec(1, int, "1: first-order generation; 2: the piston also makes the wave's bound second "
                        "harmonic (Madsen 1971), so that no free second harmonic runs down the flume (regular "
                        "waves, piston)", choices=(1, 2))
