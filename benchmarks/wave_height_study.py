@@ -50,7 +50,6 @@ import csv
 import datetime
 import json
 import os
-import subprocess
 import time
 from pathlib import Path
 
@@ -136,17 +135,8 @@ def run(candidate: str, paddle: str, h_over_dx: float) -> None:
                                                wall=res.wall_seconds if resume else time.perf_counter() - t0,
                                                steps=res.steps,
                                                n_fluid=res.n_fluid, t_end=case.time.t_end,
-                                               threads=int(os.environ.get("OMP_NUM_THREADS", "0") or 0),
-                                               commit=_commit()))
+                                               threads=int(os.environ.get("OMP_NUM_THREADS", "0") or 0)))
     print(f"wrote {out}")
-
-
-def _commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
-                              text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
 
 
 def heights(path: Path, window: str = "steady") -> dict:
@@ -184,7 +174,8 @@ TABLE_FIELDS = ["candidate", "paddle", "H_over_dx", "h_over_dx", "n_fluid", "win
 
 def table_row(path: Path, window: str) -> dict:
     m = heights(path, window)
-    if "commit" not in m:   # runs started before the benchmark recorded it: the run file's
+    if "commit" not in m:   # the run file's source_commit (the H/dx 8 runs of session 15 predate it:
+        # their commit was added to the benchmark metadata by hand)
         with h5py.File(path, "r", locking=False) as f:
             m["commit"] = str(f.attrs.get("source_commit", "unknown")) or "unknown"
     row = dict(candidate=m["candidate"], paddle=m["paddle"], H_over_dx=f"{m['h_over_dx']:g}",
