@@ -13,6 +13,11 @@ reflection comes back, with and without `wavemaker.absorbing`.
         both, or only tabulate the runs already in benchmarks/out
     --no-near-field  the absorbing run without the correction's near-field term
         (wavemaker.absorbing_near_field = false; its own file, *_on_no_near_field_*)
+    python -m benchmarks.absorbing_paddle trace box|wall [--dx D] [--periods N] [--no-near-field]
+        the absorbing run of `box` or `wall` stepped through the Python API, the paddle's
+        state (correction X_c, U_c, the surface eta_m at the paddle and its running mean)
+        recorded every T/20 into benchmarks/out/absorbing_trace_*.csv, with the
+        correction's mean over each period: to see when and why the correction walks
 
 Each prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
@@ -88,9 +93,42 @@ def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, flo
     print(f"wall: plain {results[False][1]:.0f} s, absorbing {results[True][1]:.0f} s")
 
 
+def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
+    """Step the absorbing case in T/20 chunks and record the paddle state (layout.PS_*)."""
+    from sphflume import layout as L
+    from sphflume.case import load_case
+    from sphflume.core import Simulation
+    from sphflume.scene import build_scene
+    extra = [] if near_field else ["wavemaker.absorbing_near_field=false"]
+    case = load_case(case_file, base + ["wavemaker.absorbing=true", "output.progress=false", *extra])
+    T, S, H = case.wavemaker.period, case.paddle_stroke, case.wave_height
+    sim = Simulation(build_scene(case))
+    rows = []
+    t0 = time.perf_counter()
+    while sim.t < case.time.t_end - 1e-9:
+        report = sim.advance(min(sim.t + T / 20, case.time.t_end))
+        if report.failed:
+            raise SystemExit(sim.failure_message(report))
+        ps = sim.paddle
+        rows.append((sim.t, ps[L.PS_XC], ps[L.PS_UC], ps[L.PS_ETA], ps[L.PS_ETA_MEAN], ps[L.PS_UC_RE], ps[L.PS_UC_IM],
+                     ps[L.PS_ETA_RE], ps[L.PS_ETA_IM], ps[L.PS_ETA_MEAN2]))
+    out = OUT / f"absorbing_trace_{tag}{'' if near_field else '_no_near_field'}_dx{case.resolution.dx:g}.csv"
+    a = np.array(rows)
+    np.savetxt(out, a, delimiter=",", header="t_s,x_correction_m,u_correction_m_s,eta_m,eta_mean_m,uc_re,uc_im,eta_re_m,eta_im_m,eta_mean2_m",
+               comments="")
+    print(f"wrote {out} ({time.perf_counter() - t0:.0f} s wall); stroke S = {S * 1e3:.1f} mm, H = {H * 1e3:.1f} mm")
+    print("| period | t [s] | mean X_c / S | min X_c / S | max X_c / S | mean eta_m / H | mean eta_m - mean estimate / H |")
+    print("|---|---|---|---|---|---|---|")
+    for n in range(int(a[-1, 0] / T)):
+        s = (a[:, 0] > n * T) & (a[:, 0] <= (n + 1) * T)
+        print(f"| {n + 1} | {(n + 1) * T:.2f} | {a[s, 1].mean() / S:+.3f} | {a[s, 1].min() / S:+.3f} | "
+              f"{a[s, 1].max() / S:+.3f} | {a[s, 3].mean() / H:+.3f} | {(a[s, 3] - 2 * a[s, 4] + a[s, 9]).mean() / H:+.3f} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("which", choices=("wall", "box"))
+    ap.add_argument("which", choices=("wall", "box", "trace"))
+    ap.add_argument("trace_of", nargs="?", choices=("wall", "box"), help="trace: which absorbing run")
     ap.add_argument("--dx", type=float)
     ap.add_argument("--periods", type=float, default=20.0)
     ap.add_argument("--length", type=float, default=1.5, help="wall: flume length, m")
@@ -102,6 +140,18 @@ def main() -> None:
                     help="the absorbing paddle without its correction's near-field term "
                          "(wavemaker.absorbing_near_field = false, the absorber before session 15)")
     args = ap.parse_args()
+    if args.which == "trace":
+        if args.trace_of is None:
+            ap.error("trace: say which run, box or wall")
+        if args.trace_of == "wall":
+            trace([f"resolution.dx={args.dx or 0.01}", 'absorber.type="none"', f"time.t_end={args.t_end}",
+                   f"tank.length={args.length}", f"water[0].width={args.length}"],
+                  ROOT / "cases" / "test_flume.toml", f"wall_{args.length:g}", not args.no_near_field)
+        else:
+            trace([f"resolution.dx={args.dx or 0.02}", 'body[0].dof="none"',
+                   f"time.t_end={2 * 0.87 + args.periods * 0.87}"],
+                  ROOT / "cases" / "floating_breakwater.toml", "box", not args.no_near_field)
+        return
     paddles = {"plain": (False,), "absorbing": (True,), "both": (False, True), "none": ()}[args.paddle]
     if args.which == "wall":
         dx = args.dx or 0.01

@@ -402,15 +402,17 @@ contains
     !> the surface eta_m measured absorb_gap in front of the paddle's face at the
     !> still-water level, less what the paddle's own motion makes there (target and
     !> correction, near field included), is the incoming wave and its reflection; the
-    !> correction velocity cancels that reflection. The measured surface is high-passed
-    !> (its running mean over absorb_tau/5, two periods, removed: a mean offset of the
-    !> surface must not walk the paddle away), a slow pull (absorb_tau) keeps the
-    !> correction centred, and the correction stays within one stroke (the floor
-    !> reaches that far behind the target's own half stroke: a wave that comes back
-    !> at full height needs a correction as large as the target motion).
+    !> correction velocity cancels that reflection. The surface's slow mean is removed
+    !> first: a two-stage running mean (absorb_tau/5, two periods, each) of the surface
+    !> less its design-frequency part (a running lock-in estimate), extrapolated as
+    !> 2 m1 - m2 so that a rising mean level (the wave train's set-up, a reflection's
+    !> standing pattern) is followed without lag: the lag of a one-stage mean walked
+    !> the correction half a stroke behind (RESULTS session 16). A slow pull
+    !> (absorb_tau) keeps the correction centred, and the correction stays within one
+    !> stroke (the floor reaches that far behind the target's own half stroke).
     subroutine absorb_update(t_now)
       real(dp), intent(in) :: t_now
-      real(dp) :: xt, ut, xm, eta_m, eta_hp, xc_w, reach, rate, w
+      real(dp) :: xt, ut, xm, eta_m, eta_hp, eta_w, xc_w, reach, rate, w
       complex(dp) :: rot, amp
       integer, allocatable :: near(:)
       integer :: aa
@@ -432,11 +434,20 @@ contains
       ps(PS_UC_RE) = real(amp, dp)
       ps(PS_UC_IM) = aimag(amp)
       xc_w = aimag(amp * rot) / w
-      ps(PS_UC) = -ps(PS_XC) / prm%absorb_tau
+      ! the pull towards the centre acts on the correction less its design-frequency part
+      ! (one period, absorb_tau/10): the drift is held tight, the absorbing motion is not damped
+      ps(PS_UC) = -(ps(PS_XC) - xc_w) * 10.0_dp / prm%absorb_tau
       if (eta_m == eta_m) then
         ps(PS_ETA) = eta_m
-        ps(PS_ETA_MEAN) = ps(PS_ETA_MEAN) + (eta_m - ps(PS_ETA_MEAN)) * rate
-        eta_hp = eta_m - ps(PS_ETA_MEAN)
+        ! the surface's design-frequency part, so that the mean below does not hold the wave
+        amp = cmplx(ps(PS_ETA_RE), ps(PS_ETA_IM), dp)
+        amp = amp + (2.0_dp * eta_m * conjg(rot) - amp) * rate
+        ps(PS_ETA_RE) = real(amp, dp)
+        ps(PS_ETA_IM) = aimag(amp)
+        eta_w = real(amp * rot, dp)
+        ps(PS_ETA_MEAN) = ps(PS_ETA_MEAN) + (eta_m - eta_w - ps(PS_ETA_MEAN)) * rate
+        ps(PS_ETA_MEAN2) = ps(PS_ETA_MEAN2) + (ps(PS_ETA_MEAN) - ps(PS_ETA_MEAN2)) * rate
+        eta_hp = eta_m - (2.0_dp * ps(PS_ETA_MEAN) - ps(PS_ETA_MEAN2))
         ps(PS_UC) = ps(PS_UC) - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * (xt + prm%absorb_near * xc_w)) &
                     / (prm%absorb_two_cos - prm%absorb_gain * prm%absorb_cu)
       end if

@@ -94,7 +94,8 @@ class Simulation:
         self.boundary = np.asfortranarray(state["boundary"], dtype=np.float64)
         self.boundary_id = np.ascontiguousarray(state["boundary_id"], dtype=np.int32)
         self.bodies = np.asfortranarray(state["bodies"].reshape(self.bodies.shape), dtype=np.float64)
-        # checkpoints before session 15 hold the first four slots only (no UC_RE, UC_IM)
+        # older checkpoints hold fewer slots (before session 15 no UC_RE, UC_IM; before
+        # session 16 no ETA_RE, ETA_IM, ETA_MEAN2: those start again from zero)
         self.paddle = np.zeros(L.N_PADDLE_STATE)
         old = np.asarray(state.get("paddle", []), dtype=np.float64)[:L.N_PADDLE_STATE]
         self.paddle[:old.size] = old

@@ -42,10 +42,13 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "body columns": ("Y", "N_BODY_COLS", (
         "X", "Z", "TH", "U", "W", "OM", "MASS", "INERTIA", "SURGE", "HEAVE", "PITCH", "FX", "FZ", "MOM")),
     # paddle state (advance() argument ps): correction displacement and velocity of an
-    # absorbing paddle at the still-water level, the surface it last measured, that
-    # surface's running mean and the complex amplitude of the correction velocity at the
-    # design frequency (its running lock-in estimate, real and imaginary parts)
-    "paddle state": ("PS_", "N_PADDLE_STATE", ("XC", "UC", "ETA", "ETA_MEAN", "UC_RE", "UC_IM")),
+    # absorbing paddle at the still-water level, the surface it last measured, the two
+    # stages of that surface's running mean (less its design-frequency part), the complex
+    # amplitude of the correction velocity at the design frequency (its running lock-in
+    # estimate, real and imaginary parts) and that of the surface (fortran/stepper.f90
+    # absorb_update)
+    "paddle state": ("PS_", "N_PADDLE_STATE", ("XC", "UC", "ETA", "ETA_MEAN", "UC_RE", "UC_IM",
+                                              "ETA_RE", "ETA_IM", "ETA_MEAN2")),
     # info(:) returned by advance()
     "advance info": ("INFO_", "N_INFO", (
         "DT_F", "DT_CV", "NOUT", "VMAX", "BAD_ID", "BAD_X", "BAD_Z", "BAD_T", "DT_NEXT", "NACT", "SHEPARD",

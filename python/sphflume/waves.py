@@ -233,9 +233,11 @@ def absorption_coefficients(period: float, depth: float, paddle: str, gap: float
     eta_self = c_u U + c_x X (the transfer above, near field included), is the incoming
     wave plus its reflection off a fixed paddle, 2 a cos(k gap); the paddle cancels
     the reflection by moving -G a more, G = w S/H. The stepper solves for the
-    correction velocity (fortran/stepper.f90 absorb_update), with X_c,w the design-frequency
-    part of the correction's displacement (a running lock-in estimate):
-        U_c = -G (eta_hp - c_u U_target - c_x (X_target + X_c,w)) / (2 cos(k gap) - G c_u) - X_c / tau."""
+    correction velocity (fortran/stepper.f90 absorb_update), with eta_hp the surface less
+    its slow mean and X_c,w the design-frequency part of the correction's displacement
+    (running lock-in estimates):
+        U_c = -G (eta_hp - c_u U_target - c_x (X_target + X_c,w)) / (2 cos(k gap) - G c_u)
+              - (X_c - X_c,w) / T."""
     w = 2.0 * math.pi / period
     k = wavenumber(period, depth, g)
     far = paddle_surface_transfer(1e3 * 2 * math.pi / k, period, depth, paddle, hinge_below_bed, g=g)
