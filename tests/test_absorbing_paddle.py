@@ -81,8 +81,8 @@ def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
     absorbing paddle keeps the incident wave within 10% of "before"; a plain paddle
     re-reflects the wall's wave and the incident height swings away from it
     (`python -m benchmarks.absorbing_paddle wall` runs both; measured at the wave cases'
-    numerics, session 15, before / after: absorbing 1.031-1.032 / 1.081-1.121 H, i.e.
-    after / before 1.05-1.09; plain 1.022-1.041 / 0.668-0.730 H). 10% is the split's
+    numerics, session 16, before / after: absorbing 1.037-1.045 / 1.085-1.120 H, i.e.
+    after / before 1.04-1.08; plain (session 15) 1.022-1.041 / 0.668-0.730 H). 10% is the split's
     noise on two periods plus what a first-order absorber tuned to one frequency leaves
     of a wave that is not linear (H/h = 0.2 here) and of the SPH paddle's own wave
     where it differs from theory; until session 15 the correction's own near field was
