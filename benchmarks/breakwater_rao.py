@@ -2,7 +2,7 @@
 
     python -m benchmarks.breakwater_rao [--dx 0.02 0.01] [--scheme symplectic verlet]
         [--t-end 9] [--jobs 2] [--threads N] [--no-companion DX ...] [--standalone DX ...]
-        [--report]
+        [--report] [--write]
 
 Runs `cases/floating_breakwater.toml` (the body run) and, unless its dx is listed after
 --no-companion, its companion without the body, for every dx and scheme, as separate
@@ -15,7 +15,10 @@ breakwater` for every run, and the change of the RAO between successive resoluti
 each scheme (the convergence the issue asks for: <= 5% from 0.01 to 0.005). A dx listed
 after --standalone runs through the compiled solver instead (`sphflume prepare`, then
 `sphflume solve`, resumed with `solve --resume`), the way to make a long run: the same
-Fortran, no Python in the step loop, and checkpoints every 60 wall seconds."""
+Fortran, no Python in the step loop, and checkpoints every 60 wall seconds. --write
+also writes the table of every completed run to benchmarks/tables/breakwater_rao.csv
+(with each run's source commit) and plots the RAO against dx beside it
+(breakwater_rao_vs_dx.png)."""
 from __future__ import annotations
 
 import argparse
@@ -148,6 +151,71 @@ def report(dxs: list[float], schemes: list[str]) -> None:
         print("\n".join(lines))
 
 
+TABLE = ROOT / "benchmarks" / "tables" / "breakwater_rao.csv"
+
+
+def write_table(dxs: list[float], schemes: list[str]) -> None:
+    """One row per completed body run: heave, the incident waves with their windows,
+    the RAO by each normalisation, K_r, wall time and the commit that made the run."""
+    import csv
+    from sphflume.body_analysis import analyse_body
+    rows = []
+    for scheme in schemes:
+        for dx in sorted(dxs, reverse=True):
+            run, inc = run_path(dx, scheme), run_path(dx, scheme, True)
+            if not completed(run):
+                continue
+            r = analyse_body(str(run), str(inc) if completed(inc) else None)
+            waves = {w.method: w for w in r.incident}
+            with h5py.File(run) as f:
+                commit, wall = _text(f.attrs.get("source_commit", "")), float(f.attrs.get("wall_seconds", float("nan")))
+                n_fluid = int(f.attrs["n_fluid"])
+            row = dict(scheme=scheme, dx=dx, n_fluid=n_fluid, heave_window=f"{r.response.window[0]:.2f}-{r.response.window[1]:.2f}",
+                       heave_height_cm=round(200 * r.response.heave_amplitude, 3),
+                       rao_target=round(r.rao_target, 4), wall_s=round(wall), source_commit=commit)
+            for key, method in (("companion", "companion"), ("split", "two-gauge split")):
+                w = waves.get(method)
+                row[f"incident_{key}_cm"] = round(100 * w.height, 3) if w else ""
+                row[f"incident_{key}_window"] = f"{w.window[0]:.2f}-{w.window[1]:.2f}" if w else ""
+                row[f"rao_{key}"] = round(r.rao(w), 4) if w else ""
+            row["reflection_kr"] = round(waves["two-gauge split"].reflection, 4) if "two-gauge split" in waves else ""
+            rows.append(row)
+    if not rows:
+        print("no completed runs to tabulate")
+        return
+    TABLE.parent.mkdir(parents=True, exist_ok=True)
+    with open(TABLE, "w", newline="") as fh:
+        fh.write("# python -m benchmarks.breakwater_rao --report --write: cases/floating_breakwater.toml "
+                 "(heave only), RAO = first-harmonic heave height / incident height at the body\n")
+        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    print(f"wrote {TABLE}")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for scheme in schemes:
+        sel = [r for r in rows if r["scheme"] == scheme]
+        for key, label, mark in (("rao_companion", "against the companion's wave", "o-"),
+                                 ("rao_split", "against the two-gauge split", "s-"),
+                                 ("rao_target", "against the target H", "^--")):
+            pts = [(r["dx"], r[key]) for r in sel if r[key] != ""]
+            if pts:
+                ax.plot(*zip(*pts), mark, label=f"{label} ({scheme})")
+    ax.set_xscale("log")
+    ax.invert_xaxis()
+    ax.set_xlabel("dx [m]")
+    ax.set_ylabel("heave RAO")
+    ax.set_title("Floating breakwater: heave RAO against resolution")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    png = TABLE.with_name("breakwater_rao_vs_dx.png")
+    fig.savefig(png, dpi=120)
+    print(f"wrote {png}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, nargs="+", default=[0.02, 0.01])
@@ -161,6 +229,8 @@ def main() -> None:
     ap.add_argument("--standalone", type=float, nargs="*", default=[], metavar="DX",
                     help="resolutions run by the compiled solver (prepare + solve) instead of 'sphflume run'")
     ap.add_argument("--report", action="store_true", help="only the table of the runs already there")
+    ap.add_argument("--write", action="store_true",
+                    help="also write benchmarks/tables/breakwater_rao.csv and its plot")
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if not args.report:
@@ -168,6 +238,8 @@ def main() -> None:
                 if not (inc and dx in args.no_companion)]
         run_all(jobs, args.t_end, args.jobs, args.threads, tuple(args.standalone))
     report(args.dx, args.scheme)
+    if args.write:
+        write_table(args.dx, args.scheme)
 
 
 if __name__ == "__main__":
