@@ -407,9 +407,10 @@ contains
     !> less its design-frequency part (a running lock-in estimate), extrapolated as
     !> 2 m1 - m2 so that a rising mean level (the wave train's set-up, a reflection's
     !> standing pattern) is followed without lag: the lag of a one-stage mean walked
-    !> the correction half a stroke behind (RESULTS session 16). A slow pull
-    !> (absorb_tau) keeps the correction centred, and the correction stays within one
-    !> stroke (the floor reaches that far behind the target's own half stroke).
+    !> the correction half a stroke behind (RESULTS session 16). A pull (absorb_tau/10,
+    !> one period) on the correction less its design-frequency part keeps it centred,
+    !> and the correction stays within one stroke (the floor reaches that far behind
+    !> the target's own half stroke).
     subroutine absorb_update(t_now)
       real(dp), intent(in) :: t_now
       real(dp) :: xt, ut, xm, eta_m, eta_hp, eta_w, xc_w, reach, rate, w

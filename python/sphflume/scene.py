@@ -472,7 +472,7 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
             ip[L.I_ABSORB] = 1
             rp[L.R_ABSORB_GAIN], rp[L.R_ABSORB_CU], rp[L.R_ABSORB_CX] = co["gain"], co["c_u"], co["c_x"]
             rp[L.R_ABSORB_TWO_COS], rp[L.R_ABSORB_GAP] = co["two_cos_kd"], gap
-            rp[L.R_ABSORB_TAU] = 10.0 * wm.period   # drift pull: 1/(w tau) = 1.6% of the correction
+            rp[L.R_ABSORB_TAU] = 10.0 * wm.period   # lock-ins and the surface's mean: tau/5; centring pull: tau/10
             rp[L.R_ABSORB_NEAR] = 1.0 if wm.absorbing_near_field else 0.0
     if case.absorber.type == "damping":
         rp[L.R_DAMP_X0], rp[L.R_DAMP_X1], rp[L.R_DAMP_RATE] = case.damping_zone
