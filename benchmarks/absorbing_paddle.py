@@ -83,14 +83,20 @@ def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, flo
         T, depth, H = case.wavemaker.period, case.still_water_level, case.wave_height
         results[absorbing] = (split_table(out, extra_gauges[0][0], extra_gauges[1][0], H, T, depth, start,
                                           step_periods * T), wall)
-    if len(results) < 2:
-        print(f"results so far: {sorted(results)} (False = plain, True = absorbing); run the other paddle too")
+    if not results:
+        print("no completed run to tabulate")
         return
-    print(f"| window [s] | plain paddle H_inc/H | H_refl/H | absorbing H_inc/H | H_refl/H |")
-    print("|---|---|---|---|---|")
-    for (lo, hi0, hr0), (_, hi1, hr1) in zip(results[False][0], results[True][0]):
-        print(f"| {lo:.2f}-{lo + 2 * T:.2f} | {hi0:.3f} | {hr0:.3f} | {hi1:.3f} | {hr1:.3f} |")
-    print(f"wall: plain {results[False][1]:.0f} s, absorbing {results[True][1]:.0f} s")
+    kinds = [k for k in (False, True) if k in results]
+    names = {False: "plain paddle", True: "absorbing"}
+    print("| window [s] | " + " | ".join(f"{names[k]} H_inc/H | H_refl/H" for k in kinds) + " |")
+    print("|---|" + "---|---|" * len(kinds))
+    for rows in zip(*(results[k][0] for k in kinds)):
+        lo = rows[0][0]
+        print(f"| {lo:.2f}-{lo + 2 * T:.2f} | " + " | ".join(f"{hi:.3f} | {hr:.3f}" for _, hi, hr in rows) + " |")
+    print("wall: " + ", ".join(f"{names[k]} {results[k][1]:.0f} s" for k in kinds))
+    if len(kinds) < 2:
+        print(f"(no {names[not kinds[0]]} run of this case in {OUT}: run it with --paddle "
+              f"{'plain' if kinds[0] else 'absorbing'} for the comparison)")
 
 
 def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
