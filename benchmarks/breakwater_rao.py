@@ -204,6 +204,9 @@ def write_table(dxs: list[float], schemes: list[str]) -> None:
             if pts:
                 ax.plot(*zip(*pts), mark, label=f"{label} ({scheme})")
     ax.set_xscale("log")
+    ticks = sorted({r["dx"] for r in rows})
+    ax.set_xticks(ticks, [f"{d:g}" for d in ticks])
+    ax.minorticks_off()
     ax.invert_xaxis()
     ax.set_xlabel("dx [m]")
     ax.set_ylabel("heave RAO")
