@@ -15,9 +15,10 @@ reflection comes back, with and without `wavemaker.absorbing`.
         (wavemaker.absorbing_near_field = false; its own file, *_on_no_near_field_*)
     python -m benchmarks.absorbing_paddle trace box|wall [--dx D] [--periods N] [--no-near-field]
         the absorbing run of `box` or `wall` stepped through the Python API, the paddle's
-        state (correction X_c, U_c, the surface eta_m at the paddle and its running mean)
-        recorded every T/20 into benchmarks/out/absorbing_trace_*.csv, with the
-        correction's mean over each period: to see when and why the correction walks
+        state (correction X_c, U_c, the surface eta_m at the paddle, its mean estimate and
+        the lock-in amplitudes) recorded every T/20 into benchmarks/out/absorbing_trace_*.csv,
+        and a table per period of the correction's mean and range and of the surface's mean
+        and high-passed mean: whether, when and why the correction leaves the centre
 
 Each prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
