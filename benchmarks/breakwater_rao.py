@@ -22,6 +22,7 @@ also writes the table of every completed run to benchmarks/tables/breakwater_rao
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 import shlex
 import subprocess
@@ -120,9 +121,16 @@ def run_all(jobs: list[tuple[float, str, bool]], t_end: float, parallel: int, th
                 print(f"{run_path(*job).name}: exit {p.returncode} after {time.perf_counter() - t0:.0f} s", flush=True)
 
 
+@functools.lru_cache(maxsize=None)
+def _analysis(dx: float, scheme: str):
+    """The body run's RAO analysis (with its companion if that is complete), once per run."""
+    from sphflume.body_analysis import analyse_body
+    inc = run_path(dx, scheme, True)
+    return analyse_body(str(run_path(dx, scheme)), str(inc) if completed(inc) else None)
+
+
 def report(dxs: list[float], schemes: list[str]) -> None:
     from benchmarks.floating_body import breakwater
-    from sphflume.body_analysis import analyse_body
     specs = []
     for scheme in schemes:
         for dx in dxs:
@@ -135,9 +143,7 @@ def report(dxs: list[float], schemes: list[str]) -> None:
         have = [dx for dx in sorted(dxs, reverse=True) if completed(run_path(dx, scheme))]
         for coarse, fine in zip(have, have[1:]):
             # each change relative to the finer run's value (the one nearer convergence)
-            a, b = (analyse_body(str(run_path(d, scheme)),
-                                 str(run_path(d, scheme, True)) if completed(run_path(d, scheme, True)) else None)
-                    for d in (coarse, fine))
+            a, b = (_analysis(d, scheme) for d in (coarse, fine))
             ra, rb = a.response.heave_amplitude, b.response.heave_amplitude
             line = f"| {scheme} | {coarse:g} to {fine:g} | {(rb - ra) / rb:+.1%} |"
             for method in ("companion", "two-gauge split"):
@@ -158,14 +164,13 @@ def write_table(dxs: list[float], schemes: list[str]) -> None:
     """One row per completed body run: heave, the incident waves with their windows,
     the RAO by each normalisation, K_r, wall time and the commit that made the run."""
     import csv
-    from sphflume.body_analysis import analyse_body
     rows = []
     for scheme in schemes:
         for dx in sorted(dxs, reverse=True):
-            run, inc = run_path(dx, scheme), run_path(dx, scheme, True)
+            run = run_path(dx, scheme)
             if not completed(run):
                 continue
-            r = analyse_body(str(run), str(inc) if completed(inc) else None)
+            r = _analysis(dx, scheme)
             waves = {w.method: w for w in r.incident}
             with h5py.File(run) as f:
                 commit, wall = _text(f.attrs.get("source_commit", "")), float(f.attrs.get("wall_seconds", float("nan")))
