@@ -129,6 +129,9 @@ def _analysis(dx: float, scheme: str):
     return analyse_body(str(run_path(dx, scheme)), str(inc) if completed(inc) else None)
 
 
+TABLE = ROOT / "benchmarks" / "tables" / "breakwater_rao.csv"
+
+
 def report(dxs: list[float], schemes: list[str]) -> None:
     from benchmarks.floating_body import breakwater
     specs = []
@@ -138,18 +141,21 @@ def report(dxs: list[float], schemes: list[str]) -> None:
             if completed(run):
                 specs.append(Path(f"{run}:{inc}") if completed(inc) else run)
     print("\n".join(breakwater(specs)))
+    rows = table_rows(dxs, schemes)
+    for r in rows:
+        if not completed(run_path(float(r["dx"]), r["scheme"])):
+            print(f"{r['scheme']} dx {r['dx']}: body run not here, its row kept from {TABLE.name} "
+                  f"(made at {r['source_commit']}): heave {r['heave_height_cm']} cm, RAO companion "
+                  f"{r['rao_companion'] or '-'}, split {r['rao_split'] or '-'}")
     lines = []
     for scheme in schemes:
-        have = [dx for dx in sorted(dxs, reverse=True) if completed(run_path(dx, scheme))]
-        for coarse, fine in zip(have, have[1:]):
+        have = [r for r in rows if r["scheme"] == scheme]
+        for a, b in zip(have, have[1:]):
             # each change relative to the finer run's value (the one nearer convergence)
-            a, b = (_analysis(d, scheme) for d in (coarse, fine))
-            ra, rb = a.response.heave_amplitude, b.response.heave_amplitude
-            line = f"| {scheme} | {coarse:g} to {fine:g} | {(rb - ra) / rb:+.1%} |"
-            for method in ("companion", "two-gauge split"):
-                wa = {w.method: w for w in a.incident}.get(method)
-                wb = {w.method: w for w in b.incident}.get(method)
-                line += f" {(b.rao(wb) - a.rao(wa)) / b.rao(wb):+.1%} |" if wa and wb else " - |"
+            line = f"| {scheme} | {float(a['dx']):g} to {float(b['dx']):g} |"
+            for key in ("heave_height_cm", "rao_companion", "rao_split"):
+                va, vb = a[key], b[key]
+                line += f" {(float(vb) - float(va)) / float(vb):+.1%} |" if va != "" and vb != "" else " - |"
             lines.append(line)
     if lines:
         print("\n| scheme | dx | change of the heave height | change of the RAO (companion) | "
@@ -157,18 +163,49 @@ def report(dxs: list[float], schemes: list[str]) -> None:
         print("\n".join(lines))
 
 
-TABLE = ROOT / "benchmarks" / "tables" / "breakwater_rao.csv"
-
-
-def write_table(dxs: list[float], schemes: list[str]) -> None:
-    """One row per completed body run: heave, the incident waves with their windows,
-    the RAO by each normalisation, K_r, wall time and the commit that made the run."""
+def _committed_rows() -> dict[tuple[str, float], dict]:
+    """The rows of the committed table, by (scheme, dx): a body run that is no longer on
+    disk (a fresh checkout) keeps its row, with the commit that made it."""
     import csv
+    if not TABLE.exists():
+        return {}
+    with open(TABLE, newline="") as fh:
+        lines = [ln for ln in fh if not ln.startswith("#")]
+    return {(r["scheme"], float(r["dx"])): r for r in csv.DictReader(lines)}
+
+
+def _kept_row(row: dict, dx: float, scheme: str) -> dict:
+    """A committed row whose body run is not here; if its companion run is (complete, on
+    disk), the companion's incident wave over the row's heave window and the RAO against it.
+    The heave height is the committed one: the body run is not made again."""
+    from sphflume.body_analysis import companion_incident
+    from sphflume.case import load_case
+    row = dict(row)
+    inc = run_path(dx, scheme, True)
+    if completed(inc):
+        window = tuple(float(v) for v in row["heave_window"].split("-"))
+        x_body = load_case(CASE).bodies[0].x
+        w = companion_incident(inc, x_body, window)
+        row["incident_companion_cm"] = round(100 * w.height, 3)
+        row["incident_companion_window"] = f"{w.window[0]:.2f}-{w.window[1]:.2f}"
+        row["rao_companion"] = round(float(row["heave_height_cm"]) / (100 * w.height), 4)
+        with h5py.File(inc, "r", locking=False) as f:
+            row["companion_source_commit"] = _text(f.attrs.get("source_commit", ""))
+    return row
+
+
+def table_rows(dxs: list[float], schemes: list[str]) -> list[dict]:
+    """One row per body run, completed on disk or kept from the committed table: heave, the
+    incident waves with their windows, the RAO by each normalisation, K_r, wall time and the
+    commits that made the body run and its companion."""
+    kept = _committed_rows()
     rows = []
     for scheme in schemes:
         for dx in sorted(dxs, reverse=True):
             run = run_path(dx, scheme)
             if not completed(run):
+                if (scheme, dx) in kept:
+                    rows.append(_kept_row(kept[(scheme, dx)], dx, scheme))
                 continue
             r = _analysis(dx, scheme)
             waves = {w.method: w for w in r.incident}
@@ -184,7 +221,20 @@ def write_table(dxs: list[float], schemes: list[str]) -> None:
                 row[f"incident_{key}_window"] = f"{w.window[0]:.2f}-{w.window[1]:.2f}" if w else ""
                 row[f"rao_{key}"] = round(r.rao(w), 4) if w else ""
             row["reflection_kr"] = round(waves["two-gauge split"].reflection, 4) if "two-gauge split" in waves else ""
+            inc = run_path(dx, scheme, True)
+            row["companion_source_commit"] = ""
+            if completed(inc):
+                with h5py.File(inc, "r", locking=False) as f:
+                    row["companion_source_commit"] = _text(f.attrs.get("source_commit", ""))
             rows.append(row)
+    fields = list(dict.fromkeys(k for r in rows for k in r))
+    return [{k: r.get(k, "") for k in fields} for r in rows]
+
+
+def write_table(dxs: list[float], schemes: list[str]) -> None:
+    """The table of table_rows() as benchmarks/tables/breakwater_rao.csv, and its plot."""
+    import csv
+    rows = table_rows(dxs, schemes)
     if not rows:
         print("no completed runs to tabulate")
         return
@@ -205,11 +255,11 @@ def write_table(dxs: list[float], schemes: list[str]) -> None:
         for key, label, mark in (("rao_companion", "against the companion's wave", "o-"),
                                  ("rao_split", "against the two-gauge split", "s-"),
                                  ("rao_target", "against the target H", "^--")):
-            pts = [(r["dx"], r[key]) for r in sel if r[key] != ""]
+            pts = [(float(r["dx"]), float(r[key])) for r in sel if r[key] != ""]
             if pts:
                 ax.plot(*zip(*pts), mark, label=f"{label} ({scheme})")
     ax.set_xscale("log")
-    ticks = sorted({r["dx"] for r in rows})
+    ticks = sorted({float(r["dx"]) for r in rows})
     ax.set_xticks(ticks, [f"{d:g}" for d in ticks])
     ax.minorticks_off()
     ax.invert_xaxis()

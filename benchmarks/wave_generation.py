@@ -1,9 +1,10 @@
 """Wave generation beyond first order (issue 15): second-order generation and irregular seas.
 
-    python -m benchmarks.wave_generation second-order [--dx 0.01] [--report] [--only-order 1|2]
-        A piston flume at kh = 0.8 and H/h = 0.2 (h = 0.25 m, H = 5 cm, T = 1.376 s,
-        L = 1.96 m), once with first-order generation and once with Madsen's second-order
-        paddle motion (wavemaker.order = 2); gauges every L/4 from L/2 to 3 L. Prints the
+    python -m benchmarks.wave_generation second-order [--dx 0.01] [--paddle piston|flap] [--report]
+            [--only-order 1|2]
+        A piston (or flap) flume at kh = 0.8 and H/h = 0.2 (h = 0.25 m, H = 5 cm, T = 1.376 s,
+        L = 1.96 m), once with first-order generation and once with the second-order
+        paddle motion (Madsen's; for a flap the same flux balance, docs/equations.md) (wavemaker.order = 2); gauges every L/4 from L/2 to 3 L. Prints the
         first and second harmonic amplitude along the flume for both (harmonic analysis
         over the window after the slowest free second harmonic has passed the gauge),
         against Stokes' bound a2, and the crest / trough heights at 1 L against second-order
@@ -34,7 +35,11 @@ OUT = ROOT / "benchmarks" / "out" / "wave_generation"
 DEPTH, KH, H_OVER_h = 0.25, 0.8, 0.2
 
 
-def second_order_case(dx: float, order: int):
+def second_order_path(dx: float, order: int, paddle: str = "piston") -> Path:
+    return OUT / f"second_order_{'' if paddle == 'piston' else paddle + '_'}{order}_dx{dx:g}.h5"
+
+
+def second_order_case(dx: float, order: int, paddle: str = "piston"):
     from sphflume.case import load_case
     from sphflume.waves import G
     k = KH / DEPTH
@@ -45,7 +50,7 @@ def second_order_case(dx: float, order: int):
     sets = [f"resolution.dx={dx}", f"tank.length={length}", f"water[0].width={length}", "tank.height=0.45",
             f"wavemaker.height={H_OVER_h * DEPTH}", f"wavemaker.period={period:.6f}", f"wavemaker.order={order}",
             "time.t_end=20.0", 'time.scheme="verlet"', "output.snapshot_every=1.0", "output.progress=false",
-            f"case.name=\"second_order_{order}\""]
+            f"case.name=\"second_order_{paddle}_{order}\"", f'wavemaker.type="{paddle}"']
     case = load_case(ROOT / "cases" / "piston_flume.toml", sets)
     from sphflume.case import Gauge
     import dataclasses
@@ -68,12 +73,12 @@ def _run(case, out: Path, report: bool):
     run_case(case, out, progress=True, resume=resume, checkpoint_every=300.0)
 
 
-def run_second_order(dx: float, order: int) -> None:
+def run_second_order(dx: float, order: int, paddle: str = "piston") -> None:
     """Only run (or resume) one of the pair, so that the two can run side by side."""
-    _run(second_order_case(dx, order), OUT / f"second_order_{order}_dx{dx:g}.h5", False)
+    _run(second_order_case(dx, order, paddle), second_order_path(dx, order, paddle), False)
 
 
-def second_order(dx: float, report: bool) -> list[str]:
+def second_order(dx: float, report: bool, paddle: str = "piston") -> list[str]:
     from sphflume.wave_analysis import harmonics
     from sphflume.waves import G, group_speed, stokes_second_harmonic
     import matplotlib
@@ -81,8 +86,8 @@ def second_order(dx: float, report: bool) -> list[str]:
     import matplotlib.pyplot as plt
     results = {}
     for order in (1, 2):
-        case = second_order_case(dx, order)
-        out = OUT / f"second_order_{order}_dx{dx:g}.h5"
+        case = second_order_case(dx, order, paddle)
+        out = second_order_path(dx, order, paddle)
         _run(case, out, report)
         T, L = case.wavemaker.period, case.wavelength
         # the slowest part: the free second harmonic (period T/2) at its group speed
@@ -107,7 +112,7 @@ def second_order(dx: float, report: bool) -> list[str]:
         results[order] = (rows, wall, case)
     a2_stokes = stokes_second_harmonic(H_OVER_h * DEPTH, results[1][2].wavemaker.period, DEPTH)
     L = results[1][2].wavelength
-    lines = [f"piston, h = {DEPTH} m, kh = {KH}, H = {H_OVER_h * DEPTH} m (H/h = {H_OVER_h}), T = "
+    lines = [f"{paddle}, h = {DEPTH} m, kh = {KH}, H = {H_OVER_h * DEPTH} m (H/h = {H_OVER_h}), T = "
              f"{results[1][2].wavemaker.period:.3f} s, L = {L:.3f} m, dx = {dx:g} m (H/dx = {H_OVER_h * DEPTH / dx:.3g}); "
              f"Stokes bound a2 = {1000 * a2_stokes:.2f} mm (for the target H)",
              "| x / L | a1 order 1 [mm] | a2 order 1 [mm] | a1 order 2 [mm] | a2 order 2 [mm] | "
@@ -128,7 +133,7 @@ def second_order(dx: float, report: bool) -> list[str]:
                      f"{1000 * r['trough_mean']:.2f} mm, crest/trough {r['crest_mean'] / r['trough_mean']:.3f}; Stokes "
                      f"second order for a1 = {1000 * r['a1']:.2f} mm: crest {1000 * (r['a1'] + a2_local):.2f}, trough "
                      f"{1000 * (r['a1'] - a2_local):.2f}, ratio {(r['a1'] + a2_local) / (r['a1'] - a2_local):.3f}")
-    lines += mean_levels(dx)
+    lines += mean_levels(dx, paddle)
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
     for order, style in ((1, "o-"), (2, "s-")):
         rows = results[order][0]
@@ -149,12 +154,12 @@ def second_order(dx: float, report: bool) -> list[str]:
     ax2.set_ylabel("eta [mm]")
     ax2.legend(fontsize=8)
     OUT.mkdir(parents=True, exist_ok=True)
-    fig.savefig(OUT / "second_order.png", dpi=130)
+    fig.savefig(OUT / f"second_order{'' if paddle == 'piston' else '_' + paddle}.png", dpi=130)
     plt.close(fig)
     return lines
 
 
-def mean_levels(dx: float) -> list[str]:
+def mean_levels(dx: float, paddle: str = "piston") -> list[str]:
     """The mean water level three ways, per snapshot (each second): the gauges' mean eta
     over the preceding second, the level the particle count gives between 0.5 L and 3 L
     (N dx^2 / length: what the water's volume says), and the mean of the top fluid particle
@@ -163,7 +168,7 @@ def mean_levels(dx: float) -> list[str]:
     lines = ["| order | t [s] | gauges' mean eta [mm] | level from the particle count [mm] | "
              "top particle + dx/2 [mm] |", "|---|---|---|---|---|"]
     for order in (1, 2):
-        with h5py.File(OUT / f"second_order_{order}_dx{dx:g}.h5") as f:
+        with h5py.File(second_order_path(dx, order, paddle)) as f:
             swl, L = float(f.attrs["still_water_level"]), float(f.attrs["wavelength"])
             fluid = f["particles/kind"][:] == 0
             lo, hi = 0.5 * L, 3.0 * L
@@ -218,19 +223,20 @@ def irregular(dx: float, duration: float, report: bool) -> list[str]:
 def main() -> None:
     ap, sub = subcommand_parser(__doc__)
     parsers = {name: sub.add_parser(name, help=text) for name, text in (
-        ("second-order", "first- against second-order generation (piston)"),
+        ("second-order", "first- against second-order generation (piston or flap)"),
         ("irregular", "a JONSWAP sea against its target spectrum"))}
     for p in parsers.values():
         p.add_argument("--dx", type=float, default=0.01)
         p.add_argument("--report", action="store_true", help="analyse existing runs only")
+    parsers["second-order"].add_argument("--paddle", choices=("piston", "flap"), default="piston")
     parsers["second-order"].add_argument("--only-order", type=int, choices=(1, 2),
                                          help="run (or resume) just this one of the pair")
     parsers["irregular"].add_argument("--duration", type=float, default=64.0, help="simulated seconds")
     args = ap.parse_args()
     if args.what == "second-order" and args.only_order:
-        run_second_order(args.dx, args.only_order)
+        run_second_order(args.dx, args.only_order, args.paddle)
         return
-    rows = second_order(args.dx, args.report) if args.what == "second-order" else \
+    rows = second_order(args.dx, args.report, args.paddle) if args.what == "second-order" else \
         irregular(args.dx, args.duration, args.report)
     print("\n".join(rows))
 

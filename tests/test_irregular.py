@@ -81,6 +81,75 @@ def test_madsen_second_order_piston_tends_to_the_shallow_water_flux():
     assert waves.second_order_piston_amplitude(0.05, 0.5, 2.0) < 1e-6
 
 
+def _second_order_by_quadrature(H, period, depth, shape):
+    """Brute force of the long-wave second-order paddle condition (docs/equations.md): on
+    the paddle's mean plane x = 0 the second-order flow is u2 = dX2/dt - X1 du1/dx + w1 dX1/dz;
+    the paddle's second harmonic X2 f(z) sin(2wt) must supply, integrated over the depth, the
+    bound Stokes wave's flux plus the first-order boundary terms, so that no free wave is
+    left. Fields from their potentials by finite differences; integrals by the trapezoid rule
+    over z and over one period."""
+    g, w = waves.G, 2 * math.pi / period
+    k = waves.wavenumber(period, depth)
+    kh = k * depth
+    paddle = "piston" if shape is None else "flap_offset"
+    r = 0.0 if shape is None else shape
+    S = H / waves.height_to_stroke(kh, paddle, r)
+    f = (lambda z: np.ones_like(z)) if shape is None else (lambda z: (depth * (1 + r) + z) / (depth * (1 + r)))
+    phi1 = lambda x, z, t: g * H / (2 * w) * np.cosh(k * (depth + z)) / math.cosh(kh) * np.sin(k * x - w * t)
+    phi2 = lambda x, z, t: 3 / 32 * H ** 2 * w * np.cosh(2 * k * (depth + z)) / math.sinh(kh) ** 4 \
+        * np.sin(2 * (k * x - w * t))
+    e = 1e-5 * depth
+    z = np.linspace(-depth, 0.0, 2001)[:, None]
+    t = np.linspace(0.0, period, 801)[None, :-1]
+    d_dx = lambda fn, x: (fn(x + e, z, t) - fn(x - e, z, t)) / (2 * e)
+    u1_x = (d_dx(phi1, e) - d_dx(phi1, -e)) / (2 * e)
+    w1 = (phi1(0.0, z + e, t) - phi1(0.0, z - e, t)) / (2 * e)
+    x1 = f(z) * S / 2 * np.sin(w * t)
+    x1_z = (f(z + e) - f(z - e)) / (2 * e) * S / 2 * np.sin(w * t)
+    rhs = d_dx(phi2, 0.0) + x1 * u1_x - w1 * x1_z
+    flux = np.trapezoid(rhs, z[:, 0], axis=0)
+    flux_2w = 2 * np.mean(flux * np.cos(2 * w * t[0]))   # amplitude of its cos(2wt) part
+    swept = np.trapezoid(f(z)[:, 0], z[:, 0])
+    return flux_2w / (2 * w * swept)
+
+
+@pytest.mark.parametrize("paddle, hinge_ratio", [("piston", None), ("flap", 0.0), ("flap_offset", 0.4)])
+@pytest.mark.parametrize("kh", [0.4, 0.8, 1.5])
+def test_second_order_paddle_amplitude_matches_the_brute_force_flux_balance(paddle, hinge_ratio, kh):
+    # the closed form (flap: the boundary terms integrated by parts to their surface value,
+    # the swept depth h (1/2 + r)/(1 + r)) against the balance evaluated numerically; the
+    # finite differences and quadrature are good to ~1e-6 of X2
+    depth, H = 0.25, 0.05
+    period = 2 * math.pi / math.sqrt(waves.G * kh / depth * math.tanh(kh))
+    brute = _second_order_by_quadrature(H, period, depth, hinge_ratio)
+    closed = waves.second_order_paddle_amplitude(H, period, depth, paddle, hinge_ratio or 0.0)
+    assert closed == pytest.approx(brute, rel=1e-5)
+    if paddle == "piston":   # and it is Madsen's published formula
+        m1 = waves.height_to_stroke(kh, "piston")
+        madsen = H ** 2 / (32 * depth) * (3 * math.cosh(kh) / math.sinh(kh) ** 3 - 2 / m1)
+        assert closed == pytest.approx(madsen, rel=1e-12)
+
+
+def test_flap_second_order_limits():
+    # a flap hinged far below the bed moves almost as a piston; in shallow water its second
+    # harmonic carries the bound wave's flux over the depth it sweeps, X2 -> a2 / (2 k h_f)
+    H, T, depth = 0.05, 1.376, 0.25
+    piston = waves.second_order_paddle_amplitude(H, T, depth, "piston")
+    assert waves.second_order_paddle_amplitude(H, T, depth, "flap_offset", 1e4) == pytest.approx(piston, rel=1e-3)
+    for kh, tol in ((0.05, 0.01), (0.1, 0.03)):
+        k = kh / depth
+        period = 2 * math.pi / math.sqrt(waves.G * k * math.tanh(kh))
+        x2 = waves.second_order_paddle_amplitude(0.01 * depth, period, depth, "flap")
+        a2 = waves.stokes_second_harmonic(0.01 * depth, period, depth)
+        assert x2 == pytest.approx(a2 / (2 * k * depth / 2), rel=tol)
+    # the case gives the flap its second mode
+    case = load_case(FLUME, ['wavemaker.type="flap"', "wavemaker.order=2"])
+    (a1, w1, _), (a2, w2, _) = case.paddle_modes()
+    assert w2 == pytest.approx(2 * w1)
+    assert a2 == pytest.approx(waves.second_order_paddle_amplitude(
+        case.wave_height, case.wavemaker.period, case.still_water_level, "flap"), rel=1e-12)
+
+
 @pytest.mark.parametrize("overrides", [
     ["wavemaker.order=2", "wavemaker.ramp_periods=0.5"],
     ['wavemaker.spectrum="jonswap"', "wavemaker.components=40", "wavemaker.ramp_periods=0.5"],
@@ -118,7 +187,6 @@ def test_irregular_paddle_components_follow_the_transfer_function():
 
 
 @pytest.mark.parametrize("change, fragment", [
-    (['wavemaker.type="flap"', "wavemaker.order=2"], "wavemaker.order"),
     (['wavemaker.spectrum="jonswap"', "wavemaker.order=2"], "wavemaker.order"),
     (["wavemaker.absorbing=true", "wavemaker.order=2"], "wavemaker.absorbing"),
     (["wavemaker.absorbing=true", 'wavemaker.spectrum="jonswap"'], "wavemaker.absorbing"),

@@ -224,9 +224,10 @@ class Wavemaker:
     absorbing_near_field: bool = _spec(True, bool, "absorbing paddle: also subtract the near field of its own "
                                        "correction from the surface it measures (first-order theory; false: "
                                        "only the target motion's, as before session 15)")
-    order: int = _spec(1, int, "1: first-order generation; 2: the piston also makes the wave's bound second "
-                       "harmonic (Madsen 1971), so that no free second harmonic runs down the flume (regular "
-                       "waves, piston)", choices=(1, 2))
+    order: int = _spec(1, int, "1: first-order generation; 2: the paddle also makes the wave's bound second "
+                       "harmonic (Madsen 1971; for a flap the same flux balance over its shape), so that no "
+                       "free second harmonic runs down the flume (regular waves, piston or flap)",
+                       choices=(1, 2))
     spectrum: str = _spec("none", str, "irregular waves: none (regular) | jonswap | pierson_moskowitz; then "
                           "height is Hs (= Hm0) and period the peak period Tp, and the paddle is driven with "
                           "`components` first-order components of random phase", choices=("none", "jonswap",
@@ -600,9 +601,6 @@ class Case:
             return
         if (wm.height is None) == (wm.stroke is None):
             raise CaseError("wavemaker.height: give exactly one of wavemaker.height and wavemaker.stroke")
-        if wm.order == 2 and wm.type != "piston":
-            raise CaseError(f"wavemaker.order: 2 (Madsen's second-order correction) is implemented for a piston; "
-                            f"a {wm.type} makes first-order waves only (order = 1)")
         if wm.order == 2 and wm.spectrum != "none":
             raise CaseError("wavemaker.order: 2 is for regular waves; irregular waves (spectrum) are first order")
         if wm.absorbing and (wm.order != 1 or wm.spectrum != "none"):
@@ -664,7 +662,8 @@ class Case:
             return None
         g, depth, w = self.physics.gravity, self.still_water_level, 2.0 * math.pi / wm.period
         if wm.spectrum == "none":
-            x2 = waves.second_order_piston_amplitude(self.wave_height, wm.period, depth, g)
+            x2 = waves.second_order_paddle_amplitude(self.wave_height, wm.period, depth, wm.type,
+                                                     wm.hinge_below_bed / depth, g)
             return [(0.5 * self.paddle_stroke, w, 0.0), (x2, 2.0 * w, 0.0)]
         return self._irregular_modes
 

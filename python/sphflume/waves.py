@@ -257,13 +257,37 @@ def stokes_second_harmonic(height: float, period: float, depth: float, g: float 
     return height ** 2 * k / 16.0 * math.cosh(kh) * (2.0 + math.cosh(2.0 * kh)) / math.sinh(kh) ** 3
 
 
-def second_order_piston_amplitude(height: float, period: float, depth: float, g: float = G) -> float:
-    """Amplitude X2 of the piston's second-harmonic motion (Madsen 1971): with
+def paddle_swept_depth(depth: float, paddle: str = "piston", hinge_depth_ratio: float = 0.0) -> float:
+    """The depth integral of the paddle's shape f(z) (its displacement per unit displacement
+    at the still-water level): h for a piston, h (1/2 + r) / (1 + r) for a flap hinged r h
+    below the bed (h/2 hinged at the bed): the volume it sweeps per unit stroke."""
+    depth = _check("depth", depth)
+    if paddle == "piston":
+        return depth
+    if paddle in ("flap", "flap_offset"):
+        r = 0.0 if paddle == "flap" else _check("hinge_depth_ratio", hinge_depth_ratio, allow_zero=True)
+        return depth * (0.5 + r) / (1.0 + r)
+    raise ValueError(f"paddle: must be one of {', '.join(PADDLES)}, got {paddle!r}")
+
+
+def second_order_paddle_amplitude(height: float, period: float, depth: float, paddle: str = "piston",
+                                  hinge_depth_ratio: float = 0.0, g: float = G) -> float:
+    """Amplitude X2 of the paddle's second-harmonic motion at the still-water level: with
     X(t) = (S/2) sin(w t) + X2 sin(2 w t) the paddle makes the Stokes wave's bound second
-    harmonic and no free one, X2 = H^2 / (32 h) (3 cosh kh / sinh^3 kh - 2 / m1), m1 = H/S
-    of first-order theory. In shallow water it tends to a2 / (2 kh), the flux of the bound
-    wave over the depth (docs/equations.md)."""
+    harmonic and no free one, in the long-wave (depth-integrated, flux) approximation of
+    Madsen (1971):
+        X2 = H^2 / (32 h_f) (3 cosh kh / sinh^3 kh - 2 / m1),
+    m1 = H/S of first-order theory for this paddle, h_f = paddle_swept_depth. For a piston
+    (h_f = h) it is Madsen's formula; for a flap the same flux balance over the flap's
+    shape, whose second-order boundary terms integrate to their surface value
+    (docs/equations.md). In shallow water it tends to a2 / (2 k h_f), the bound wave's flux."""
     height = _check("height", height)
     kh = wavenumber(period, depth, g) * depth
-    m1 = height_to_stroke(kh, "piston")
-    return height ** 2 / (32.0 * depth) * (3.0 * math.cosh(kh) / math.sinh(kh) ** 3 - 2.0 / m1)
+    m1 = height_to_stroke(kh, paddle, hinge_depth_ratio)
+    h_f = paddle_swept_depth(depth, paddle, hinge_depth_ratio)
+    return height ** 2 / (32.0 * h_f) * (3.0 * math.cosh(kh) / math.sinh(kh) ** 3 - 2.0 / m1)
+
+
+def second_order_piston_amplitude(height: float, period: float, depth: float, g: float = G) -> float:
+    """Madsen's (1971) piston correction: second_order_paddle_amplitude for a piston."""
+    return second_order_paddle_amplitude(height, period, depth, "piston", g=g)
