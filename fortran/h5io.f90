@@ -13,7 +13,7 @@ module h5io
   implicit none
   private
   public :: h5_start, h5_stop, check, read_real_2d, read_int_1d, read_real_1d, read_attr_real, read_attr_int, &
-            append_real_1d, append_real32_row, dataset_rows, truncate_rows, write_real_2d, write_int_1d, &
+            append_real_1d, append_real32_row, dataset_rows, write_real_2d, write_int_1d, &
             write_real_1d, write_attr_real, write_attr_string, group_member_names, has_object
 
 contains
@@ -163,26 +163,6 @@ contains
     call h5sclose_f(space, err)
     call h5dclose_f(dset, err)
   end function dataset_rows
-
-  !> Cut an extendible dataset back to n rows (resume from a checkpoint).
-  subroutine truncate_rows(loc, path, n)
-    integer(hid_t), intent(in) :: loc
-    character(*), intent(in) :: path
-    integer, intent(in) :: n
-    integer(hid_t) :: dset, space
-    integer(hsize_t) :: d(2), mx(2)
-    integer :: err, rank
-    call h5dopen_f(loc, path, dset, err)
-    call check(err, 'opening ' // path)
-    call h5dget_space_f(dset, space, err)
-    call h5sget_simple_extent_ndims_f(space, rank, err)
-    call h5sget_simple_extent_dims_f(space, d(1:rank), mx(1:rank), err)
-    call h5sclose_f(space, err)
-    d(rank) = int(n, hsize_t)
-    call h5dset_extent_f(dset, d(1:rank), err)
-    call check(err, 'truncating ' // path)
-    call h5dclose_f(dset, err)
-  end subroutine truncate_rows
 
   subroutine append_real_1d(loc, path, vals)
     integer(hid_t), intent(in) :: loc

@@ -9,9 +9,14 @@
 !> series, gauges, bodies. After a snapshot, when --checkpoint-every seconds of
 !> wall time have passed (default 60; 0 = every snapshot), the full state goes to
 !> RUN.h5.checkpoint (written beside it, then renamed into place). --resume
-!> restores the last checkpoint and cuts every record back to it, so a killed run
-!> continues as if it had never stopped. Exit status: 0 done, 2 bad arguments,
-!> 3 numerical failure (the last good state is the last snapshot), 4 I/O error.
+!> restores the last checkpoint; `sphflume solve --resume` first cuts every record
+!> back to it, so a killed run continues as if it had never stopped (this program
+!> checks that the records end where the checkpoint does). Exit status: 0 done,
+!> 2 bad arguments, 3 numerical failure (the last good state is the last snapshot),
+!> 4 I/O error. The solver writes numbers only: on a failure advance()'s status and
+!> info go to /solver/failure, on a signal its number to the attribute stop_signal;
+!> `sphflume solve` (python/sphflume/standalone.py) writes the message from them,
+!> and the XDMF sidecar.
 !> SIGINT and SIGTERM only raise a flag here; the run loop reads it between advance()
 !> calls and stops at a record boundary with a checkpoint (the process's one piece of
 !> global state: a signal handler has nowhere else to put it).
@@ -58,8 +63,6 @@ program sphflume_solve
   use process, only: exit_process
   implicit none
 
-  integer, parameter :: MAX_STEPS = 200000
-
   character(len=4096) :: run_path, arg, ckpt_path
   logical :: resume, quiet
   real(dp) :: ckpt_interval
@@ -84,7 +87,7 @@ program sphflume_solve
   wall_start = 0   ! the wall time already spent: restored from a checkpoint on --resume
   if (resume) call restore_checkpoint()
 
-  allocate (dtlog(MAX_STEPS))
+  allocate (dtlog(ADVANCE_MAX_STEPS))
   eps = 1.0e-12_dp * max(1.0_dp, t_end)
   call system_clock(clock0, clock_rate)
   wall_ckpt = wall_start
@@ -102,16 +105,17 @@ program sphflume_solve
     target = min(next_snap, next_sample, merge(next_gauge, t_end, has_gauges), &
                  merge(next_body, t_end, has_bodies), t_end)
     t0 = t
-    call advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, target, MAX_STEPS, dtlog, nsteps, &
+    call advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, target, ADVANCE_MAX_STEPS, dtlog, nsteps, &
                  status, info)
     call write_steps(t0, dtlog(1:nsteps))
     if (status >= STATUS_NONFINITE) then
       call write_snapshot()
       call write_checkpoint()   ! the last good state, for a resume with changed settings
+      call write_real_1d(solver, 'failure', [real(status, dp), info])
       call write_attr_string(file, 'status', 'failed')
-      call write_attr_string(file, 'message', trim(failure_message()))
       call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
-      write (error_unit, '(a)') 'simulation failed: ' // trim(failure_message())
+      write (error_unit, '(a, i0, a, es13.6, a)') 'sphflume-solve: advance() status ', status, ' at t = ', t, &
+        ' s (numbers in /solver/failure)'
       call finish_file()
       call exit_process(3)
     end if
@@ -191,19 +195,16 @@ contains
 
   !> After SIGINT/SIGTERM, at a record boundary: checkpoint first (so that --resume
   !> continues bit for bit), then the state as a last snapshot, status "interrupted",
-  !> exit 128 + signal number (the shell's convention).
+  !> the signal's number, exit 128 + signal number (the shell's convention).
   subroutine stop_on_signal()
-    character(len=160) :: msg
     integer :: code
     code = int(stop_signal)
     call write_checkpoint()
     call write_snapshot()
-    write (msg, '(a, a, a, es12.6, a)') 'interrupted by ', trim(merge('SIGINT ', 'SIGTERM', code == 2)), ' at t = ', t, ' s'
     call write_attr_string(file, 'status', 'interrupted')
-    call write_attr_string(file, 'message', trim(msg))
+    call write_attr_real(file, 'stop_signal', real(code, dp))
     call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
     call finish_file()
-    write (error_unit, '(a)') 'stopped: ' // trim(msg) // '; continue it with --resume'
     call exit_process(128 + code)
   end subroutine stop_on_signal
 
@@ -353,7 +354,7 @@ contains
     vol = rp(R_MASS) / fs(:, FRHO)
     do j = 1, ngauge
       eta = surface_elevation(nf, fs(:, FX), fs(:, FZ), vol, act, gauge_x(j), rp(R_H), ip(I_KERNEL), &
-                              rp(R_SWL_Z), rp(R_DX) / 5.0_dp)
+                              rp(R_SWL_Z), rp(R_DX) / real(GAUGE_DZ_DIVISOR, dp))
       call append_real_1d(file, 'gauges/' // trim(gauge_names(j)) // '/time', [t])
       call append_real_1d(file, 'gauges/' // trim(gauge_names(j)) // '/eta', [eta])
     end do
@@ -375,26 +376,6 @@ contains
     end do
   end subroutine write_bodies
 
-  function failure_message() result(msg)
-    character(len=512) :: msg
-    select case (status)
-    case (STATUS_NONFINITE)
-      write (msg, '(a, i0, a, es12.5, a, es12.5, a, es13.6, a)') 'a non-finite (NaN or Inf) rate appeared: particle ', &
-        nint(info(INFO_BAD_ID)), ' at x = ', info(INFO_BAD_X), ' m, z = ', info(INFO_BAD_Z), ' m, t = ', info(INFO_BAD_T), &
-        ' s. Try: lower time.cfl or raise physics.coef_sound / physics.alpha.'
-    case (STATUS_DT_COLLAPSE)
-      write (msg, '(a, es13.6, a, es10.3, a, es10.3, a)') 'the time step collapsed: t = ', info(INFO_BAD_T), ' s, dt = ', &
-        min(info(INFO_DT_NEXT), info(INFO_DT_SKIN)), ' s below the limit ', rp(R_DT_MIN), &
-        ' s. Try: lower time.cfl, raise physics.alpha, or relax time.dt_min_fraction.'
-    case (STATUS_LOST)
-      write (msg, '(a, i0, a, es13.6, a)') 'too many particles left the domain: ', nint(info(INFO_NOUT)), &
-        ' fluid particles are outside at t = ', info(INFO_BAD_T), &
-        ' s. Try: check the walls (boundary.model), time.cfl and physics.coef_sound, or raise time.max_out_fraction.'
-    case default
-      write (msg, '(a, i0)') 'status ', status
-    end select
-  end function failure_message
-
   subroutine report_progress()
     real(dp) :: el, eta
     if (quiet) return
@@ -411,67 +392,10 @@ contains
   end subroutine report_progress
 
   subroutine finish_file()
-    call write_xdmf()
     call h5gclose_f(solver, err)
     call h5fclose_f(file, err)
     call h5_stop()
   end subroutine finish_file
-
-  !> The same XDMF sidecar as python/sphflume/output.py writes.
-  subroutine write_xdmf()
-    real(dp), allocatable :: times(:)
-    character(len=4096) :: xpath, name
-    character(len=32) :: si, sn, ss
-    integer :: u, k, n, slash, dot
-    character(len=4), parameter :: attrs(4) = ['u   ', 'w   ', 'rho ', 'p   ']
-    integer :: a
-    call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
-    call read_real_1d(file, 'snapshots/time', times)
-    n = nf + nb
-    slash = index(run_path, '/', back=.true.)
-    name = run_path(slash + 1:)
-    dot = index(run_path, '.', back=.true.)
-    if (dot > slash) then
-      xpath = run_path(:dot - 1) // '.xdmf'
-    else
-      xpath = trim(run_path) // '.xdmf'
-    end if
-    write (sn, '(i0)') n
-    write (ss, '(i0)') size(times)
-    open (newunit=u, file=trim(xpath), status='replace', action='write')
-    write (u, '(a)') '<?xml version="1.0" ?>'
-    write (u, '(a)', advance='no') '<Xdmf Version="2.0"><Domain><Grid Name="particles" GridType="Collection" ' // &
-      'CollectionType="Temporal">'
-    write (u, '(a)') ''
-    do k = 1, size(times)
-      write (si, '(i0)') k - 1
-      write (u, '(a, es16.9, a)', advance='no') '<Grid Name="t' // trim(si) // '" GridType="Uniform"><Time Value="', &
-        times(k), '"/>'
-      write (u, '(a)', advance='no') '<Topology TopologyType="Polyvertex" NumberOfElements="' // trim(sn) // '"/>'
-      write (u, '(a)', advance='no') '<Geometry GeometryType="X_Y_Z">' // slab('x', si, sn, ss, name) // '<DataItem Dimensions="' // &
-        trim(sn) // '" NumberType="Float" Precision="4" Format="HDF">' // trim(name) // ':/particles/zero' // &
-        '</DataItem>' // slab('z', si, sn, ss, name) // '</Geometry>'
-      do a = 1, 4
-        write (u, '(a)', advance='no') '<Attribute Name="' // trim(attrs(a)) // &
-          '" AttributeType="Scalar" Center="Node">' // slab(trim(attrs(a)), si, sn, ss, name) // '</Attribute>'
-      end do
-      write (u, '(a)') '<Attribute Name="kind" AttributeType="Scalar" Center="Node"><DataItem Dimensions="' // &
-        trim(sn) // '" NumberType="Int" Precision="1" Format="HDF">' // trim(name) // &
-        ':/particles/kind</DataItem></Attribute></Grid>'
-    end do
-    write (u, '(a)') '</Grid></Domain></Xdmf>'
-    close (u)
-  end subroutine write_xdmf
-
-  !> One row of a snapshot dataset as an XDMF hyperslab.
-  function slab(field, si, sn, ss, name) result(s)
-    character(*), intent(in) :: field, si, sn, ss, name
-    character(len=:), allocatable :: s
-    s = '<DataItem ItemType="HyperSlab" Dimensions="1 ' // trim(sn) // '" Type="HyperSlab">' // &
-        '<DataItem Dimensions="3 2" Format="XML">' // trim(si) // ' 0 1 1 1 ' // trim(sn) // '</DataItem>' // &
-        '<DataItem Dimensions="' // trim(ss) // ' ' // trim(sn) // '" NumberType="Float" Precision="4" ' // &
-        'Format="HDF">' // trim(name) // ':/snapshots/' // field // '</DataItem></DataItem>'
-  end function slab
 
   ! ------------------------------------------------------------------ checkpoints
   !> Row counts of every record, so that a resume cuts them back to this moment.
@@ -521,7 +445,7 @@ contains
     inquire (file=trim(ckpt_path), exist=exists)
     if (.not. exists) then
       write (output_unit, '(a)') 'no checkpoint ' // trim(ckpt_path) // '; starting from the beginning'
-      call truncate_all([1, 0, 1, merge(1, 0, ngauge > 0), merge(1, 0, size(body_names) > 0)])
+      call check_record_counts([1, 0, 1, merge(1, 0, ngauge > 0), merge(1, 0, size(body_names) > 0)])
       return
     end if
     call h5fopen_f(trim(ckpt_path), H5F_ACC_RDONLY_F, ck, err)
@@ -544,39 +468,23 @@ contains
     step = st(1)
     t = clock(1); dt = clock(2); next_snap = clock(3); next_sample = clock(4); next_gauge = clock(5)
     next_body = clock(6); wall_start = clock(7)
-    call truncate_all(counts)
+    call check_record_counts(counts(1:5))
     if (.not. quiet) write (output_unit, '(a, es13.6, a, i0)') 'resumed from ' // trim(ckpt_path) // ' at t = ', &
       t, ' s, step ', step
   end subroutine restore_checkpoint
 
-  !> Cut every record back to the row counts c (snapshots, steps, samples, gauges, bodies).
-  subroutine truncate_all(c)
+  !> The records must end where the state being resumed was recorded (counts c: snapshots,
+  !> steps, samples, gauges, bodies); `sphflume solve --resume` cuts them back first.
+  subroutine check_record_counts(c)
     integer, intent(in) :: c(5)
-    integer :: k, j
-    character(len=*), parameter :: series(9) = [character(len=9) :: 'step_time', 'dt', 'time', 'kinetic', &
-                                                'potential', 'elastic', 'total', 'front_x', 'top_z']
-    character(len=6), parameter :: body_fields(10) = ['time  ', 'x     ', 'z     ', 'theta ', 'u     ', &
-                                                      'w     ', 'omega ', 'fx    ', 'fz    ', 'moment']
-    character(len=3), parameter :: snaps(7) = ['tim', 'x  ', 'z  ', 'u  ', 'w  ', 'rho', 'p  ']
-    call truncate_rows(file, 'snapshots/time', c(1))
-    do k = 2, 7
-      call truncate_rows(file, 'snapshots/' // trim(snaps(k)), c(1))
-    end do
-    do k = 1, 2
-      call truncate_rows(file, 'series/' // trim(series(k)), c(2))
-    end do
-    do k = 3, 9
-      call truncate_rows(file, 'series/' // trim(series(k)), c(3))
-    end do
-    do j = 1, ngauge
-      call truncate_rows(file, 'gauges/' // trim(gauge_names(j)) // '/time', c(4))
-      call truncate_rows(file, 'gauges/' // trim(gauge_names(j)) // '/eta', c(4))
-    end do
-    do j = 1, size(body_names)
-      do k = 1, 10
-        call truncate_rows(file, 'bodies/' // trim(body_names(j)) // '/' // trim(body_fields(k)), c(5))
-      end do
-    end do
-  end subroutine truncate_all
+    integer :: now(5)
+    character(len=200) :: msg
+    call record_counts(now)
+    if (any(now /= c)) then
+      write (msg, '(a, 5(1x, i0), a, 5(1x, i0), a)') 'the records (', now, ') run past the state being resumed (', &
+        c, '); resume with: sphflume solve --resume'
+      call usage_error(trim(run_path) // ': ' // trim(msg))
+    end if
+  end subroutine check_record_counts
 
 end program sphflume_solve

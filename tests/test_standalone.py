@@ -78,8 +78,16 @@ def signal_mid_run(proc: subprocess.Popen, run_file: Path, sig: int = signal.SIG
 
 
 def solve(path, *extra, **popen):
+    """The bare solver binary."""
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
     return subprocess.Popen([str(SOLVER), str(path), "--quiet", *extra], env=env, **popen)
+
+
+def solve_command(path, *extra):
+    """`sphflume solve`: the solver with the words around its numbers (messages, XDMF) and
+    the records cut back before a resume."""
+    import sys
+    return [sys.executable, "-m", "sphflume", "solve", str(path), *extra]
 
 
 @needs_solver
@@ -124,7 +132,21 @@ def test_killed_run_resumes_to_the_same_state(tmp_path):
     assert n_before >= 2
     with h5py.File(killed.with_name(killed.name + ".checkpoint"), "r") as ck:
         wall_before = float(ck["clock"][-1])
-    assert solve(killed, "--resume").wait() == 0
+    # the bare solver does not cut records: records that run past the checkpoint (here one
+    # gauge sample more, as a kill between a record and the next checkpoint leaves) are refused
+    import shutil
+    past = tmp_path / "past.h5"
+    shutil.copy(killed, past)
+    shutil.copy(killed.with_name(killed.name + ".checkpoint"), past.with_name(past.name + ".checkpoint"))
+    with h5py.File(past, "r+") as f:
+        for ds in f["gauges"][next(iter(f["gauges"]))].values():
+            ds.resize(ds.shape[0] + 1, axis=0)
+    p = solve(past, "--resume", stderr=subprocess.PIPE, text=True)
+    _, err = p.communicate()
+    assert p.returncode == 2 and "sphflume solve --resume" in err, err
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
+    res = subprocess.run(solve_command(killed, "--resume"), env=env, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
     assert read_status(killed) == "completed"
     with h5py.File(killed, "r") as f:   # the wall time spent before the kill is counted
         assert float(f.attrs["wall_seconds"]) >= wall_before > 0
@@ -194,7 +216,9 @@ def test_solver_resumes_a_python_checkpoint(tmp_path):
             ds = dst[name]
             ds.resize(data.shape[0], axis=0)
             ds[...] = data
-    assert solve(prepared, "--resume").wait() == 0
+    env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
+    res = subprocess.run(solve_command(prepared, "--resume"), env=env, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
     a, b = records(whole), records(prepared)
     for name in a:
         if name.startswith("series/") and name.split("/")[1] in ("kinetic", "potential", "elastic", "total"):
@@ -234,8 +258,8 @@ def test_signal_stops_cleanly_and_resumes_bit_for_bit(uninterrupted, tmp_path, d
         resume = cmd[:-2] + ["--resume"]
     else:
         prepare_case(small_case(1.2), run)
-        cmd = [str(SOLVER), str(run), "--quiet", "--checkpoint-every", "0"]
-        resume = [str(SOLVER), str(run), "--quiet", "--resume"]
+        cmd = solve_command(run, "--checkpoint-every", "0")
+        resume = solve_command(run, "--resume")
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     signal_mid_run(proc, run, sig)
     err = proc.stderr.read()
@@ -252,3 +276,32 @@ def test_signal_stops_cleanly_and_resumes_bit_for_bit(uninterrupted, tmp_path, d
     assert set(a) == set(b)
     for name in a:
         np.testing.assert_array_equal(b[name], a[name], err_msg=name)
+
+
+@needs_solver
+def test_solver_failure_has_the_python_drivers_words(tmp_path):
+    # the forced blow-up of test_stability through both drivers: the same state, so the
+    # same failure, and one wording of it (the solver records advance()'s numbers,
+    # `sphflume solve` writes the message with the Python driver's code); the XDMF
+    # sidecar comes from the same writer and lists the same snapshots
+    import contextlib
+    import io
+    from sphflume.cli import main
+    sets = ["resolution.dx=0.04", "time.cfl=2.0", "time.t_end=0.75", "physics.coef_sound=1.0",
+            "output.snapshot_every=0.05", "output.progress=false"]
+    case = load_case(ROOT / "cases" / "dam_break.toml", sets)
+    with contextlib.redirect_stderr(io.StringIO()):
+        with pytest.raises(Exception):
+            run_case(case, tmp_path / "python.h5", progress=False)
+    prepared = prepare_case(case, tmp_path / "solver.h5")
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        code = main(["solve", str(prepared)])
+    assert code == 3, err.getvalue()
+    assert "simulation failed: too many particles left the domain" in err.getvalue()
+    with h5py.File(tmp_path / "python.h5", "r") as a, h5py.File(prepared, "r") as b:
+        assert read_status(tmp_path / "python.h5") == read_status(prepared) == "failed"
+        assert a.attrs["message"] == b.attrs["message"]
+        assert "Try:" in b.attrs["message"]
+    xa = (tmp_path / "python.xdmf").read_text()
+    assert (tmp_path / "solver.xdmf").read_text() == xa.replace("python.h5", "solver.h5")

@@ -6,7 +6,7 @@
                                                         an irregular sea's Hm0 and Tp at each gauge
     sphflume plot OUT.h5 [--field p|speed]
     sphflume prepare CASE.toml -o RUN.h5                  input for the standalone solver
-    sphflume solve RUN.h5 [--resume]                      run it with sphflume-solve (no Python at run time)
+    sphflume solve RUN.h5 [--resume]                      run it with sphflume-solve (no Python in the step loop)
     sphflume kernels CASE.toml [-o DIR] [--dx DX] [...]   the case with each kernel, records overlaid
     sphflume check CASE.toml [overrides]
     sphflume sweep CASE.toml --vary FIELD=V1,V2,... [--vary ...]   cases on Dask, summary.csv/h5
@@ -363,7 +363,7 @@ def main(argv: list[str] | None = None) -> int:
             if twin is not None and incident.exists() and not args.overwrite:
                 raise CaseError(f"--companion: {str(incident)!r} exists; pass --overwrite to replace it")
             prepare_case(case, out)
-            print(f"wrote {out}; run it with: sphflume solve {out}  (or sphflume-solve {out})")
+            print(f"wrote {out}; run it with: sphflume solve {out}")
             if twin is not None:
                 prepare_case(twin, incident)
                 print(f"wrote {incident} (the flume without the bodies); solve it too, then: "

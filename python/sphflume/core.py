@@ -104,7 +104,7 @@ class Simulation:
         self._step = np.array(int(state["step"]), dtype=np.int32)
 
     # stepping ---------------------------------------------------------------
-    def advance(self, t_end: float, max_steps: int = 200_000) -> StepReport:
+    def advance(self, t_end: float, max_steps: int = L.ADVANCE_MAX_STEPS) -> StepReport:
         dtlog, nsteps, status, info = _core.sph_advance(
             self.fluid, self.fluid_id, self.boundary, self.boundary_id, self.bodies, self.paddle, self.rp, self.ip,
             self._t, self._dt, self._step, float(t_end), int(max_steps), L.N_INFO)
@@ -147,20 +147,26 @@ class Simulation:
         return _core.sph_density_filter(self.fluid_state(), self.boundary_state(), self.rp, self.ip)
 
     def failure_message(self, report: StepReport) -> str:
-        info = report.info
-        what = STATUS_TEXT.get(report.status, f"status {report.status}")
-        where = (f"particle {int(info[L.INFO_BAD_ID])} at x = {info[L.INFO_BAD_X]:.4g} m, "
-                 f"z = {info[L.INFO_BAD_Z]:.4g} m, t = {info[L.INFO_BAD_T]:.6g} s")
-        if report.status == L.STATUS_NONFINITE:
-            hint = "lower time.cfl or raise physics.coef_sound / physics.alpha"
-        elif report.status == L.STATUS_DT_COLLAPSE:
-            where = (f"t = {info[L.INFO_BAD_T]:.6g} s, dt = {min(info[L.INFO_DT_NEXT], info[L.INFO_DT_SKIN]):.3g} s "
-                     f"below the limit {self.rp[L.R_DT_MIN]:.3g} s (peak speed {info[L.INFO_VMAX]:.3g} m/s)")
-            hint = "lower time.cfl, raise physics.alpha, or relax time.dt_min_fraction"
-        else:
-            where = (f"{int(info[L.INFO_NOUT])} fluid particles are outside the domain at t = "
-                     f"{info[L.INFO_BAD_T]:.6g} s, e.g. particle {int(info[L.INFO_BAD_ID])} at "
-                     f"x = {info[L.INFO_BAD_X]:.4g} m, z = {info[L.INFO_BAD_Z]:.4g} m")
-            hint = ("check the walls (boundary.model), time.cfl and physics.coef_sound (too compressible a fluid "
-                    "sinks through walls), or raise time.max_out_fraction")
-        return f"{what}: {where}. Try: {hint}."
+        return failure_text(report.status, report.info, float(self.rp[L.R_DT_MIN]))
+
+
+def failure_text(status: int, info, dt_min: float) -> str:
+    """What went wrong, where, and what to try, from advance()'s status and info: the one
+    wording of a numerical failure, for both drivers (the standalone solver records the
+    numbers, `sphflume solve` writes this)."""
+    what = STATUS_TEXT.get(status, f"status {status}")
+    where = (f"particle {int(info[L.INFO_BAD_ID])} at x = {info[L.INFO_BAD_X]:.4g} m, "
+             f"z = {info[L.INFO_BAD_Z]:.4g} m, t = {info[L.INFO_BAD_T]:.6g} s")
+    if status == L.STATUS_NONFINITE:
+        hint = "lower time.cfl or raise physics.coef_sound / physics.alpha"
+    elif status == L.STATUS_DT_COLLAPSE:
+        where = (f"t = {info[L.INFO_BAD_T]:.6g} s, dt = {min(info[L.INFO_DT_NEXT], info[L.INFO_DT_SKIN]):.3g} s "
+                 f"below the limit {dt_min:.3g} s (peak speed {info[L.INFO_VMAX]:.3g} m/s)")
+        hint = "lower time.cfl, raise physics.alpha, or relax time.dt_min_fraction"
+    else:
+        where = (f"{int(info[L.INFO_NOUT])} fluid particles are outside the domain at t = "
+                 f"{info[L.INFO_BAD_T]:.6g} s, e.g. particle {int(info[L.INFO_BAD_ID])} at "
+                 f"x = {info[L.INFO_BAD_X]:.4g} m, z = {info[L.INFO_BAD_Z]:.4g} m")
+        hint = ("check the walls (boundary.model), time.cfl and physics.coef_sound (too compressible a fluid "
+                "sinks through walls), or raise time.max_out_fraction")
+    return f"{what}: {where}. Try: {hint}."

@@ -66,7 +66,7 @@ def still_gauge_error(case, t_end: float = 2.0, every: float = 0.02) -> float:
         vol = sim.mass / fl[act, L.FRHO]
         for g in case.gauges:
             eta = surface_elevation(fl[act, L.FX], fl[act, L.FZ], vol, g.x, case.h, L.KERNELS[case.physics.kernel],
-                                    case.still_water_level, dx / 5)
+                                    case.still_water_level, dx / L.GAUGE_DZ_DIVISOR)
             worst = max(worst, abs(eta) / dx) if np.isfinite(eta) else float("inf")
         if sim.t >= t_end:
             return worst
@@ -100,7 +100,7 @@ def settled_draft(case, average_last: float = 1.0) -> dict:
             act = sim.active_mask()
             level = case.still_water_level + np.mean([
                 surface_elevation(f[act, L.FX], f[act, L.FZ], sim.mass / f[act, L.FRHO], xg, case.h,
-                                  L.KERNELS[case.physics.kernel], case.still_water_level, dx / 5)
+                                  L.KERNELS[case.physics.kernel], case.still_water_level, dx / L.GAUGE_DZ_DIVISOR)
                 for xg in gauges])
             drafts.append(level - (sim.bodies[0, L.YZ] - 0.5 * b.height))
     return dict(draft=float(np.mean(drafts)), archimedes=archimedes_draft(b, case.physics.rho0),

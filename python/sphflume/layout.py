@@ -69,6 +69,10 @@ CODE_GROUPS: dict[str, dict[str, int]] = {
     "SCHEME_": {"SYMPLECTIC": 1, "PC": 2, "VERLET": 3},                    # ip(I_SCHEME)
     "PADDLE_": {"NONE": 0, "PISTON": 1, "FLAP": 2},                        # ip(I_PADDLE)
     "GHOSTS_": {"NONE": 0, "EXTRAPOLATED": 1, "INTERPOLATED": 2},          # ip(I_WALL_GHOSTS)
+    # what both drivers record with: the most steps one advance() call may take (the
+    # length of its dt log), and the gauges' vertical sampling step dx / GAUGE_DZ_DIVISOR
+    "ADVANCE_": {"MAX_STEPS": 200_000},
+    "GAUGE_": {"DZ_DIVISOR": 5},
 }
 
 

@@ -187,7 +187,7 @@ class RunWriter:
         case = self.case
         for g in case.gauges:
             eta = surface_elevation(x, z, vol, g.x, case.h, L.KERNELS[case.physics.kernel],
-                                    case.still_water_level, case.resolution.dx / 5)
+                                    case.still_water_level, case.resolution.dx / L.GAUGE_DZ_DIVISOR)
             grp = self.file["gauges"][g.name]
             _append(grp["time"], [sim.t])
             _append(grp["eta"], [eta])
@@ -210,6 +210,13 @@ class RunWriter:
         self.file.flush()
         self.file.close()
         write_xdmf(self.path)
+
+
+def interruption_message(signum: int, t: float) -> str:
+    """The one wording of a run stopped by a signal (both drivers; for the standalone
+    solver, `sphflume solve` writes it from the signal number the solver records)."""
+    import signal
+    return f"interrupted by {signal.Signals(signum).name} at t = {t:.6g} s"
 
 
 # ---------------------------------------------------------------- checkpoints

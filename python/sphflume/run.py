@@ -14,7 +14,7 @@ from pathlib import Path
 from .case import Case
 from .core import Simulation
 from .errors import CaseError, RunInterrupted, SimulationError
-from .output import RunWriter, checkpoint_path, read_checkpoint, write_checkpoint
+from .output import RunWriter, checkpoint_path, interruption_message, read_checkpoint, write_checkpoint
 from .scene import build_scene
 
 
@@ -180,8 +180,7 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: 
                 write_checkpoint(writer, sim, (next_snap, next_sample, next_gauge, next_body),
                                  wall_before + wallclock.perf_counter() - start)
                 writer.snapshot(sim)
-                name = signal.Signals(stop.signum).name
-                message = f"interrupted by {name} at t = {sim.t:.6g} s"
+                message = interruption_message(stop.signum, sim.t)
                 writer.finish("interrupted", message)
                 bar.close()
                 raise RunInterrupted(f"{message}; continue it with --resume", stop.signum)
