@@ -1,0 +1,52 @@
+"""The published SPHysics 2D demonstration cases, run here and compared with SPHysics's own
+run of the same input (issue 19). The references are SPHysics's numbers
+(tests/reference/sphysics_caseN.csv, how they were made in each header); the case files
+(cases/sphysics/caseN.toml) translate the inputs field by field and list what differs.
+
+Case 1, dam break in a box (column 1 x 2 m, box 4 x 4 m, its resolution: 4,418 fluid
+particles here, 4,322 there): the front and the column's height at the left wall at
+SPHysics's output times (every 0.02 s) until the front reaches the right wall (0.66 s).
+
+Tolerance, code to code: both codes discretise the same equations at the same particle
+volume and h, but on different start lattices (its BCC, our square one) and with the wall
+rows at different stand-offs (case file header). Such differences are of the size of the
+discretisation error at this resolution; our own dam-break front moves by 0.042 a (RMS)
+when dx is halved from a/50 (benchmarks/RESULTS.md, session 6), first order in dx, so at
+a/47 about 0.045 a. Bound: RMS difference <= 0.05 m (a = 1 m) for the front and for the
+column height. Measured (python -m benchmarks.sphysics_cases compare --dx-factor 1 0.5,
+benchmarks/tables/sphysics_case1.csv): front 0.024 m, height 0.050 m at this dx; our own
+front moves 0.061 m RMS (height 0.020 m) when dx is halved, so the front agrees with
+SPHysics to within our discretisation error and the height sits at the bound (ours
+stands up to 0.10 m higher at 0.3-0.5 s, a difference that halving dx does not remove:
+0.045 m at dx/2; benchmarks/RESULTS.md, session 17).
+"""
+import numpy as np
+import pytest
+
+from sphflume.case import load_case
+from sphflume.run import run_case
+
+from conftest import ROOT
+from sphysics_reference import COMPARED_UNTIL, differences
+
+T_WALL = COMPARED_UNTIL[1]   # s: until the front reaches the right wall
+BOUND = 0.05      # m, RMS, see the module docstring
+
+
+@pytest.fixture(scope="module")
+def case1_run(tmp_path_factory):
+    case = load_case(ROOT / "cases" / "sphysics" / "case1.toml", ["time.t_end=0.7", "output.progress=false"])
+    return run_case(case, tmp_path_factory.mktemp("sphysics") / "case1.h5", progress=False).path
+
+
+@pytest.mark.slow
+def test_case1_front_against_sphysics(case1_run):
+    d = differences(1, case1_run, T_WALL)
+    assert d["n"] >= 30
+    assert d["front_rms"] <= BOUND, f"front RMS difference {d['front_rms']:.4f} m (bound {BOUND} m)"
+
+
+@pytest.mark.slow
+def test_case1_column_height_against_sphysics(case1_run):
+    d = differences(1, case1_run, T_WALL)
+    assert d["height_rms"] <= BOUND, f"column height RMS difference {d['height_rms']:.4f} m (bound {BOUND} m)"
