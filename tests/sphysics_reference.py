@@ -1,29 +1,53 @@
 """SPHysics 2D's own runs as references (issue 19): the figures read from a state, the
 committed reference files (tests/reference/sphysics_caseN.csv, written by
 `python -m benchmarks.sphysics_cases extract`) and the differences of one of our runs from
-them. Shared by tests/test_sphysics_cases.py and benchmarks/sphysics_cases.py."""
+them. Shared by tests/test_sphysics_cases.py and benchmarks/sphysics_cases.py.
+
+Every figure is read the same way from either code's fluid particles (x, z) at one output
+time, so the two are compared like for like."""
 from __future__ import annotations
 
 import re
 from pathlib import Path
+from typing import Callable
 
 import h5py
 import numpy as np
 
 REFERENCE = Path(__file__).resolve().parent / "reference"
-WALL_STRIP = 0.1   # m: the column's height is read within this distance of the left wall
-# the comparison's end: case 1, the front reaches the right wall (x = 4 m) at about 0.68 s
-# in both codes; after the impact the front is the wall (and a few particles past it)
-COMPARED_UNTIL = {1: 0.66}
+WALL_STRIP = 0.1    # m (case 1): the column's height is read within this distance of the left wall
+BORE_LEVEL = 0.04   # m (case 2): the bore's front is the last water above twice the wet bed's depth
+GAUGE_HALF = 0.01   # m (case 2): a gauge's depth is the top of the water within this of its x
+CASE2_GAUGES = (0.6, 0.9, 1.2)   # m: downstream of the gate (x = 0.39 m)
 
 
-def column_figures(x: np.ndarray, z: np.ndarray) -> tuple[float, float]:
-    """(front x, column height at the left wall) of one state's fluid particles."""
+def case1_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
+    """The front (largest x of the water) and the column's height at the left wall (largest
+    z within WALL_STRIP of the leftmost water)."""
     near = x <= x.min() + WALL_STRIP
-    return float(x.max()), float(z[near].max())
+    return {"front_x": float(x.max()), "wall_height": float(z[near].max())}
 
 
-def read_reference(case: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+def case2_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
+    """The bore's front (largest x of water above BORE_LEVEL) and the depth at each gauge
+    (the top of the water within GAUGE_HALF of its x)."""
+    out = {"bore_front_x": float(x[z > BORE_LEVEL].max()) if np.any(z > BORE_LEVEL) else float("nan")}
+    for xg in CASE2_GAUGES:
+        near = np.abs(x - xg) <= GAUGE_HALF
+        out[f"depth_{xg:g}"] = float(z[near].max()) if near.any() else 0.0
+    return out
+
+
+FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {1: case1_figures, 2: case2_figures}
+UNITS = "m"
+# the comparison's end: case 1, the front reaches the right wall (x = 4 m) at about 0.68 s
+# in both codes, and after the impact the front is the wall (and a few particles past it);
+# case 2, the bore reaches the right wall (x = 2 m) at about 1.0 s
+COMPARED_UNTIL = {1: 0.66, 2: 0.9}
+
+
+def read_reference(case: int) -> tuple[np.ndarray, dict[str, np.ndarray], dict]:
+    """Times, the figures by name, and what the header records (SPHysics's wall time)."""
     path = REFERENCE / f"sphysics_case{case}.csv"
     lines = path.read_text().splitlines()
     meta = {"wall_seconds": None}
@@ -31,31 +55,33 @@ def read_reference(case: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]
         m = re.match(r"# SPHysics wall time: (\d+) s", ln)
         if m:
             meta["wall_seconds"] = float(m.group(1))
-    data = np.loadtxt([ln for ln in lines if not ln.startswith("#")][1:], delimiter=",", ndmin=2)
-    return data[:, 0], data[:, 1], data[:, 2], meta
+    body = [ln for ln in lines if not ln.startswith("#")]
+    names = body[0].split(",")
+    data = np.loadtxt(body[1:], delimiter=",", ndmin=2)
+    return data[:, 0], {n.removesuffix("_m"): data[:, k] for k, n in enumerate(names) if k > 0}, meta
 
 
-def our_figures(run_file: Path) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def our_figures(case: int, run_file: str | Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """The same figures from one of our run files' snapshots."""
     with h5py.File(run_file, "r") as f:
         fluid = f["particles/kind"][:] == 0
         times = f["snapshots/time"][:]
-        front, height = [], []
-        for i in range(times.size):
-            fr, hi = column_figures(f["snapshots/x"][i][fluid].astype(float), f["snapshots/z"][i][fluid].astype(float))
-            front.append(fr); height.append(hi)
-    return times, np.array(front), np.array(height)
+        rows = [FIGURES[case](f["snapshots/x"][i][fluid].astype(float), f["snapshots/z"][i][fluid].astype(float))
+                for i in range(times.size)]
+    return times, {k: np.array([r[k] for r in rows]) for k in rows[0]}
 
 
-def differences(case: int, run_file: Path, t_max: float) -> dict:
-    """RMS and largest differences from SPHysics's figures at its output times up to
-    t_max, ours interpolated in time (snapshots every 0.02 s, as its outputs)."""
-    t_ref, front_ref, height_ref, _ = read_reference(case)
-    t, front, height = our_figures(run_file)
-    sel = t_ref <= t_max
-    df = np.interp(t_ref[sel], t, front) - front_ref[sel]
-    dh = np.interp(t_ref[sel], t, height) - height_ref[sel]
-    return dict(n=int(sel.sum()), front_rms=float(np.sqrt(np.mean(df ** 2))), front_max=float(np.max(np.abs(df))),
-                height_rms=float(np.sqrt(np.mean(dh ** 2))), height_max=float(np.max(np.abs(dh))))
-
-
+def differences(case: int, run_file: str | Path, t_max: float | None = None) -> dict[str, dict[str, float]]:
+    """For each figure: RMS and largest difference from SPHysics's at its output times up to
+    t_max (default COMPARED_UNTIL), ours interpolated in time (our snapshots are as frequent
+    as its outputs); n = the number of output times compared."""
+    t_max = COMPARED_UNTIL[case] if t_max is None else t_max
+    t_ref, ref, _ = read_reference(case)
+    t, ours = our_figures(case, run_file)
+    sel = (t_ref <= t_max) & (t_ref <= t[-1] + 1e-9)
+    out = {}
+    for name, values in ref.items():
+        ok = sel & np.isfinite(values)
+        d = np.interp(t_ref[ok], t, ours[name]) - values[ok]
+        out[name] = dict(n=int(ok.sum()), rms=float(np.sqrt(np.mean(d ** 2))), max=float(np.max(np.abs(d))))
+    return out

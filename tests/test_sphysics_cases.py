@@ -29,24 +29,19 @@ from sphflume.run import run_case
 from conftest import ROOT
 from sphysics_reference import COMPARED_UNTIL, differences
 
-T_WALL = COMPARED_UNTIL[1]   # s: until the front reaches the right wall
 BOUND = 0.05      # m, RMS, see the module docstring
 
 
 @pytest.fixture(scope="module")
 def case1_run(tmp_path_factory):
-    case = load_case(ROOT / "cases" / "sphysics" / "case1.toml", ["time.t_end=0.7", "output.progress=false"])
+    case = load_case(ROOT / "cases" / "sphysics" / "case1.toml",
+                     [f"time.t_end={COMPARED_UNTIL[1] + 0.04}", "output.progress=false"])
     return run_case(case, tmp_path_factory.mktemp("sphysics") / "case1.h5", progress=False).path
 
 
 @pytest.mark.slow
-def test_case1_front_against_sphysics(case1_run):
-    d = differences(1, case1_run, T_WALL)
+@pytest.mark.parametrize("figure", ["front_x", "wall_height"])
+def test_case1_against_sphysics(case1_run, figure):
+    d = differences(1, case1_run)[figure]
     assert d["n"] >= 30
-    assert d["front_rms"] <= BOUND, f"front RMS difference {d['front_rms']:.4f} m (bound {BOUND} m)"
-
-
-@pytest.mark.slow
-def test_case1_column_height_against_sphysics(case1_run):
-    d = differences(1, case1_run, T_WALL)
-    assert d["height_rms"] <= BOUND, f"column height RMS difference {d['height_rms']:.4f} m (bound {BOUND} m)"
+    assert d["rms"] <= BOUND, f"case 1 {figure}: RMS difference {d['rms']:.4f} m (bound {BOUND} m)"
