@@ -128,7 +128,9 @@ def compare(case: int, factors: list[float]) -> None:
         dx = base.resolution.dx * factor
         out = OUT / f"case{case}_dx{dx:.5g}.h5"
         if not out.exists():
-            run_case(load_case(path, [f"resolution.dx={dx}", "output.progress=false"]), out, progress=False)
+            # a body two spacings wide (case 2's gate) stays two spacings wide on a coarser lattice
+            widths = [f"body[{i}].width={b.width * factor}" for i, b in enumerate(base.bodies) if factor > 1]
+            run_case(load_case(path, [f"resolution.dx={dx}", "output.progress=false", *widths]), out, progress=False)
         with h5py.File(out, "r") as f:
             wall, n_fluid = float(f.attrs["wall_seconds"]), int(f.attrs["n_fluid"])
             commit = f.attrs.get("source_commit", "")

@@ -11,7 +11,8 @@
 module bodies
   use kinds, only: dp
   ! the body-state columns (python/sphflume/layout.py)
-  use layout, only: N_BODY_COLS, YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM
+  use layout, only: N_BODY_COLS, YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM, &
+                    DOF_FREE
   implicit none
   private
   public :: rigid_particle, sum_body_forces, body_accelerations
@@ -61,9 +62,9 @@ contains
     integer, intent(in) :: nbody
     real(dp), intent(in) :: ys(nbody, N_BODY_COLS), gx, gz
     real(dp), intent(out) :: acc(nbody, 3)
-    acc(:, 1) = ys(:, YSURGE) * (ys(:, YFX) / ys(:, YMASS) + gx)
-    acc(:, 2) = ys(:, YHEAVE) * (ys(:, YFZ) / ys(:, YMASS) + gz)
-    acc(:, 3) = ys(:, YPITCH) * ys(:, YMOM) / ys(:, YINERTIA)
+    acc(:, 1) = merge(ys(:, YFX) / ys(:, YMASS) + gx, 0.0_dp, nint(ys(:, YSURGE)) == DOF_FREE)
+    acc(:, 2) = merge(ys(:, YFZ) / ys(:, YMASS) + gz, 0.0_dp, nint(ys(:, YHEAVE)) == DOF_FREE)
+    acc(:, 3) = merge(ys(:, YMOM) / ys(:, YINERTIA), 0.0_dp, nint(ys(:, YPITCH)) == DOF_FREE)
   end subroutine body_accelerations
 
 end module bodies

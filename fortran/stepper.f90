@@ -122,10 +122,10 @@ contains
     uprev = 0; wprev = 0; rhoprev = 0; rhobprev = 0; yuprev = 0
     dt_prev = 0
     if (floating) then
-      ! a degree of freedom that is off starts (and stays) at rest
-      ys(:, YU) = ys(:, YU) * ys(:, YSURGE)
-      ys(:, YU + 1) = ys(:, YU + 1) * ys(:, YSURGE + 1)
-      ys(:, YOM) = ys(:, YOM) * ys(:, YPITCH)
+      ! a degree of freedom that is fixed starts (and stays) at rest; a driven one keeps its velocity
+      ys(:, YU) = merge(ys(:, YU), 0.0_dp, nint(ys(:, YSURGE)) /= DOF_FIXED)
+      ys(:, YU + 1) = merge(ys(:, YU + 1), 0.0_dp, nint(ys(:, YSURGE + 1)) /= DOF_FIXED)
+      ys(:, YOM) = merge(ys(:, YOM), 0.0_dp, nint(ys(:, YPITCH)) /= DOF_FIXED)
     end if
     if (moving) call place_moving(t)
     call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill)

@@ -42,8 +42,8 @@ FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {1: c
 UNITS = "m"
 # the comparison's end: case 1, the front reaches the right wall (x = 4 m) at about 0.68 s
 # in both codes, and after the impact the front is the wall (and a few particles past it);
-# case 2, the bore reaches the right wall (x = 2 m) at about 1.0 s
-COMPARED_UNTIL = {1: 0.66, 2: 0.9}
+# case 2, the whole run (the bore is at x = 1.7 m when it ends)
+COMPARED_UNTIL = {1: 0.66, 2: 1.2}
 
 
 def read_reference(case: int) -> tuple[np.ndarray, dict[str, np.ndarray], dict]:

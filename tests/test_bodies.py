@@ -297,3 +297,17 @@ def test_scene_without_bodies_has_no_body_rows():
     scene = build_scene(case)
     assert scene.bodies.shape == (0, L.N_BODY_COLS)
     assert not np.any(scene.boundary_kind == L.KIND_BODY) and not np.any(scene.boundary[:, L.BMOVE] > 1.5)
+
+
+@pytest.mark.parametrize("change, field", [
+    (["body[0].velocity=[0.0, 1.0]"], "body[0].velocity"),                     # dof is heave: driven and free
+    (['body[0].dof="none"', "body[0].velocity=[0.0, 1.0]"], "body[0].z"),      # a driven body needs its z
+    (['body[0].dof="none"', "body[0].velocity=[0.0, 1.0]", "body[0].z=0.5", "body[0].draft=0.01"],
+     "body[0].draft"),
+])
+def test_driven_body_input_errors(change, field):
+    # a prescribed velocity (a gate, SPHysics's case 2) is refused with the field named
+    from sphflume.errors import CaseError
+    with pytest.raises(CaseError) as err:
+        box_case(*change)
+    assert str(err.value).startswith(field), str(err.value)

@@ -45,3 +45,54 @@ def test_case1_against_sphysics(case1_run, figure):
     d = differences(1, case1_run)[figure]
     assert d["n"] >= 30
     assert d["rms"] <= BOUND, f"case 1 {figure}: RMS difference {d['rms']:.4f} m (bound {BOUND} m)"
+
+
+# Case 2, dam break over a wet bed released by a gate lifted at 1.5 m/s (7,206 fluid particles
+# here, 7,026 there): the bore's front and the depth at x = 0.6 and 0.9 m until t = 0.6 s
+# (the suite's budget; the benchmark compares the whole 1.2 s). Tolerance, code to code, from
+# our own convergence and not from SPHysics: the RMS change of each figure from 2 dx to dx
+# (our discretisation error at dx, first order), measured in the test itself.
+CASE2_UNTIL = 0.6
+CASE2_FIGURES = ["bore_front_x", "depth_0.6", "depth_0.9"]
+
+
+@pytest.fixture(scope="module")
+def case2_runs(tmp_path_factory):
+    d = tmp_path_factory.mktemp("sphysics2")
+    path = ROOT / "cases" / "sphysics" / "case2.toml"
+    base = load_case(path)
+    sets = [f"time.t_end={CASE2_UNTIL}", "output.progress=false"]
+    fine = run_case(load_case(path, sets), d / "dx.h5", progress=False).path
+    # twice as coarse, the gate still two spacings wide
+    coarse = run_case(load_case(path, sets + [f"resolution.dx={2 * base.resolution.dx}",
+                                              f"body[0].width={2 * base.bodies[0].width}"]),
+                      d / "2dx.h5", progress=False).path
+    return fine, coarse
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("figure", CASE2_FIGURES)
+def test_case2_against_sphysics(case2_runs, figure):
+    from sphysics_reference import our_figures, read_reference
+    fine, coarse = case2_runs
+    t_ref = read_reference(2)[0]
+    t_ref = t_ref[t_ref <= CASE2_UNTIL]
+    (ta, a), (tb, b) = our_figures(2, fine), our_figures(2, coarse)
+    change = np.interp(t_ref, tb, b[figure]) - np.interp(t_ref, ta, a[figure])
+    bound = float(np.sqrt(np.mean(change ** 2)))
+    d = differences(2, fine, CASE2_UNTIL)[figure]
+    assert d["n"] >= 55
+    assert d["rms"] <= bound, (f"case 2 {figure}: RMS difference from SPHysics {d['rms']:.4f} m, more than our "
+                               f"own change from 2 dx to dx ({bound:.4f} m)")
+
+
+@pytest.mark.slow
+def test_case2_gate_moves_as_prescribed(case2_runs):
+    # the driven body keeps its velocity whatever the water pushes: z(t) = z0 + w t exactly
+    import h5py
+    with h5py.File(case2_runs[0], "r") as f:
+        g = f["bodies/gate"]
+        t, x, z, fz = g["time"][:], g["x"][:], g["z"][:], g["fz"][:]
+    assert np.allclose(z, 0.08 + 1.5 * t, rtol=0, atol=1e-12)
+    assert np.allclose(x, 0.3893, rtol=0, atol=1e-12)
+    assert np.max(np.abs(fz)) > 0   # the water does push on it

@@ -286,6 +286,9 @@ class Body:
                         "(benchmarks/RESULTS.md, session 10)", ge=-45.0, le=45.0)
     spin: float = _spec(0.0, float, "initial angular velocity [rad/s], anticlockwise: a free-roll decay "
                         "started upright, with the water at rest around the box (needs pitch free)")
+    velocity: list | None = _spec(None, list, "[u, w] prescribed velocity [m/s] from t = 0: the body moves so "
+                                  "whatever the water does (a gate lifted, SPHysics's case 2); needs dof = 'none' "
+                                  "and z; it may stand on the bed; default: not prescribed", optional=True)
 
     @property
     def dofs(self) -> tuple[str, ...]:
@@ -516,6 +519,16 @@ class Case:
                                 f"{b.height:g} m); the box needs at least 2 particle spacings each way")
             if b.z is not None and b.draft is not None:
                 raise CaseError(f"{where}.draft: give {where}.z or {where}.draft, not both")
+            if b.velocity is not None:   # (a 2-vector of finite numbers: checked when read)
+                if b.dofs:
+                    raise CaseError(f"{where}.velocity: a prescribed motion needs {where}.dof = 'none' "
+                                    f"(got {b.dof!r}): the body cannot be both driven and free")
+                if b.z is None:
+                    raise CaseError(f"{where}.z: required with {where}.velocity (a driven body has no "
+                                    "floating draft)")
+                if b.spin != 0.0 or b.tilt != 0.0:
+                    raise CaseError(f"{where}.velocity: a prescribed body moves without turning; "
+                                    f"{where}.spin and {where}.tilt must be 0")
             if b.draft is not None and b.draft >= b.height:
                 raise CaseError(f"{where}.draft: {b.draft:g} m is not less than the box height {b.height:g} m")
             if b.density is None and b.mass is not None and b.mass <= 0:
@@ -526,7 +539,9 @@ class Case:
             if x0 < left + 2 * dx or x1 > L - 2 * dx:
                 raise CaseError(f"{where}.x: the box spans x = {x0:.4g}..{x1:.4g} m, which overlaps the walls "
                                 f"or the paddle (the tank is 0..{L:g} m; keep 2 dx clear)")
-            if z0 < 2 * dx or z1 > H * (1 + 1e-9):
+            # a driven body (a gate) may stand on the bed; a floating one keeps 2 dx above it
+            bed_clear = -1e-9 if b.velocity is not None else 2 * dx
+            if z0 < bed_clear or z1 > H * (1 + 1e-9):
                 raise CaseError(f"{where}.z: the box spans z = {z0:.4g}..{z1:.4g} m, outside the tank "
                                 f"(bed at 0, walls {H:g} m high; keep 2 dx above the bed)")
             if self.absorber.type != "none" and self.absorber_start < x1:

@@ -38,7 +38,8 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
         "X", "Z", "U", "W", "RHO", "NX", "NZ", "TX", "TZ", "DB", "X0", "Z0", "NX0", "NZ0", "MOVE")),
     # floating-body state columns (fortran/bodies.f90): position of the centre of mass,
     # angle, velocities, mass [kg/m], moment of inertia [kg m], degree-of-freedom flags
-    # (1 on, 0 off) and the fluid force and moment at the last rate evaluation
+    # (DOF_FREE, DOF_FIXED, or DOF_DRIVEN: moves at its given velocity, no acceleration)
+    # and the fluid force and moment at the last rate evaluation
     "body columns": ("Y", "N_BODY_COLS", (
         "X", "Z", "TH", "U", "W", "OM", "MASS", "INERTIA", "SURGE", "HEAVE", "PITCH", "FX", "FZ", "MOM")),
     # paddle state (advance() argument ps): correction displacement and velocity of an
@@ -73,6 +74,8 @@ CODE_GROUPS: dict[str, dict[str, int]] = {
     # length of its dt log), and the gauges' vertical sampling step dx / GAUGE_DZ_DIVISOR
     "ADVANCE_": {"MAX_STEPS": 200_000},
     "GAUGE_": {"DZ_DIVISOR": 5},
+    # a body's degree-of-freedom flags (body columns SURGE, HEAVE, PITCH)
+    "DOF_": {"FIXED": 0, "FREE": 1, "DRIVEN": 2},
 }
 
 

@@ -257,7 +257,11 @@ def body_state_row(case: Case, b: Body) -> np.ndarray:
     row[L.YINERTIA] = b.inertia if b.inertia is not None else geometry.uniform_inertia(
         b.width, b.height, b.corner_radius, mass, _com_offset(b))
     for col, name in ((L.YSURGE, "surge"), (L.YHEAVE, "heave"), (L.YPITCH, "pitch")):
-        row[col] = 1.0 if name in b.dofs else 0.0
+        row[col] = L.DOF_FREE if name in b.dofs else L.DOF_FIXED
+    if b.velocity is not None:
+        # driven: moves at its velocity, no acceleration (fortran/bodies.f90)
+        row[L.YU], row[L.YW] = float(b.velocity[0]), float(b.velocity[1])
+        row[L.YSURGE] = row[L.YHEAVE] = L.DOF_DRIVEN
     return row
 
 
