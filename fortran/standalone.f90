@@ -111,6 +111,8 @@ program sphflume_solve
     if (status >= STATUS_NONFINITE) then
       call write_snapshot()
       call write_checkpoint()   ! the last good state, for a resume with changed settings
+      ! (a bare --resume of a failed run: its old numbers give way to the new ones)
+      if (has_object(solver, 'failure')) call h5ldelete_f(solver, 'failure', err)
       call write_real_1d(solver, 'failure', [real(status, dp), info])
       call write_attr_string(file, 'status', 'failed')
       call h5fflush_f(file, H5F_SCOPE_GLOBAL_F, err)
