@@ -247,6 +247,9 @@ contains
         .or. size(ps) /= N_PADDLE_STATE) &
       call usage_error('the /solver layout of ' // trim(run_path) // ' is not this build''s; prepare it again')
     nbody = size(a, 1)
+    ! bodies with another column count are another build's layout: refused, not dropped
+    if (nbody > 0 .and. size(a, 2) /= N_BODY_COLS) &
+      call usage_error('the /solver/bodies of ' // trim(run_path) // ' are not this build''s layout; prepare it again')
     if (size(a, 2) /= N_BODY_COLS) nbody = 0
     allocate (ys(nbody, N_BODY_COLS))
     if (nbody > 0) ys = a

@@ -305,3 +305,18 @@ def test_solver_failure_has_the_python_drivers_words(tmp_path):
         assert "Try:" in b.attrs["message"]
     xa = (tmp_path / "python.xdmf").read_text()
     assert (tmp_path / "solver.xdmf").read_text() == xa.replace("python.h5", "solver.h5")
+
+
+@needs_solver
+def test_solver_refuses_bodies_of_another_layout(tmp_path):
+    # a body state with another column count is another build's layout: exit 2 and a
+    # one-line message, not a run without the body
+    prepared = prepare_case(small_case(0.05), tmp_path / "other.h5")
+    with h5py.File(prepared, "r+") as f:
+        a = f["solver/bodies"][:]          # (columns, bodies) as stored
+        del f["solver/bodies"]
+        f["solver/bodies"] = np.vstack([a, np.zeros((1, a.shape[1]))])
+    p = solve(prepared, stderr=subprocess.PIPE, text=True)
+    _, err = p.communicate()
+    assert p.returncode == 2 and "/solver/bodies" in err and "prepare it again" in err, err
+    assert len(err.strip().splitlines()) == 1
