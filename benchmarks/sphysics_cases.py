@@ -55,6 +55,14 @@ PROVENANCE = {
         "its BCC lattice, h = 0.92 sqrt(dx^2 + dz^2), CFL 0.2, single-precision x, z, 1.2 s.",
         "bore_front_x = largest x of a fluid particle above z = 0.04 m; depth_X = largest z of a fluid",
         "particle within 0.01 m of x = X (NaN / 0 where there is none)."],
+    3: ["waves from a flap on a beach",
+        "cubic spline, symplectic, Shepard every 30 steps, laminar + SPS viscosity (nu 1e-6), Tait",
+        "(coefficient of sound 16, h_SWL 0.2 m), repulsive (Monaghan-Kos) walls with wall viscosity",
+        "1e-5, 3.75 m tank: flat 1 m then a 4.2364 deg beach, piston-flap paddle at x = 0.13 m hinged",
+        "0.1344 m below the bed, stroke 0.2422 m at its paddle_SWL 0.15 m, T = 1.4 s, moving as",
+        "x = X_c + f(z) S/2 cos(w t) from t = 0 (no ramp: it starts at full stroke), water to z = 0.18 m",
+        "(particles 0.01-0.18 m), dx = dz = 0.01 m simple cubic, h = 0.92 sqrt(2) dx, CFL 0.2, double",
+        "precision, 5 s. surface_X = largest z of a fluid particle within 0.01 m of x = X."],
 }
 
 
@@ -116,6 +124,9 @@ def compare(case: int, factors: list[float]) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     path = ROOT / "cases" / "sphysics" / f"case{case}.toml"
+    if not path.exists():
+        raise SystemExit(f"--case {case}: {path.relative_to(ROOT)} is not written yet (its reference is: "
+                         f"tests/reference/sphysics_case{case}.csv)")
     base = load_case(path)
     t_ref, ref, meta = read_reference(case)
     names = list(ref)

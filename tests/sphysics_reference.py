@@ -38,12 +38,25 @@ def case2_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
     return out
 
 
-FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {1: case1_figures, 2: case2_figures}
+CASE3_GAUGES = (0.5, 1.0, 1.5, 2.0, 2.5)   # m: over the flat bed (to 1 m) and up the beach
+
+
+def case3_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
+    """The top of the water within GAUGE_HALF of each gauge's x (a surface record)."""
+    out = {}
+    for xg in CASE3_GAUGES:
+        near = np.abs(x - xg) <= GAUGE_HALF
+        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
+    return out
+
+
+FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {
+    1: case1_figures, 2: case2_figures, 3: case3_figures}
 UNITS = "m"
 # the comparison's end: case 1, the front reaches the right wall (x = 4 m) at about 0.68 s
 # in both codes, and after the impact the front is the wall (and a few particles past it);
 # case 2, the whole run (the bore is at x = 1.7 m when it ends)
-COMPARED_UNTIL = {1: 0.66, 2: 1.2}
+COMPARED_UNTIL = {1: 0.66, 2: 1.2, 3: 5.0}
 
 
 def read_reference(case: int) -> tuple[np.ndarray, dict[str, np.ndarray], dict]:
