@@ -183,3 +183,20 @@ subroutine sph_density_filter(nf, nfc, fs, nb, nbc, bs, nrp, rp, nip, ip, rho_ne
     error stop 'sph_density_filter: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
 end subroutine sph_density_filter
+
+!> Paddle particles at their positions at time t from their rest positions (the
+!> scene's start for a paddle that does not start at rest).
+subroutine sph_place_paddle(nb, nbc, bs, nrp, rp, nip, ip, t)
+  use kinds, only: dp
+  use layout, only: N_INT, N_BOUNDARY_COLS
+  use params, only: valid_real_count
+  use stepper, only: place_paddle
+  implicit none
+  integer, intent(in) :: nb, nbc, nrp, nip
+  real(dp), intent(inout) :: bs(nb, nbc)
+  real(dp), intent(in) :: rp(nrp), t
+  integer, intent(in) :: ip(nip)
+  if ((.not. valid_real_count(nrp)) .or. nip /= N_INT .or. nbc /= N_BOUNDARY_COLS) &
+    error stop 'sph_place_paddle: array sizes differ from the calling convention (python/sphflume/layout.py)'
+  call place_paddle(nb, bs, rp, ip, t)
+end subroutine sph_place_paddle

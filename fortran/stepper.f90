@@ -39,7 +39,7 @@ module stepper
   use bodies, only: rigid_particle, sum_body_forces, body_accelerations
   implicit none
   private
-  public :: advance, sort_boundary, evaluate_rates, filtered_density
+  public :: advance, sort_boundary, evaluate_rates, filtered_density, place_paddle
 
 contains
 
@@ -610,6 +610,18 @@ contains
                                 b(:, BRHO), cstb, nf, nb, rho_sorted)
     rho_new(fid) = rho_sorted
   end subroutine filtered_density
+
+  !> Paddle particles where the paddle's own motion puts them at time t (no absorbing
+  !> correction): the scene's start, so that a paddle starting away from its rest
+  !> position (wavemaker.start = "full_stroke") is written and filled around there.
+  subroutine place_paddle(nb, bs, rp, ip, t)
+    integer, intent(in) :: nb
+    real(dp), intent(inout) :: bs(nb, N_BOUNDARY_COLS)
+    real(dp), intent(in) :: rp(:), t
+    integer, intent(in) :: ip(N_INT)
+    real(dp) :: vmax
+    call move_boundary(params_from_arrays(rp, ip), nb, bs, t, 0.0_dp, 0.0_dp, vmax)
+  end subroutine place_paddle
 
   !> Place every moving boundary particle at time t; vmax gets their largest speed.
   subroutine move_boundary(prm, nb, bs, t, xc, uc, vmax)

@@ -50,6 +50,11 @@ def case3_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
     return out
 
 
+# SPHysics's coordinates of our particles (x + dx, z + dz), where the cases' frames differ:
+# case 3's paddle mean line is at x = 0.13 m there and its wall rows sit on the faces
+# (cases/sphysics/case3.toml, "Frames")
+FRAME_SHIFT = {3: (0.135, 0.005)}
+
 FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {
     1: case1_figures, 2: case2_figures, 3: case3_figures}
 UNITS = "m"
@@ -75,11 +80,13 @@ def read_reference(case: int) -> tuple[np.ndarray, dict[str, np.ndarray], dict]:
 
 
 def our_figures(case: int, run_file: str | Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """The same figures from one of our run files' snapshots."""
+    """The same figures from one of our run files' snapshots, in SPHysics's frame."""
+    sx, sz = FRAME_SHIFT.get(case, (0.0, 0.0))
     with h5py.File(run_file, "r") as f:
         fluid = f["particles/kind"][:] == 0
         times = f["snapshots/time"][:]
-        rows = [FIGURES[case](f["snapshots/x"][i][fluid].astype(float), f["snapshots/z"][i][fluid].astype(float))
+        rows = [FIGURES[case](f["snapshots/x"][i][fluid].astype(float) + sx,
+                              f["snapshots/z"][i][fluid].astype(float) + sz)
                 for i in range(times.size)]
     return times, {k: np.array([r[k] for r in rows]) for k in rows[0]}
 

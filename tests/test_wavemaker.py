@@ -78,6 +78,65 @@ def test_paddle_follows_first_order_motion(kind):
             assert abs(math.sin(th) * (h0 - hinge_z) - X) <= 0.51 * th ** 2 * abs(X) + 1e-15
 
 
+@pytest.mark.parametrize("kind", ["piston", "flap_offset"])
+def test_paddle_starting_at_full_stroke(kind):
+    # wavemaker.start = "full_stroke" (SPHysics 2D's piston-flap): X = S/2 cos(w t) from t = 0,
+    # no ramp. The scene places the paddle there and fills the water behind it; the motion
+    # is checked against the formula written out here, the fill against the lattice.
+    extra = {"hinge_below_bed": 0.1} if kind == "flap_offset" else {}
+    raw = flume(type=kind, start="full_stroke", ramp_periods=0.0, **extra)
+    raw["water"] = [{"x": 0.0, "z": 0.0, "width": 3.0, "height": 0.25}]
+    case = case_from_dict(raw)
+    scene = build_scene(case)
+    S, h0, dx = case.paddle_stroke, case.still_water_level, case.resolution.dx
+    hinge_z = -0.1 if kind == "flap_offset" else 0.0
+    paddle = scene.boundary[scene.boundary_kind == L.KIND_PADDLE]
+
+    def placed(rest, X):
+        if kind == "piston":
+            return rest[:, L.BX0] + X, rest[:, L.BZ0]
+        th = math.atan(X / (h0 - hinge_z))
+        rx, rz = rest[:, L.BX0], rest[:, L.BZ0] - hinge_z
+        return math.cos(th) * rx + math.sin(th) * rz, hinge_z - math.sin(th) * rx + math.cos(th) * rz
+
+    x0, z0 = placed(paddle, 0.5 * S)
+    np.testing.assert_allclose(paddle[:, L.BX], x0, atol=1e-12)
+    np.testing.assert_allclose(paddle[:, L.BZ], z0, atol=1e-12)
+    # the water: every lattice point at least dx/2 in front of the displaced face, and no other
+    if kind == "piston":
+        dist = lambda x, z: x - 0.5 * S
+    else:
+        th = math.atan(0.5 * S / (h0 - hinge_z))
+        dist = lambda x, z: math.cos(th) * x - math.sin(th) * (z - hinge_z)
+    xs = (np.arange(int(round(3.0 / dx))) + 0.5) * dx
+    zs = (np.arange(int(round(0.25 / dx))) + 0.5) * dx
+    X, Z = np.meshgrid(xs, zs)
+    want = np.sort((X + 1000 * Z)[dist(X, Z) >= 0.5 * dx - 1e-12])
+    f = scene.fluid
+    np.testing.assert_allclose(np.sort(f[:, L.FX] + 1000 * f[:, L.FZ]), want, atol=1e-9)
+    # one advance: the motion goes on as S/2 cos(w t)
+    sim = Simulation(scene)
+    for t in (0.3, 0.8):
+        sim.advance(t)
+        b = sim.boundary_state()[sim.boundary_kind == L.KIND_PADDLE]
+        bx, bz = placed(paddle, 0.5 * S * math.cos(2 * math.pi * t / 1.0))
+        np.testing.assert_allclose(b[:, L.BX], bx, atol=1e-12)
+        np.testing.assert_allclose(b[:, L.BZ], bz, atol=1e-12)
+
+
+@pytest.mark.parametrize("change,fragment", [
+    ({"start": "full_stroke"}, "wavemaker.ramp_periods: a paddle that starts at full stroke"),
+    ({"start": "full_stroke", "ramp_periods": 0.0, "spectrum": "jonswap"},
+     "wavemaker.start: 'full_stroke' is for regular waves"),
+    ({"type": "flap", "height": None, "stroke": 0.32}, "the flap's tilt atan(S/2 / 0.25 m) = 32.6 deg"),
+])
+def test_paddle_start_and_tilt_errors(change, fragment):
+    raw = flume(**change)
+    raw["wavemaker"] = {k: v for k, v in raw["wavemaker"].items() if v is not None}
+    with pytest.raises(CaseError, match=fragment.replace("(", r"\(").replace(")", r"\)").replace(".", r"\.")):
+        case_from_dict(raw)
+
+
 @pytest.mark.parametrize("name", ["piston_flume", "flap_flume", "wave_flume_paper"])
 def test_flume_cases_valid(name):
     from sphflume.case import load_case
@@ -96,7 +155,14 @@ def test_beach_geometry(model):
     # default toe: the slope meets the right wall 2H above still water
     assert s * (3.0 - toe) == pytest.approx(case.still_water_level + 2 * case.wave_height)
     x, z = scene.fluid[:, L.FX], scene.fluid[:, L.FZ]
-    assert np.all(z > s * np.maximum(x - toe, 0) + 0.5 * case.resolution.dx - 1e-12)
+    dx = case.resolution.dx
+    assert np.all(z > s * np.maximum(x - toe, 0) + 0.5 * dx - 1e-12)
+    # over the flat bed every column holds its water from the bed to the declared level
+    # (the first row dx/2 up was dropped by a strict comparison before session 18)
+    flat = x < toe - dx
+    columns = np.unique(np.round(x[flat] / dx, 6)).size
+    assert flat.sum() == columns * round(case.still_water_level / dx)
+    assert z.min() == pytest.approx(0.5 * dx, abs=1e-12)
     b = scene.boundary
     on_beach = b[:, L.BX] > toe + case.resolution.dx
     if model == "repulsive":  # normals into the water, perpendicular to the slope

@@ -217,6 +217,10 @@ class Wavemaker:
                                  gt=0.0, optional=True)
     period: float = _spec(1.0, float, "wave period T [s]", gt=0.0)
     ramp_periods: float = _spec(2.0, float, "smooth ramp-in over this many periods", ge=0.0, le=100.0)
+    start: str = _spec("rest", str, "how the paddle starts: rest (at its rest position, X = S/2 sin wt under "
+                       "the ramp) | full_stroke (S/2 forward at t = 0 and moving back, X = S/2 cos wt, "
+                       "no ramp: SPHysics 2D's piston-flap; the water starts behind it)",
+                       choices=("rest", "full_stroke"))
     hinge_below_bed: float = _spec(0.0, float, "flap_offset: hinge depth l below the bed [m]", ge=0.0)
     absorbing: bool = _spec(False, bool, "active absorption: the paddle also cancels the waves coming back "
                             "to it, from the surface it measures 2h in front of its face (first order, tuned to "
@@ -621,6 +625,12 @@ class Case:
         if wm.absorbing and (wm.order != 1 or wm.spectrum != "none"):
             raise CaseError("wavemaker.absorbing: active absorption is tuned to one regular first-order wave; "
                             f"it cannot be combined with order = {wm.order} or spectrum = {wm.spectrum!r}")
+        if wm.start == "full_stroke":
+            if wm.spectrum != "none":
+                raise CaseError("wavemaker.start: 'full_stroke' is for regular waves, not a spectrum")
+            if wm.ramp_periods != 0:
+                raise CaseError(f"wavemaker.ramp_periods: a paddle that starts at full stroke "
+                                f"(wavemaker.start = 'full_stroke') has no ramp; set 0, got {wm.ramp_periods:g}")
         if wm.spectrum != "none":
             from .irregular import repeat_period
             if wm.stroke is not None:
@@ -632,9 +642,15 @@ class Case:
         depth = self.still_water_level
         L_wave = waves.wavelength(wm.period, depth, self.physics.gravity)
         S = self.paddle_stroke
-        if S / 2 > min(0.25 * self.tank.length, 0.5 * depth):
+        if wm.type == "piston" and S / 2 > min(0.25 * self.tank.length, 0.5 * depth):
             raise CaseError(f"wavemaker.stroke: S = {S:.4g} m is more than the flume allows (S/2 must stay "
                             f"below a quarter of tank.length and half the depth)")
+        # a flap: first-order theory and the swept floor behind it need a moderate tilt
+        arm = depth + (wm.hinge_below_bed if wm.type == "flap_offset" else 0.0)
+        if wm.type != "piston" and (S / 2 > 0.25 * self.tank.length or S / 2 > math.tan(math.radians(30)) * arm):
+            raise CaseError(f"wavemaker.stroke: S = {S:.4g} m is more than the flume allows (S/2 must stay "
+                            f"below a quarter of tank.length, and the flap's tilt atan(S/2 / {arm:.4g} m) "
+                            f"= {math.degrees(math.atan(S / 2 / arm)):.3g} deg below 30 deg)")
         H = self.wave_height
         hmax = waves.miche_limit(wm.period, depth, self.physics.gravity)
         if H > hmax:
@@ -673,13 +689,18 @@ class Case:
         first-order theory at its frequency."""
         from . import waves
         wm = self.wavemaker
-        if wm.type == "none" or (wm.order == 1 and wm.spectrum == "none"):
+        if wm.type == "none" or (wm.order == 1 and wm.spectrum == "none" and wm.start == "rest"):
             return None
         g, depth, w = self.physics.gravity, self.still_water_level, 2.0 * math.pi / wm.period
         if wm.spectrum == "none":
-            x2 = waves.second_order_paddle_amplitude(self.wave_height, wm.period, depth, wm.type,
-                                                     wm.hinge_below_bed / depth, g)
-            return [(0.5 * self.paddle_stroke, w, 0.0), (x2, 2.0 * w, 0.0)]
+            # full_stroke: the rest start's motion a quarter period on, each mode's phase w_m T/4
+            shift = 0.5 * math.pi if wm.start == "full_stroke" else 0.0
+            modes = [(0.5 * self.paddle_stroke, w, shift)]
+            if wm.order == 2:
+                x2 = waves.second_order_paddle_amplitude(self.wave_height, wm.period, depth, wm.type,
+                                                         wm.hinge_below_bed / depth, g)
+                modes.append((x2, 2.0 * w, 2.0 * shift))
+            return modes
         return self._irregular_modes
 
     @functools.cached_property

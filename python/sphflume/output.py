@@ -136,6 +136,7 @@ class RunWriter:
             f.attrs.update(dict(wave_height=case.wave_height, wave_period=case.wavemaker.period,
                                 wavelength=case.wavelength, paddle_stroke=case.paddle_stroke,
                                 ramp_time=case.wavemaker.ramp_periods * case.wavemaker.period,
+                                paddle_start=case.wavemaker.start,
                                 wavemaker=case.wavemaker.type,
                                 absorbing_paddle=case.wavemaker.absorbing,
                                 wave_order=np.int32(case.wavemaker.order), spectrum=case.wavemaker.spectrum))

@@ -160,11 +160,12 @@ def _theory_wave(attrs, x: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray
     if attrs.get("spectrum", "none") != "none":   # irregular: compared as spectra (plot_gauge_spectra)
         return t[:0], t[:0]
     paddle = str(attrs.get("wavemaker", ""))
+    phase = 0.5 * np.pi if str(attrs.get("paddle_start", "rest")) == "full_stroke" else 0.0
     if paddle in ("piston", "flap"):
-        return t, ramped_paddle_wave(x, t, H, T, depth, attrs["ramp_time"], paddle)
+        return t, ramped_paddle_wave(x, t, H, T, depth, attrs["ramp_time"], paddle, phase=phase)
     sel = t >= x / group_speed(T, depth)
     tt = t[sel]
-    return tt, paddle_wave(x, tt, H, T, depth, attrs["ramp_time"])
+    return tt, paddle_wave(x, tt, H, T, depth, attrs["ramp_time"], phase=phase)
 
 
 def plot_wave_at_body(run_files: list, labels: list[str], out: str | Path, gauge: str | None = None,

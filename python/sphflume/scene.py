@@ -156,8 +156,10 @@ def build_scene(case: Case) -> Scene:
         zs.append(z)
         depth.append(b.filled_top(dx) - z)
     xf, zf, df = np.concatenate(xs), np.concatenate(zs), np.concatenate(depth)
-    if case.absorber.type == "beach":  # no water inside the beach (half a spacing of clearance)
-        keep = zf > beach_height(case, xf) + 0.5 * dx
+    if case.absorber.type == "beach":
+        # no water inside the beach: half a spacing of clearance, as on the flat bed (whose
+        # first row, exactly dx/2 up, stays: a strict > dropped it before session 18)
+        keep = zf >= beach_height(case, xf) + 0.5 * dx * (1.0 - 1e-9)
         xf, zf, df = xf[keep], zf[keep], df[keep]
     for b in case.bodies:  # no water inside a body (its particles sit dx/2 inside the outline)
         bx, bz = _to_body_frame(case, b, xf, zf)
@@ -218,8 +220,29 @@ def build_scene(case: Case) -> Scene:
     bodies = np.asfortranarray(np.array(body_rows).reshape(-1, L.N_BODY_COLS))
 
     rp, ip = parameter_arrays(case, fluid, boundary)
+    if case.wavemaker.type != "none" and case.wavemaker.start != "rest":
+        fluid = _paddle_at_start(case, fluid, boundary, kind, rp, ip)
+        rp, ip = parameter_arrays(case, fluid, boundary)
     return Scene(fluid=fluid, boundary=boundary, boundary_kind=kind, rp=rp, ip=ip, bodies=bodies,
                  body_names=tuple(b.name for b in case.bodies))
+
+
+def _paddle_at_start(case: Case, fluid: np.ndarray, boundary: np.ndarray, kind: np.ndarray,
+                     rp: np.ndarray, ip: np.ndarray) -> np.ndarray:
+    """A paddle that starts away from its rest position (wavemaker.start = "full_stroke"):
+    its particles are placed where the core's own kinematics put them at t = 0
+    (fortran/paddle.f90, so the rotation is not written twice), and the water keeps the
+    stand-off it has from the face at rest, dx/2, from the displaced face; the water in
+    between is not made (SPHysics's generator does the same)."""
+    from ._core import sph_place_paddle
+    sph_place_paddle(boundary, rp, ip, 0.0)   # in place: the array is Fortran-ordered float64
+    k = int(np.flatnonzero(kind == L.KIND_PADDLE)[0])
+    n = boundary[k, [L.BNX, L.BNZ]]
+    # the face at rest is x = 0 with normal (1, 0) into the water; the particle stood
+    # x0 n0x from it, so the displaced face passes through r - x0 n0x n
+    p = boundary[k, [L.BX, L.BZ]] - boundary[k, L.BX0] * boundary[k, L.BNX0] * n
+    d = (fluid[:, L.FX] - p[0]) * n[0] + (fluid[:, L.FZ] - p[1]) * n[1]
+    return np.asfortranarray(fluid[d >= 0.5 * case.resolution.dx * (1.0 - 1e-9)])
 
 
 # ---------------------------------------------------------------- floating bodies

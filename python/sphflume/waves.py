@@ -97,11 +97,13 @@ def miche_limit(period: float, depth: float, g: float = G) -> float:
     return 0.142 * math.tanh(k * depth) * 2.0 * math.pi / k
 
 
-def paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_time: float = 0.0, g: float = G):
+def paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_time: float = 0.0, g: float = G,
+                phase: float = 0.0):
     """First-order far-field wave of a paddle whose displacement at the still-water
     level is X(t) = ramp(t) (S/2) sin(w t) (fortran/paddle.f90): the surface is in
     phase with the paddle velocity, eta = (H/2) cos(w t - k x), and the ramp travels
-    at the linear group speed. This is the theoretical phase: nothing is fitted."""
+    at the linear group speed. This is the theoretical phase: nothing is fitted. phase: of
+    the paddle's motion, X(t) = ramp(t) (S/2) sin(w t + phase)."""
     import numpy as np
     t = np.asarray(t, float)
     k, w = wavenumber(period, depth, g), 2.0 * math.pi / period
@@ -111,11 +113,12 @@ def paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_ti
                                                                                     / ramp_time)), 1.0))
     else:
         ramp = (tau > 0).astype(float)
-    return 0.5 * height * ramp * np.cos(w * t - k * x)
+    return 0.5 * height * ramp * np.cos(w * t + phase - k * x)
 
 
 def ramped_paddle_wave(x: float, t, height: float, period: float, depth: float, ramp_time: float,
-                       paddle: str = "piston", hinge_depth_ratio: float = 0.0, g: float = G):
+                       paddle: str = "piston", hinge_depth_ratio: float = 0.0, g: float = G,
+                       phase: float = 0.0):
     """First-order surface elevation at distance x from a paddle started from rest with
     the ramp of fortran/paddle.f90, X(t) = ramp(t) (S/2) sin(w t), ramp = (1 - cos(pi t /
     t_ramp)) / 2: each frequency of the paddle's velocity goes through its own transfer
@@ -125,7 +128,9 @@ def ramped_paddle_wave(x: float, t, height: float, period: float, depth: float, 
     speed, this shows the front's overshoot and the periods it takes to settle: the
     reference for a wave height measured while the train is still arriving, and the way to
     know when it has arrived (steady_wave_time). Fourier synthesis of the paddle signal,
-    sampled every period/64 from t = 0 and zero-padded; t may be any times >= 0."""
+    sampled every period/64 from t = 0 and zero-padded; t may be any times >= 0. phase:
+    X(t) = ramp(t) (S/2) sin(w t + phase) (pi/2 for a paddle that starts at full stroke:
+    the water sees it start there, at rest)."""
     import numpy as np
     t = np.asarray(t, float)
     stroke = stroke_for_height(height, period, depth, paddle, hinge_depth_ratio, g)
@@ -138,7 +143,7 @@ def ramped_paddle_wave(x: float, t, height: float, period: float, depth: float, 
                  1.0) if ramp_time > 0 else np.ones(n)
     dr = np.where(ts < ramp_time, 0.5 * math.pi / max(ramp_time, 1e-300) * np.sin(math.pi * ts / max(ramp_time, 1e-300)),
                   0.0) if ramp_time > 0 else np.zeros(n)
-    vel = 0.5 * stroke * (dr * np.sin(w0 * ts) + r * w0 * np.cos(w0 * ts))
+    vel = 0.5 * stroke * (dr * np.sin(w0 * ts + phase) + r * w0 * np.cos(w0 * ts + phase))
     vel[ts > span] = 0.0          # the paddle stops long after the times asked for
     spec = np.fft.rfft(vel)
     freqs = np.fft.rfftfreq(n, dt)
