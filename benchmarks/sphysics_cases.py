@@ -18,9 +18,13 @@
 
 The figures at each output time (tests/sphysics_reference.py): case 1 (dam break in a
 box), the front and the column's height at the left wall; case 2 (dam break over a wet
-bed, gate lifted), the bore's front and the depth at three gauges. x is measured from the
-inner wall row in SPHysics and from the tank face in ours (each case file's header gives
-the stand-offs)."""
+bed, gate lifted), the bore's front and the depth at three gauges; case 3 (waves from a
+flap on a beach), the surface at five gauges. x is measured from the inner wall row in
+SPHysics and from the tank face in ours (each case file's header gives the stand-offs;
+case 3's frames differ by a shift, tests/sphysics_reference.py FRAME_SHIFT). With two or
+more --dx-factor, our own RMS change between consecutive resolutions is printed too (our
+discretisation error, which the tests' tolerances use). Threads: OMP_NUM_THREADS (one
+core, as SPHysics, for the wall-time comparison)."""
 from __future__ import annotations
 
 import argparse
@@ -165,6 +169,17 @@ def compare(case: int, factors: list[float]) -> None:
     for dx, n, d, wall, _ in rows:
         cells = " | ".join(f"{d[k]['rms']:.4f} / {d[k]['max']:.4f}" for k in names)
         print(f"| {dx:.4g} | {n} | {d[names[0]]['n']} | {cells} | {wall:.0f} |")
+    # our own convergence: the RMS change of each figure between consecutive resolutions, at
+    # SPHysics's output times (the discretisation error at the coarser one, first order)
+    runs = [OUT / f"case{case}_dx{dx:.5g}.h5" for dx, *_ in rows]
+    sel = t_ref <= COMPARED_UNTIL[case]
+    for (dx_a, *_), (dx_b, *_), ra, rb in zip(rows, rows[1:], runs, runs[1:]):
+        (ta, a), (tb, b) = our_figures(case, ra), our_figures(case, rb)
+        ok = sel & (t_ref <= min(ta[-1], tb[-1]) + 1e-9)
+        change = {k: float(np.sqrt(np.nanmean((np.interp(t_ref[ok], ta, a[k]) - np.interp(t_ref[ok], tb, b[k])) ** 2)))
+                  for k in names}
+        print(f"our RMS change from dx = {dx_a:.4g} to {dx_b:.4g} m: "
+              + ", ".join(f"{k} {v:.4f}" for k, v in change.items()))
     table = TABLES / f"sphysics_case{case}.csv"
     with open(table, "w") as fh:
         fh.write(f"# python -m benchmarks.sphysics_cases compare --case {case} --dx-factor "

@@ -2,6 +2,7 @@
 run of the same input (issue 19). The references are SPHysics's numbers
 (tests/reference/sphysics_caseN.csv, how they were made in each header); the case files
 (cases/sphysics/caseN.toml) translate the inputs field by field and list what differs.
+Cases 1, 2 and 3 so far (4, 6 and 7 are not translated yet).
 
 Case 1, dam break in a box (column 1 x 2 m, box 4 x 4 m, its resolution: 4,418 fluid
 particles here, 4,322 there): the front and the column's height at the left wall at
@@ -96,3 +97,53 @@ def test_case2_gate_moves_as_prescribed(case2_runs):
     assert np.allclose(z, 0.08 + 1.5 * t, rtol=0, atol=1e-12)
     assert np.allclose(x, 0.3893, rtol=0, atol=1e-12)
     assert np.max(np.abs(fz)) > 0   # the water does push on it
+
+
+# Case 3, waves from a flap hinged below the bed running up a 4.24 deg beach (SPHysics's
+# input at dx = 0.01 m; 826 fluid particles here at dx = 0.02 m, 3,645 there at 0.01 m): the
+# surface at x = 0.5, 1, 1.5, 2 and 2.5 m (SPHysics's frame) at its outputs over the whole
+# 5 s, three waves. Run here at twice SPHysics's spacing (the suite's budget: ~35 s).
+# Tolerance, code to code, from our own convergence and not from SPHysics: our RMS change
+# from 2 dx to dx is 0.010-0.015 m at the five gauges on one thread, 0.014-0.017 m on two
+# (the breaking waves make the records sensitive to the order of the sums; python -m
+# benchmarks.sphysics_cases compare --case 3 --dx-factor 2 1, benchmarks/RESULTS.md session
+# 18); for a first-order method the error at 2 dx is about twice that change (Richardson),
+# so bound 0.03 m. (Our differences from SPHysics halve from 2 dx to dx, 0.014-0.017 to
+# 0.007-0.010 m, as first order says.) The surface is read from the top particle within
+# 0.01 m of the gauge, the same way from both codes' particles.
+# Phase: the paddle starts at full stroke as SPHysics's does; over the flat bed and at the
+# beach's toe (0.5 and 1 m: no shoaling or breaking yet) the records' best lag is within
+# one output interval (0.05 s; measured 0.00 s at 2 dx and at dx). A paddle started at rest
+# instead would lag by a quarter period, 0.35 s.
+CASE3_BOUND = 0.03   # m, RMS, see above
+CASE3_LAG = 0.05     # s
+
+
+@pytest.fixture(scope="module")
+def case3_run(tmp_path_factory):
+    case = load_case(ROOT / "cases" / "sphysics" / "case3.toml", ["resolution.dx=0.02", "output.progress=false"])
+    return run_case(case, tmp_path_factory.mktemp("sphysics3") / "case3.h5", progress=False).path
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("figure", [f"surface_{x:g}" for x in (0.5, 1.0, 1.5, 2.0, 2.5)])
+def test_case3_against_sphysics(case3_run, figure):
+    d = differences(3, case3_run)[figure]
+    assert d["n"] >= 95
+    assert d["rms"] <= CASE3_BOUND, f"case 3 {figure}: RMS difference {d['rms']:.4f} m (bound {CASE3_BOUND} m)"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("figure", ["surface_0.5", "surface_1"])
+def test_case3_waves_in_phase_with_sphysics(case3_run, figure):
+    from sphysics_reference import our_figures, read_reference
+    t_ref, ref, _ = read_reference(3)
+    t, ours = our_figures(3, case3_run)
+    v = ref[figure] - ref[figure].mean()
+    lags = np.arange(-0.5, 0.5001, 0.01)
+    corr = []
+    for lag in lags:
+        w = np.interp(t_ref + lag, t, ours[figure])
+        corr.append(np.sum((w - w.mean()) * v))
+    best = float(lags[int(np.argmax(corr))])
+    assert abs(best) <= CASE3_LAG + 1e-9, f"case 3 {figure}: ours lags SPHysics's by {best:.2f} s"
