@@ -43,3 +43,17 @@
     f = -5.0_dp * t * t * t
   end function wendland_f
 
+  elemental real(dp) function quadratic_w(q) result(w)
+    real(dp), intent(in) :: q
+    real(dp) :: s
+    s = max(0.0_dp, 2.0_dp - q)
+    w = 0.25_dp * s * s
+  end function quadratic_w
+
+  elemental real(dp) function quadratic_f(q) result(f)
+    real(dp), intent(in) :: q
+    real(dp) :: s
+    s = max(0.0_dp, 2.0_dp - q)
+    ! w' = -s/2; the guard only keeps coincident particles (r = 0, so f r = 0) finite
+    f = -0.5_dp * s / max(q, 1.0e-12_dp)
+  end function quadratic_f

@@ -14,14 +14,18 @@
 !> pressure gradients 7% weak) and keeps still water restless; this form gives
 !> -1 within 1.3% for h >= 1.41 dx. alpha_D = 1 / (pi h^2 (1 - 13 e^-4)) makes
 !> int W = 1 (docs/equations.md, "Kernels").
+!>
+!> The quadratic (Johnson, Stryk & Beissel 1996; SPHysics's kernel 2) is
+!> w = (2 - q)^2 / 4 with alpha_D = 3 / (2 pi h^2): its gradient does not vanish at
+!> q = 0 (a cusp), so f = w'/q grows as 1/q there while f r stays bounded.
 module kernels
   use kinds, only: dp, pi
-  use layout, only: KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND   ! codes: python/sphflume/layout.py
+  use layout, only: KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND, KERNEL_QUADRATIC   ! codes: python/sphflume/layout.py
   implicit none
   private
-  public :: KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND
+  public :: KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND, KERNEL_QUADRATIC
   public :: kernel_alpha, kernel_w, kernel_f
-  public :: gaussian_w, gaussian_f, cubic_w, cubic_f, wendland_w, wendland_f
+  public :: gaussian_w, gaussian_f, cubic_w, cubic_f, wendland_w, wendland_f, quadratic_w, quadratic_f
 
   !> int over the plane of exp(-q^2) - e^-4 (5 - q^2), q < 2, divided by pi h^2
   real(dp), parameter :: GAUSSIAN_COMPACT_MASS = 1.0_dp - 13.0_dp * exp(-4.0_dp)
@@ -39,6 +43,8 @@ contains
       alpha = 10.0_dp / (7.0_dp * pi * h * h)
     case (KERNEL_WENDLAND)
       alpha = 7.0_dp / (4.0_dp * pi * h * h)
+    case (KERNEL_QUADRATIC)
+      alpha = 3.0_dp / (2.0_dp * pi * h * h)
     case default
       alpha = 0.0_dp
     end select
@@ -55,6 +61,8 @@ contains
       w = cubic_w(q)
     case (KERNEL_WENDLAND)
       w = wendland_w(q)
+    case (KERNEL_QUADRATIC)
+      w = quadratic_w(q)
     case default
       w = 0.0_dp
     end select
@@ -71,6 +79,8 @@ contains
       f = cubic_f(q)
     case (KERNEL_WENDLAND)
       f = wendland_f(q)
+    case (KERNEL_QUADRATIC)
+      f = quadratic_f(q)
     case default
       f = 0.0_dp
     end select

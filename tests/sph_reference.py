@@ -19,6 +19,10 @@ def kernel(name: str, q: np.ndarray, h: float):
         ad = 10.0 / (7.0 * np.pi * h * h)
         w = ad * np.where(q <= 1, 1 - 1.5 * q ** 2 + 0.75 * q ** 3, 0.25 * (2 - q) ** 3)
         dw = ad * np.where(q <= 1, -3 * q + 2.25 * q ** 2, -0.75 * (2 - q) ** 2)
+    elif name == "quadratic":
+        ad = 3.0 / (2.0 * np.pi * h * h)
+        w = ad * (0.25 * q * q - q + 1.0)
+        dw = ad * (0.5 * q - 1.0)
     else:
         ad = 7.0 / (4.0 * np.pi * h * h)
         w = ad * (1 - q / 2) ** 4 * (2 * q + 1)

@@ -28,6 +28,12 @@ def test_lattice_partition_of_unity(kernel, coef_h):
     w, _ = _core.sph_kernel(KERNELS[kernel], h, np.hypot(x, z))
     total = DX * DX * w.sum()
     tol = 0.015 if (kernel == "wendland" and coef_h < 1.0) else 0.01
+    # The quadratic (SPHysics's kernel 2, offered for its cases) has a cusp at q = 0: its
+    # self term is not smoothed by the lattice, so the sum is 1.050 / 1.042 / 1.021 at
+    # h = 1.30 / 1.41 / 1.70 dx (a property of the kernel; the continuous integral is 1
+    # below). Bound 6%.
+    if kernel == "quadratic":
+        tol = 0.06
     assert abs(total - 1.0) < tol, total
 
 
@@ -54,7 +60,10 @@ def test_lattice_first_moment(kernel, coef_h):
     x, z = lattice_offsets(8)
     _, f = _core.sph_kernel(KERNELS[kernel], h, np.hypot(x, z))
     m = DX * DX * np.sum(f * x * x)
-    assert abs(m + 1.0) < 0.02, f"{kernel}, h = {h / DX:.2f} dx: first moment {m:.4f}"
+    # the quadratic's cusp (f ~ 1/q at q -> 0) makes its nearest neighbours weigh more:
+    # -0.971 / -1.002 / -0.990 at h = 1.41 / 1.70 / 1.98 dx, bound 3.5%
+    tol = 0.035 if kernel == "quadratic" else 0.02
+    assert abs(m + 1.0) < tol, f"{kernel}, h = {h / DX:.2f} dx: first moment {m:.4f}"
 
 
 def test_gaussian_vanishes_smoothly_at_the_edge():

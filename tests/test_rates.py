@@ -34,7 +34,7 @@ def disordered_simulation(kernel, viscosity, bc, delta=0.0, kgc=False, seed=0, g
     return sim
 
 
-@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
+@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland", "quadratic"])
 @pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
 @pytest.mark.parametrize("bc", ["dbc", "repulsive"])
 @pytest.mark.parametrize("delta", [0.0, 0.1])
@@ -44,7 +44,7 @@ def test_rates_equal_brute_force(kernel, viscosity, bc, delta, xsph):
     _compare(sim, kernel, viscosity, bc, xsph)
 
 
-@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
+@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland", "quadratic"])
 @pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
 @pytest.mark.parametrize("xsph", [True, False], ids=["xsph", "no_xsph"])
 def test_interpolated_ghost_pressure_rates_equal_brute_force(kernel, viscosity, xsph):
@@ -54,7 +54,7 @@ def test_interpolated_ghost_pressure_rates_equal_brute_force(kernel, viscosity, 
     _compare(sim, kernel, viscosity, "repulsive", xsph)
 
 
-@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
+@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland", "quadratic"])
 @pytest.mark.parametrize("delta", [0.0, 0.1])
 @pytest.mark.parametrize("xsph", [True, False], ids=["xsph", "no_xsph"])
 def test_corrected_gradient_rates_equal_brute_force(kernel, delta, xsph):

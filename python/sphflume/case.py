@@ -128,7 +128,8 @@ class Resolution:
 
 @dataclass(kw_only=True)
 class Physics:
-    kernel: str = _spec("wendland", str, "smoothing kernel", choices=("gaussian", "cubic", "wendland"))
+    kernel: str = _spec("wendland", str, "smoothing kernel (quadratic: SPHysics's kernel 2)",
+                        choices=("gaussian", "cubic", "wendland", "quadratic"))
     viscosity: str = _spec("artificial", str, "viscosity model", choices=("artificial", "laminar"))
     alpha: float = _spec(0.01, float, "artificial viscosity coefficient", ge=0.0, le=1.0)
     nu: float = _spec(1.0e-6, float, "kinematic viscosity for the laminar model [m^2/s]", ge=0.0, le=1.0)

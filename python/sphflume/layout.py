@@ -63,7 +63,7 @@ CODE_GROUPS: dict[str, dict[str, int]] = {
     # particle kinds in output files (/particles/kind)
     "KIND_": {"FLUID": 0, "WALL": 1, "PADDLE": 2, "BODY": 3, "GHOST": 4},
     # option codes in ip(:)
-    "KERNEL_": {"GAUSSIAN": 1, "CUBIC": 2, "WENDLAND": 3},                 # ip(I_KERNEL)
+    "KERNEL_": {"GAUSSIAN": 1, "CUBIC": 2, "WENDLAND": 3, "QUADRATIC": 4},  # ip(I_KERNEL)
     "VISC_": {"ARTIFICIAL": 1, "LAMINAR": 2},                              # ip(I_VISC)
     "BC_": {"DBC": 1, "REPULSIVE": 2},                                     # ip(I_BC)
     "FILTER_": {"SHEPARD": 1, "MLS": 2, "SHEPARD_HYDRO": 3},               # ip(I_FILTER); period ip(I_SHEPARD), 0 = off
@@ -94,7 +94,8 @@ def _define() -> dict[str, int]:
 globals().update(_define())
 
 # case-file words -> codes
-KERNELS = {"gaussian": KERNEL_GAUSSIAN, "cubic": KERNEL_CUBIC, "wendland": KERNEL_WENDLAND}  # noqa: F821
+KERNELS = {"gaussian": KERNEL_GAUSSIAN, "cubic": KERNEL_CUBIC, "wendland": KERNEL_WENDLAND,  # noqa: F821
+           "quadratic": KERNEL_QUADRATIC}  # noqa: F821
 VISCOSITIES = {"artificial": VISC_ARTIFICIAL, "laminar": VISC_LAMINAR}  # noqa: F821
 BOUNDARIES = {"dbc": BC_DBC, "repulsive": BC_REPULSIVE}  # noqa: F821
 DENSITY_FILTERS = {"shepard": FILTER_SHEPARD, "mls": FILTER_MLS,  # noqa: F821  ("none": period 0)
