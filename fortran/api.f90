@@ -24,7 +24,7 @@ subroutine sph_advance(nf, nfc, fs, fid, nb, nbc, bs, bid, nbody, nyc, ys, nps, 
   real(dp), intent(in) :: t_end
   real(dp), intent(out) :: dtlog(max_steps), info(ninfo)
   integer, intent(out) :: nsteps, status
-  if ((.not. valid_real_count(nrp)) .or. nip /= N_INT .or. ninfo /= N_INFO .or. nps /= N_PADDLE_STATE .or. nfc /= N_FLUID_COLS &
+  if ((.not. valid_real_count(nrp, ip)) .or. nip /= N_INT .or. ninfo /= N_INFO .or. nps /= N_PADDLE_STATE .or. nfc /= N_FLUID_COLS &
       .or. nbc /= N_BOUNDARY_COLS .or. nyc /= N_BODY_COLS) &
     error stop 'sph_advance: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, t_end, max_steps, dtlog, nsteps, &
@@ -149,7 +149,7 @@ subroutine sph_rates(nf, nfc, fs, nb, nbc, bs, nbody, nyc, ys, nrp, rp, nip, ip,
   real(dp), intent(in) :: fs(nf, nfc), bs(nb, nbc), ys(nbody, nyc), rp(nrp)
   integer, intent(in) :: ip(nip)
   real(dp), intent(out) :: ax(nf), az(nf), drho(nf), xsx(nf), xsz(nf), drhob(nb), bforce(nbody, 3)
-  if ((.not. valid_real_count(nrp)) .or. nip /= N_INT .or. nfc /= N_FLUID_COLS .or. nbc /= N_BOUNDARY_COLS .or. nyc /= N_BODY_COLS) &
+  if ((.not. valid_real_count(nrp, ip)) .or. nip /= N_INT .or. nfc /= N_FLUID_COLS .or. nbc /= N_BOUNDARY_COLS .or. nyc /= N_BODY_COLS) &
     error stop 'sph_rates: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call evaluate_rates(with_xsph /= 0, nf, fs, nb, bs, nbody, ys, rp, ip, ax, az, drho, xsx, xsz, drhob, bforce)
 end subroutine sph_rates
@@ -179,7 +179,7 @@ subroutine sph_density_filter(nf, nfc, fs, nb, nbc, bs, nrp, rp, nip, ip, rho_ne
   real(dp), intent(in) :: fs(nf, nfc), bs(nb, nbc), rp(nrp)
   integer, intent(in) :: ip(nip)
   real(dp), intent(out) :: rho_new(nf)
-  if ((.not. valid_real_count(nrp)) .or. nip /= N_INT .or. nfc /= N_FLUID_COLS .or. nbc /= N_BOUNDARY_COLS) &
+  if ((.not. valid_real_count(nrp, ip)) .or. nip /= N_INT .or. nfc /= N_FLUID_COLS .or. nbc /= N_BOUNDARY_COLS) &
     error stop 'sph_density_filter: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call filtered_density(nf, fs, nb, bs, rp, ip, rho_new)
 end subroutine sph_density_filter
@@ -196,7 +196,7 @@ subroutine sph_place_paddle(nb, nbc, bs, nrp, rp, nip, ip, t)
   real(dp), intent(inout) :: bs(nb, nbc)
   real(dp), intent(in) :: rp(nrp), t
   integer, intent(in) :: ip(nip)
-  if ((.not. valid_real_count(nrp)) .or. nip /= N_INT .or. nbc /= N_BOUNDARY_COLS) &
+  if ((.not. valid_real_count(nrp, ip)) .or. nip /= N_INT .or. nbc /= N_BOUNDARY_COLS) &
     error stop 'sph_place_paddle: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call place_paddle(nb, bs, rp, ip, t)
 end subroutine sph_place_paddle

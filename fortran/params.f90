@@ -29,6 +29,10 @@ module params
     ! active absorption at the paddle (python/sphflume/waves.py absorption_coefficients)
     real(dp) :: absorb_gain, absorb_cu, absorb_cx, absorb_two_cos, absorb_gap, absorb_tau, absorb_near
     integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb, filter, dbc_every, scheme, wall_ghosts
+    ! prescribed body paths, one row (body index, t [s], x, z of the centre of mass [m]) per
+    ! point, each body's rows in time order; a body with rows is placed on the piecewise-
+    ! linear path and moves at its slope (stepper.f90 follow_paths)
+    real(dp), allocatable :: path(:, :)
   end type sim_params
 
 contains
@@ -36,11 +40,12 @@ contains
   !> rp holds the N_REAL slots, then optionally the paddle's modes as triples
   !> (amplitude, omega, phase); without them the paddle makes the regular
   !> first-order wave of the stroke and omega slots (one mode, S/2, omega, 0).
+  !> Last come ip(I_PATH_POINTS) body-path rows of four (body, t, x, z).
   pure function params_from_arrays(rp, ip) result(prm)
     real(dp), intent(in) :: rp(:)
     integer, intent(in) :: ip(N_INT)
     type(sim_params) :: prm
-    integer :: nmodes, m
+    integer :: nmodes, m, npath
     prm%h = rp(R_H)
     prm%dx = rp(R_DX)
     prm%mass = rp(R_MASS)
@@ -73,7 +78,8 @@ contains
     prm%paddle_ramp = rp(R_PADDLE_RAMP)
     prm%hinge_x = rp(R_HINGE_X)
     prm%hinge_z = rp(R_HINGE_Z)
-    nmodes = (size(rp) - N_REAL) / 3
+    npath = max(0, ip(I_PATH_POINTS))
+    nmodes = (size(rp) - N_REAL - 4 * npath) / 3
     if (nmodes > 0) then
       allocate (prm%paddle_modes(nmodes, 3))
       do m = 1, nmodes
@@ -82,6 +88,10 @@ contains
     else
       prm%paddle_modes = reshape([0.5_dp * prm%paddle_stroke, prm%paddle_omega, 0.0_dp], [1, 3])
     end if
+    allocate (prm%path(npath, 4))
+    do m = 1, npath
+      prm%path(m, :) = rp(N_REAL + 3 * nmodes + 4 * m - 3:N_REAL + 3 * nmodes + 4 * m)
+    end do
     prm%damp_x0 = rp(R_DAMP_X0)
     prm%damp_x1 = rp(R_DAMP_X1)
     prm%damp_rate = rp(R_DAMP_RATE)
@@ -113,10 +123,17 @@ contains
     prm%kgc = merge(ip(I_KGC), 0, prm%boundary == BC_REPULSIVE)
   end function params_from_arrays
 
-  !> A real-parameter array of n entries: the N_REAL slots and whole mode triples.
-  pure logical function valid_real_count(n)
+  !> A real-parameter array of n entries for the integer parameters ip: the N_REAL
+  !> slots, whole mode triples and the ip(I_PATH_POINTS) path rows of four.
+  pure logical function valid_real_count(n, ip)
     integer, intent(in) :: n
-    valid_real_count = n >= N_REAL .and. mod(n - N_REAL, 3) == 0
+    integer, intent(in) :: ip(:)
+    integer :: rest
+    valid_real_count = .false.
+    if (size(ip) /= N_INT) return
+    if (ip(I_PATH_POINTS) < 0) return
+    rest = n - N_REAL - 4 * ip(I_PATH_POINTS)
+    valid_real_count = rest >= 0 .and. mod(rest, 3) == 0
   end function valid_real_count
 
 end module params

@@ -243,7 +243,7 @@ contains
     call read_real_1d(solver, 'paddle', ps)
     nf = size(fs, 1)
     nb = size(bs, 1)
-    if (size(fs, 2) /= N_FLUID_COLS .or. size(bs, 2) /= N_BOUNDARY_COLS .or. (.not. valid_real_count(size(rp))) .or. size(ip) /= N_INT &
+    if (size(fs, 2) /= N_FLUID_COLS .or. size(bs, 2) /= N_BOUNDARY_COLS .or. (.not. valid_real_count(size(rp), ip)) .or. size(ip) /= N_INT &
         .or. size(ps) /= N_PADDLE_STATE) &
       call usage_error('the /solver layout of ' // trim(run_path) // ' is not this build''s; prepare it again')
     nbody = size(a, 1)

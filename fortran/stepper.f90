@@ -127,6 +127,7 @@ contains
       ys(:, YU + 1) = merge(ys(:, YU + 1), 0.0_dp, nint(ys(:, YSURGE + 1)) /= DOF_FIXED)
       ys(:, YOM) = merge(ys(:, YOM), 0.0_dp, nint(ys(:, YPITCH)) /= DOF_FIXED)
     end if
+    if (floating) call follow_paths(t)
     if (moving) call place_moving(t)
     call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill)
     if (floating) call list_body_particles
@@ -285,6 +286,7 @@ contains
         yn = ys(:, YX:YOM)
         ys(:, YX:YTH) = ys(:, YX:YTH) + half * ys(:, YU:YOM)
         ys(:, YU:YOM) = ys(:, YU:YOM) + half * yacc(1:nbody, :)
+        call follow_paths(t + half)
       end if
       if (moving) call place_moving(t + half, ps(PS_XC) + half * ps(PS_UC))
       if (wall_update) then
@@ -361,6 +363,7 @@ contains
 
       if (absorbing) ps(PS_XC) = ps(PS_XC) + dt_step * ps(PS_UC)
       t = merge(t_end, t + dt_step, clipped)
+      if (floating) call follow_paths(t)
       step = step + 1
       nsteps = nsteps + 1
       dtlog(nsteps) = dt_step
@@ -369,6 +372,46 @@ contains
     if (moving) call place_moving(t)
 
   contains
+
+    !> Bodies with a prescribed path (prm%path, rows (body, t, x, z) in time order per
+    !> body) are put on it at t_at: on the piecewise-linear path, moving at the slope of
+    !> the segment that holds t_at; after the last point they stay there at rest. The
+    !> scheme's own update in between moves them at that slope (they have no
+    !> acceleration: DOF_DRIVEN), so placing them again each step only removes rounding.
+    subroutine follow_paths(t_at)
+      real(dp), intent(in) :: t_at
+      integer :: r0, r1, k, j, np
+      real(dp) :: dtk, s
+      np = size(prm%path, 1)
+      r0 = 1
+      do while (r0 <= np)
+        j = nint(prm%path(r0, 1))
+        r1 = r0
+        do while (r1 < np)
+          if (nint(prm%path(r1 + 1, 1)) /= j) exit
+          r1 = r1 + 1
+        end do
+        if (r1 == r0 .or. t_at >= prm%path(r1, 2)) then
+          ys(j, YX) = prm%path(r1, 3)
+          ys(j, YZ) = prm%path(r1, 4)
+          ys(j, YU) = 0
+          ys(j, YW) = 0
+        else
+          k = r0
+          do while (k < r1 - 1)
+            if (t_at < prm%path(k + 1, 2)) exit
+            k = k + 1
+          end do
+          dtk = prm%path(k + 1, 2) - prm%path(k, 2)
+          s = max(0.0_dp, t_at - prm%path(k, 2))
+          ys(j, YU) = (prm%path(k + 1, 3) - prm%path(k, 3)) / dtk
+          ys(j, YW) = (prm%path(k + 1, 4) - prm%path(k, 4)) / dtk
+          ys(j, YX) = prm%path(k, 3) + s * ys(j, YU)
+          ys(j, YZ) = prm%path(k, 4) + s * ys(j, YW)
+        end if
+        r0 = r1 + 1
+      end do
+    end subroutine follow_paths
 
     !> Paddle particles at t_place (with the absorbing correction xc_place, else the
     !> current one), body particles at the current body state; vpaddle gets the

@@ -311,3 +311,78 @@ def test_driven_body_input_errors(change, field):
     with pytest.raises(CaseError) as err:
         box_case(*change)
     assert str(err.value).startswith(field), str(err.value)
+
+
+# ---------------------------------------------------------------- prescribed paths
+def write_path(tmp_path, rows, name="path.csv"):
+    p = tmp_path / name
+    p.write_text("# t [s], dx [m], dz [m]\n" + "\n".join(",".join(f"{v:.10g}" for v in r) for r in rows) + "\n")
+    return p
+
+
+PATH_ROWS = [(0.0, 0.0, 0.0), (0.05, 0.01, -0.005), (0.12, 0.04, -0.02), (0.2, 0.05, -0.02)]
+
+
+def path_case(tmp_path, body_lines, *overrides):
+    """The floating-box case with its body's draft and dof replaced by body_lines."""
+    text = BOX_CASE.read_text().replace('draft = 0.03\ndof = "heave"\n', body_lines)
+    assert body_lines in text
+    p = tmp_path / "path_case.toml"
+    p.write_text(text)
+    return load_case(p, ["output.progress=false", *overrides])
+
+
+@pytest.mark.parametrize("model", ["dbc", "repulsive"])
+def test_body_follows_its_path(tmp_path, model):
+    # body.path (SPHysics's sliding wedge, case 4): the centre on the piecewise-linear path
+    # through the file's rows at every step, moving at each segment's slope, at rest at the
+    # last point; checked against np.interp of the same rows (dx = 0.02 box in water)
+    p = write_path(tmp_path, PATH_ROWS)
+    case = path_case(tmp_path, f'dof = "none"\nz = 0.35\npath = "{p.name}"\n', "resolution.dx=0.02",
+                     f'boundary.model="{model}"')
+    sim = Simulation(build_scene(case))
+    x0, z0 = sim.bodies[0, L.YX], sim.bodies[0, L.YZ]
+    t_rows, dx_rows, dz_rows = np.array(PATH_ROWS).T
+    for t in (0.02, 0.05, 0.0837, 0.15, 0.2, 0.26):
+        sim.advance(t)
+        assert sim.t == pytest.approx(t, abs=1e-12)
+        y = sim.bodies[0]
+        assert y[L.YX] == pytest.approx(x0 + np.interp(t, t_rows, dx_rows), abs=1e-12)
+        assert y[L.YZ] == pytest.approx(z0 + np.interp(t, t_rows, dz_rows), abs=1e-12)
+        k = min(np.searchsorted(t_rows, t, side="right") - 1, len(t_rows) - 1)
+        slope = ((dx_rows[k + 1] - dx_rows[k]) / (t_rows[k + 1] - t_rows[k]),
+                 (dz_rows[k + 1] - dz_rows[k]) / (t_rows[k + 1] - t_rows[k])) if k < len(t_rows) - 1 else (0.0, 0.0)
+        assert (y[L.YU], y[L.YW]) == pytest.approx(slope, abs=1e-12)
+        assert y[L.YTH] == 0.0
+        # its particles go with it, rigidly
+        bs = sim.boundary_state()
+        parts = bs[bs[:, L.BMOVE] > 1.5]
+        np.testing.assert_allclose(parts[:, L.BX] - y[L.YX], parts[:, L.BX0], atol=1e-12)
+        np.testing.assert_allclose(parts[:, L.BZ] - y[L.YZ], parts[:, L.BZ0], atol=1e-12)
+
+
+@pytest.mark.parametrize("rows, fragment", [
+    ([(0.0, 0.0, 0.0)], "needs two or more rows"),
+    ([(0.0, 0.01, 0.0), (0.1, 0.02, 0.0)], "the first row must be t = 0 with dx = dz = 0"),
+    ([(0.0, 0.0, 0.0), (0.1, 0.01, 0.0), (0.1, 0.02, 0.0)], "t must increase strictly, but row 3"),
+    ([(0.0, 0.0, 0.0), (0.1, 0.0, -1.0)], "outside the tank"),
+])
+def test_body_path_errors(tmp_path, rows, fragment):
+    from sphflume.errors import CaseError
+    p = write_path(tmp_path, rows)
+    with pytest.raises(CaseError) as err:
+        path_case(tmp_path, f'dof = "none"\nz = 0.35\npath = "{p.name}"\n')
+    assert str(err.value).startswith("body[0].path") and fragment in str(err.value), str(err.value)
+
+
+def test_body_path_needs_dof_none_and_one_motion(tmp_path):
+    from sphflume.errors import CaseError
+    p = write_path(tmp_path, PATH_ROWS)
+    for lines, field in ((f'z = 0.35\ndof = "heave"\npath = "{p.name}"\n', "body[0].path"),   # free and driven
+                         (f'dof = "none"\npath = "{p.name}"\n', "body[0].z"),                   # no z
+                         (f'dof = "none"\nz = 0.35\nvelocity = [0.0, 1.0]\npath = "{p.name}"\n', "body[0].path")):
+        with pytest.raises(CaseError) as err:
+            path_case(tmp_path, lines)
+        assert str(err.value).startswith(field), str(err.value)
+    with pytest.raises(CaseError, match=r"body\[0\]\.path: .* cannot be read"):
+        path_case(tmp_path, 'dof = "none"\nz = 0.35\npath = "no_such_file.csv"\n')

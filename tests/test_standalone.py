@@ -92,16 +92,25 @@ def solve_command(path, *extra):
 
 @needs_solver
 @pytest.mark.parametrize("scheme, flume", [("symplectic", "floating_breakwater"), ("verlet", "floating_breakwater"),
-                                           ("verlet", "irregular_piston"), ("symplectic", "absorbing_piston")])
+                                           ("verlet", "irregular_piston"), ("symplectic", "absorbing_piston"),
+                                           ("symplectic", "body_on_a_path")])
 def test_solver_matches_python_driver(tmp_path, scheme, flume):
     # irregular_piston: a JONSWAP sea, so the paddle's modes travel in the parameter array;
-    # absorbing_piston: the absorbing paddle's state (correction, running means) in both drivers
+    # absorbing_piston: the absorbing paddle's state (correction, running means) in both drivers;
+    # body_on_a_path: the breakwater driven along a prescribed path (after the modes, the
+    # path's rows travel in the parameter array too)
     extra = {"floating_breakwater": [], "absorbing_piston": ["wavemaker.absorbing=true"],
              "irregular_piston": ['wavemaker.spectrum="jonswap"', "wavemaker.components=50",
-                                  "wavemaker.ramp_periods=0.5"]}[flume]
-    case = load_case(ROOT / "cases" / ("floating_breakwater.toml" if flume == "floating_breakwater"
-                                       else "piston_flume.toml"),
-                     OVERRIDES + ["time.t_end=0.6", f'time.scheme="{scheme}"', *extra])
+                                  "wavemaker.ramp_periods=0.5"], "body_on_a_path": []}[flume]
+    source = ROOT / "cases" / ("piston_flume.toml" if flume.endswith("piston") else "floating_breakwater.toml")
+    if flume == "body_on_a_path":
+        (tmp_path / "path.csv").write_text("0,0,0\n0.2,-0.05,0.02\n0.5,-0.1,0.0\n")
+        text = source.read_text().replace('draft = 0.06\ndensity = 500.0\ndof = "heave"',
+                                          'z = 1.15\ndensity = 500.0\ndof = "none"\npath = "path.csv"')
+        assert 'path = "path.csv"' in text
+        source = tmp_path / "body_on_a_path.toml"
+        source.write_text(text)
+    case = load_case(source, OVERRIDES + ["time.t_end=0.6", f'time.scheme="{scheme}"', *extra])
     py = run_case(case, tmp_path / "python.h5", progress=False).path
     prepared = prepare_case(case, tmp_path / "solver.h5")
     assert solve(prepared).wait() == 0
@@ -109,7 +118,7 @@ def test_solver_matches_python_driver(tmp_path, scheme, flume):
     a, b = records(py), records(prepared)
     assert set(a) == set(b)
     assert any(k.startswith("gauges/") for k in a)
-    assert any(k.startswith("bodies/") for k in a) == (flume == "floating_breakwater")
+    assert any(k.startswith("bodies/") for k in a) == (flume in ("floating_breakwater", "body_on_a_path"))
     for name in a:
         if name.startswith("series/") and name.split("/")[1] in ("kinetic", "potential", "elastic", "total"):
             # energies are sums in a different order (numpy's pairwise vs a loop): round-off

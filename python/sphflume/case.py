@@ -294,6 +294,11 @@ class Body:
     velocity: list | None = _spec(None, list, "[u, w] prescribed velocity [m/s] from t = 0: the body moves so "
                                   "whatever the water does (a gate lifted, SPHysics's case 2); needs dof = 'none' "
                                   "and z; it may stand on the bed; default: not prescribed", optional=True)
+    path: str | None = _spec(None, str, "prescribed path: a CSV file (relative to the case file) of t [s], "
+                             "dx, dz [m], the centre's displacement from its start, from t = 0 with dx = dz = 0; "
+                             "the body follows it piecewise-linearly without turning and stays at its last "
+                             "point (SPHysics's sliding wedge, case 4); needs dof = 'none' and z",
+                             optional=True)
 
     @property
     def dofs(self) -> tuple[str, ...]:
@@ -334,6 +339,36 @@ class Case:
     source: str = ""
 
     # ------------------------------------------------------------ derived
+    def body_path(self, index: int):
+        """(t, dx, dz) arrays of body `index`'s prescribed path (body.path, read relative
+        to the case file), checked: two or more rows of finite numbers, t strictly
+        increasing from 0, no displacement at t = 0."""
+        import numpy as np
+        b, where = self.bodies[index], f"body[{index}].path"
+        file = Path(b.path)
+        if not file.is_absolute() and self.source:
+            file = Path(self.source).parent / file
+        try:
+            data = np.loadtxt(file, delimiter=",", comments="#", ndmin=2)
+        except OSError as exc:
+            raise CaseError(f"{where}: {str(file)!r} cannot be read ({exc.strerror or exc})") from None
+        except ValueError as exc:
+            raise CaseError(f"{where}: {str(file)!r} is not a CSV of numbers t, dx, dz ({exc})") from None
+        if data.shape[1] != 3 or data.shape[0] < 2:
+            raise CaseError(f"{where}: {str(file)!r} has {data.shape[0]} rows of {data.shape[1]} columns; "
+                            "it needs two or more rows of t, dx, dz")
+        if not np.all(np.isfinite(data)):
+            raise CaseError(f"{where}: {str(file)!r} holds a value that is not a finite number")
+        t, ddx, ddz = data.T
+        if t[0] != 0.0 or ddx[0] != 0.0 or ddz[0] != 0.0:
+            raise CaseError(f"{where}: the first row must be t = 0 with dx = dz = 0 (the body starts where "
+                            f"the case puts it), got {data[0].tolist()}")
+        if np.any(np.diff(t) <= 0):
+            k = int(np.argmax(np.diff(t) <= 0)) + 1
+            raise CaseError(f"{where}: t must increase strictly, but row {k + 1} has t = {t[k]:g} s after "
+                            f"{t[k - 1]:g} s")
+        return t, ddx, ddz
+
     @property
     def still_water_level(self) -> float:
         """The given level, else the top of the highest water block as filled: a whole
@@ -524,6 +559,25 @@ class Case:
                                 f"{b.height:g} m); the box needs at least 2 particle spacings each way")
             if b.z is not None and b.draft is not None:
                 raise CaseError(f"{where}.draft: give {where}.z or {where}.draft, not both")
+            if b.path is not None:
+                if b.velocity is not None:
+                    raise CaseError(f"{where}.path: give {where}.velocity or {where}.path, not both")
+                if b.dofs:
+                    raise CaseError(f"{where}.path: a prescribed motion needs {where}.dof = 'none' "
+                                    f"(got {b.dof!r}): the body cannot be both driven and free")
+                if b.z is None:
+                    raise CaseError(f"{where}.z: required with {where}.path (a driven body has no "
+                                    "floating draft)")
+                if b.spin != 0.0 or b.tilt != 0.0:
+                    raise CaseError(f"{where}.path: a prescribed body moves without turning; "
+                                    f"{where}.spin and {where}.tilt must be 0")
+                t, ddx, ddz = self.body_path(i)
+                cx, cz = b.x + ddx, b.z + ddz
+                out = (cx < 0) | (cx > L) | (cz < 0) | (cz > H)
+                if out.any():
+                    k = int(out.argmax())
+                    raise CaseError(f"{where}.path: at t = {t[k]:g} s the centre is at ({cx[k]:.4g}, {cz[k]:.4g}) m, "
+                                    f"outside the tank (0..{L:g} x 0..{H:g} m)")
             if b.velocity is not None:   # (a 2-vector of finite numbers: checked when read)
                 if b.dofs:
                     raise CaseError(f"{where}.velocity: a prescribed motion needs {where}.dof = 'none' "
@@ -545,7 +599,7 @@ class Case:
                 raise CaseError(f"{where}.x: the box spans x = {x0:.4g}..{x1:.4g} m, which overlaps the walls "
                                 f"or the paddle (the tank is 0..{L:g} m; keep 2 dx clear)")
             # a driven body (a gate) may stand on the bed; a floating one keeps 2 dx above it
-            bed_clear = -1e-9 if b.velocity is not None else 2 * dx
+            bed_clear = -1e-9 if (b.velocity is not None or b.path is not None) else 2 * dx
             if z0 < bed_clear or z1 > H * (1 + 1e-9):
                 raise CaseError(f"{where}.z: the box spans z = {z0:.4g}..{z1:.4g} m, outside the tank "
                                 f"(bed at 0, walls {H:g} m high; keep 2 dx above the bed)")

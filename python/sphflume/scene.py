@@ -285,7 +285,24 @@ def body_state_row(case: Case, b: Body) -> np.ndarray:
         # driven: moves at its velocity, no acceleration (fortran/bodies.f90)
         row[L.YU], row[L.YW] = float(b.velocity[0]), float(b.velocity[1])
         row[L.YSURGE] = row[L.YHEAVE] = L.DOF_DRIVEN
+    if b.path is not None:
+        # driven along its path: the core sets its position and velocity from the path's
+        # rows (parameter_arrays, fortran/stepper.f90 follow_paths)
+        row[L.YSURGE] = row[L.YHEAVE] = L.DOF_DRIVEN
     return row
+
+
+def body_path_rows(case: Case) -> np.ndarray:
+    """Rows (body index from 1, t, x, z of the centre of mass) of every prescribed path,
+    each body's in time order: the tail of the real parameters (fortran/params.f90)."""
+    rows = []
+    for j, b in enumerate(case.bodies):
+        if b.path is None:
+            continue
+        t, ddx, ddz = case.body_path(j)
+        x0, z0 = case.body_centre_of_mass(b)
+        rows.append(np.column_stack([np.full(t.size, j + 1.0), t, x0 + ddx, z0 + ddz]))
+    return np.vstack(rows) if rows else np.zeros((0, 4))
 
 
 def body_particles(case: Case, b: Body, index: int) -> np.ndarray:
@@ -503,4 +520,8 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
             rp[L.R_ABSORB_NEAR] = 1.0 if wm.absorbing_near_field else 0.0
     if case.absorber.type == "damping":
         rp[L.R_DAMP_X0], rp[L.R_DAMP_X1], rp[L.R_DAMP_RATE] = case.damping_zone
+    paths = body_path_rows(case)
+    if paths.size:   # last, after any paddle modes (fortran/params.f90)
+        ip[L.I_PATH_POINTS] = paths.shape[0]
+        rp = np.concatenate([rp, paths.ravel()])
     return rp, ip
