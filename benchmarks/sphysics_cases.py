@@ -67,6 +67,14 @@ PROVENANCE = {
         "x = X_c + f(z) S/2 cos(w t) from t = 0 (no ramp: it starts at full stroke), water to z = 0.18 m",
         "(particles 0.01-0.18 m), dx = dz = 0.01 m simple cubic, h = 0.92 sqrt(2) dx, CFL 0.2, double",
         "precision, 5 s. surface_X = largest z of a fluid particle within 0.01 m of x = X."],
+    4: ["a wedge sliding down a 1:2 slope into 3 m of water",
+        "quadratic kernel, predictor-corrector, Shepard every 30 steps, laminar + SPS viscosity (nu",
+        "1e-6), Tait (coefficient of sound 16, h_SWL 3 m), repulsive (Monaghan-Kos) walls with wall",
+        "viscosity 2e-4, 9.5 x 4 m box: flat 2.25 m then a 26.565 deg (1:2) slope, water to z = 3.0 m,",
+        "the Raichlen wedge (0.91 x 0.455 m, top 0.3 m above still water, its vertical face at x =",
+        "8.0 m) moved down the slope by Benchmark_4_run30.txt, dx = dz = 0.05 m simple cubic, h = 0.92",
+        "sqrt(2) dx, CFL 0.1, double precision, 3 s. surface_X = largest z of a fluid particle within",
+        "0.05 m of x = X."],
 }
 
 
@@ -95,7 +103,7 @@ def read_sphysics_run(case_dir: Path, case: int) -> tuple[np.ndarray, dict[str, 
     return np.array(t), {k: np.array([r[k] for r in rows]) for k in rows[0]}, ipart.shape[0] - nb
 
 
-def extract(case_dir: Path, case: int, wall_seconds: float | None) -> Path:
+def extract(case_dir: Path, case: int, wall_seconds: float | None, cpu_seconds: float | None = None) -> Path:
     t, figures, n_fluid = read_sphysics_run(case_dir, case)
     out = REFERENCE / f"sphysics_case{case}.csv"
     src = (case_dir / f"Case{case}.txt").read_text().splitlines()
@@ -109,7 +117,9 @@ def extract(case_dir: Path, case: int, wall_seconds: float | None) -> Path:
         f"# {n_fluid} fluid particles. Extracted by python -m benchmarks.sphysics_cases extract at each",
         "# PART file's time from sph.out.",
         f"# SPHysics wall time: {wall_seconds:.0f} s for the whole run on one core of a 2-core Intel Xeon "
-        "2.0 GHz VM" if wall_seconds else "# SPHysics wall time: not recorded",
+        "2.0 GHz VM" if wall_seconds else
+        f"# SPHysics wall time: not recorded (it shared the machine); CPU time: {cpu_seconds:.0f} s on one "
+        "core of a 2-core Intel Xeon 2.0 GHz VM" if cpu_seconds else "# SPHysics wall time: not recorded",
         f"# Case{case}.txt first lines: " + " | ".join(ln.split()[0] for ln in src[:16]),
     ]
     with open(out, "w") as fh:
@@ -161,7 +171,9 @@ def compare(case: int, factors: list[float]) -> None:
     TABLES.mkdir(parents=True, exist_ok=True)
     png = TABLES / f"sphysics_case{case}.png"
     fig.savefig(png, dpi=110)
-    print(f"SPHysics 2D case {case}: SPHysics wall {meta['wall_seconds'] or '-'} s for its whole run")
+    sph_time = (f"wall {meta['wall_seconds']:.0f} s" if meta["wall_seconds"] else
+                f"CPU {meta['cpu_seconds']:.0f} s" if meta["cpu_seconds"] else "time not recorded")
+    print(f"SPHysics 2D case {case}: SPHysics {sph_time} for its whole run (one core)")
     print(f"differences from SPHysics at its outputs up to t = {COMPARED_UNTIL[case]} s (ours interpolated), "
           "RMS / max [m]:")
     print("| dx [m] | fluid particles | outputs | " + " | ".join(names) + f" | our wall [s] (t_end {base.time.t_end:g} s) |")
@@ -184,7 +196,7 @@ def compare(case: int, factors: list[float]) -> None:
     with open(table, "w") as fh:
         fh.write(f"# python -m benchmarks.sphysics_cases compare --case {case} --dx-factor "
                  f"{' '.join(f'{x:g}' for x in factors)}: cases/sphysics/case{case}.toml against "
-                 f"tests/reference/sphysics_case{case}.csv (SPHysics wall {meta['wall_seconds'] or '-'} s for its run), "
+                 f"tests/reference/sphysics_case{case}.csv (SPHysics {sph_time} for its run), "
                  f"RMS / max differences [m] at its outputs up to t = {COMPARED_UNTIL[case]} s\n")
         fh.write(",".join(["dx_m", "n_fluid", "outputs"] + [f"{k}_{w}_m" for k in names for w in ("rms", "max")]
                           + ["our_wall_s", "t_end_s", "source_commit"]) + "\n")
@@ -202,12 +214,13 @@ def main() -> None:
     e.add_argument("case_dir", type=Path)
     e.add_argument("--case", type=int, default=1, choices=sorted(FIGURES))
     e.add_argument("--wall-seconds", type=float, help="SPHysics's wall time, to record in the header")
+    e.add_argument("--cpu-seconds", type=float, help="or its CPU time, when it shared the machine")
     c = sub.add_parser("compare", help="our run beside SPHysics's figures")
     c.add_argument("--case", type=int, default=1, choices=sorted(FIGURES))
     c.add_argument("--dx-factor", type=float, nargs="+", default=[1.0])
     args = ap.parse_args()
     if args.what == "extract":
-        extract(args.case_dir, args.case, args.wall_seconds)
+        extract(args.case_dir, args.case, args.wall_seconds, args.cpu_seconds)
     else:
         compare(args.case, args.dx_factor)
 

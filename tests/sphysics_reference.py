@@ -4,7 +4,11 @@ committed reference files (tests/reference/sphysics_caseN.csv, written by
 them. Shared by tests/test_sphysics_cases.py and benchmarks/sphysics_cases.py.
 
 Every figure is read the same way from either code's fluid particles (x, z) at one output
-time, so the two are compared like for like."""
+time, so the two are compared like for like. A surface record (cases 3 and 4) is the top
+particle within one spacing of the gauge, its z plus half that spacing (the surface that
+particle stands for), so that runs at different spacings compare without the lattice's
+offset or gaps in the window; the reference files store the top particle's z as read within
+SPHysics's spacing, SPHYSICS_DX."""
 from __future__ import annotations
 
 import re
@@ -41,11 +45,12 @@ def case2_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
 CASE3_GAUGES = (0.5, 1.0, 1.5, 2.0, 2.5)   # m: over the flat bed (to 1 m) and up the beach
 
 
-def case3_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
-    """The top of the water within GAUGE_HALF of each gauge's x (a surface record)."""
+def case3_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dict[str, float]:
+    """The top of the water within `half` (one spacing: GAUGE_HALF for SPHysics's run) of
+    each gauge's x (a surface record)."""
     out = {}
     for xg in CASE3_GAUGES:
-        near = np.abs(x - xg) <= GAUGE_HALF
+        near = np.abs(x - xg) <= half
         out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
     return out
 
@@ -53,30 +58,54 @@ def case3_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
 # SPHysics's coordinates of our particles (x + dx, z + dz), where the cases' frames differ:
 # case 3's paddle mean line is at x = 0.13 m there and its wall rows sit on the faces
 # (cases/sphysics/case3.toml, "Frames")
-FRAME_SHIFT = {3: (0.135, 0.005)}
+FRAME_SHIFT = {3: (0.135, 0.005), 4: (0.025, 0.025)}
+# the spacing of SPHysics's runs behind the references with surface records
+SPHYSICS_DX = {3: 0.01, 4: 0.05}
+
+
+def _surface_offset(case: int, name: str, dx: float) -> float:
+    return 0.5 * dx if case in SPHYSICS_DX and name.startswith("surface_") else 0.0
+
+CASE4_GAUGES = (1.5, 3.0, 4.5, 6.0)   # m: the flat bed, the slope's foot, and down the slope
+CASE4_HALF = 0.05                      # m (case 4): its spacing, as GAUGE_HALF is case 2's and 3's
+
+
+def case4_figures(x: np.ndarray, z: np.ndarray, half: float = CASE4_HALF) -> dict[str, float]:
+    """The top of the water within `half` (one spacing: CASE4_HALF for SPHysics's run) of
+    each gauge's x (a surface record), SPHysics's frame (its still top row is z = 3.0 m)."""
+    out = {}
+    for xg in CASE4_GAUGES:
+        near = np.abs(x - xg) <= half
+        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
+    return out
+
 
 FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {
-    1: case1_figures, 2: case2_figures, 3: case3_figures}
+    1: case1_figures, 2: case2_figures, 3: case3_figures, 4: case4_figures}
 UNITS = "m"
 # the comparison's end: case 1, the front reaches the right wall (x = 4 m) at about 0.68 s
 # in both codes, and after the impact the front is the wall (and a few particles past it);
 # case 2, the whole run (the bore is at x = 1.7 m when it ends)
-COMPARED_UNTIL = {1: 0.66, 2: 1.2, 3: 5.0}
+COMPARED_UNTIL = {1: 0.66, 2: 1.2, 3: 5.0, 4: 3.0}
 
 
 def read_reference(case: int) -> tuple[np.ndarray, dict[str, np.ndarray], dict]:
     """Times, the figures by name, and what the header records (SPHysics's wall time)."""
     path = REFERENCE / f"sphysics_case{case}.csv"
     lines = path.read_text().splitlines()
-    meta = {"wall_seconds": None}
+    meta = {"wall_seconds": None, "cpu_seconds": None}
     for ln in lines:
         m = re.match(r"# SPHysics wall time: (\d+) s", ln)
         if m:
             meta["wall_seconds"] = float(m.group(1))
+        m = re.search(r"CPU time: (\d+) s", ln)
+        if m:
+            meta["cpu_seconds"] = float(m.group(1))
     body = [ln for ln in lines if not ln.startswith("#")]
-    names = body[0].split(",")
+    names = [n.removesuffix("_m") for n in body[0].split(",")]
     data = np.loadtxt(body[1:], delimiter=",", ndmin=2)
-    return data[:, 0], {n.removesuffix("_m"): data[:, k] for k, n in enumerate(names) if k > 0}, meta
+    return data[:, 0], {n: data[:, k] + _surface_offset(case, n, SPHYSICS_DX.get(case, 0.0))
+                        for k, n in enumerate(names) if k > 0}, meta
 
 
 def our_figures(case: int, run_file: str | Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
@@ -85,16 +114,20 @@ def our_figures(case: int, run_file: str | Path) -> tuple[np.ndarray, dict[str, 
     with h5py.File(run_file, "r") as f:
         fluid = f["particles/kind"][:] == 0
         times = f["snapshots/time"][:]
+        dx = float(f.attrs["dx"])
+        # a surface gauge reads within one of the run's spacings, as SPHysics's within its own
+        window = {"half": dx} if case in SPHYSICS_DX else {}
         rows = [FIGURES[case](f["snapshots/x"][i][fluid].astype(float) + sx,
-                              f["snapshots/z"][i][fluid].astype(float) + sz)
+                              f["snapshots/z"][i][fluid].astype(float) + sz, **window)
                 for i in range(times.size)]
-    return times, {k: np.array([r[k] for r in rows]) for k in rows[0]}
+    return times, {k: np.array([r[k] for r in rows]) + _surface_offset(case, k, dx) for k in rows[0]}
 
 
 def differences(case: int, run_file: str | Path, t_max: float | None = None) -> dict[str, dict[str, float]]:
     """For each figure: RMS and largest difference from SPHysics's at its output times up to
     t_max (default COMPARED_UNTIL), ours interpolated in time (our snapshots are as frequent
-    as its outputs); n = the number of output times compared."""
+    as its outputs); n = the number of output times compared: those where both codes have a
+    value (a surface gauge finds no particle in its window while a wave breaks over it)."""
     t_max = COMPARED_UNTIL[case] if t_max is None else t_max
     t_ref, ref, _ = read_reference(case)
     t, ours = our_figures(case, run_file)
@@ -103,5 +136,6 @@ def differences(case: int, run_file: str | Path, t_max: float | None = None) -> 
     for name, values in ref.items():
         ok = sel & np.isfinite(values)
         d = np.interp(t_ref[ok], t, ours[name]) - values[ok]
-        out[name] = dict(n=int(ok.sum()), rms=float(np.sqrt(np.mean(d ** 2))), max=float(np.max(np.abs(d))))
+        d = d[np.isfinite(d)]
+        out[name] = dict(n=int(d.size), rms=float(np.sqrt(np.mean(d ** 2))), max=float(np.max(np.abs(d))))
     return out

@@ -104,18 +104,17 @@ def test_case2_gate_moves_as_prescribed(case2_runs):
 # surface at x = 0.5, 1, 1.5, 2 and 2.5 m (SPHysics's frame) at its outputs over the whole
 # 5 s, three waves. Run here at twice SPHysics's spacing (the suite's budget: ~35 s).
 # Tolerance, code to code, from our own convergence and not from SPHysics: our RMS change
-# from 2 dx to dx is 0.010-0.015 m at the five gauges on one thread, 0.014-0.017 m on two
-# (the breaking waves make the records sensitive to the order of the sums; python -m
-# benchmarks.sphysics_cases compare --case 3 --dx-factor 2 1, benchmarks/RESULTS.md session
-# 18); for a first-order method the error at 2 dx is about twice that change (Richardson),
-# so bound 0.03 m. (Our differences from SPHysics halve from 2 dx to dx, 0.014-0.017 to
-# 0.007-0.010 m, as first order says.) The surface is read from the top particle within
-# 0.01 m of the gauge, the same way from both codes' particles.
+# from 2 dx to dx is 0.008-0.013 m at the five gauges (python -m benchmarks.sphysics_cases
+# compare --case 3 --dx-factor 2 1, one thread, benchmarks/RESULTS.md session 18); for a
+# first-order method the error at 2 dx is about twice that change (Richardson), so bound
+# 2 x 0.0133 = 0.027 m. Measured at 2 dx: 0.013-0.019 m; at dx: 0.009-0.012 m. The surface
+# is the top particle within one spacing of the gauge plus half a spacing, read the same way
+# from both codes' particles (tests/sphysics_reference.py).
 # Phase: the paddle starts at full stroke as SPHysics's does; over the flat bed and at the
 # beach's toe (0.5 and 1 m: no shoaling or breaking yet) the records' best lag is within
 # one output interval (0.05 s; measured 0.00 s at 2 dx and at dx). A paddle started at rest
 # instead would lag by a quarter period, 0.35 s.
-CASE3_BOUND = 0.03   # m, RMS, see above
+CASE3_BOUND = 0.027  # m, RMS, see above
 CASE3_LAG = 0.05     # s
 
 
@@ -147,3 +146,51 @@ def test_case3_waves_in_phase_with_sphysics(case3_run, figure):
         corr.append(np.sum((w - w.mean()) * v))
     best = float(lags[int(np.argmax(corr))])
     assert abs(best) <= CASE3_LAG + 1e-9, f"case 3 {figure}: ours lags SPHysics's by {best:.2f} s"
+
+
+# Case 4, a wedge sliding down a 1:2 slope into 3 m of water (a driven box on SPHysics's
+# measured path, body.path; 6,234 fluid particles here at SPHysics's dx = 0.05 m, 6,291 there):
+# the surface at x = 1.5, 3, 4.5 and 6 m (SPHysics's frame) over the whole 3 s, the wave the
+# wedge makes running to the left wall. Run here at twice SPHysics's spacing (~60 s).
+# Tolerance, code to code, from our own convergence: for each gauge twice our RMS change from
+# 2 dx to dx (the Richardson estimate of our error at 2 dx, first order): changes 0.0123 /
+# 0.0139 / 0.0264 / 0.0588 m (python -m benchmarks.sphysics_cases compare --case 4
+# --dx-factor 2 1, benchmarks/RESULTS.md session 18; the same on one and two threads).
+# Measured at 2 dx: 0.0248 / 0.0269 / 0.0262 / 0.0684 m. At 1.5 m the criterion is not met:
+# there our surface stays 1-3 cm below SPHysics's at both resolutions (0.0285 m RMS at dx,
+# more than our own change), the start settling more than SPHysics's does (RESULTS): a
+# strict xfail.
+CASE4_BOUND = {"surface_1.5": 2 * 0.0123, "surface_3": 2 * 0.0139, "surface_4.5": 2 * 0.0264,
+               "surface_6": 2 * 0.0588}   # m, RMS
+
+
+@pytest.fixture(scope="module")
+def case4_run(tmp_path_factory):
+    case = load_case(ROOT / "cases" / "sphysics" / "case4.toml", ["resolution.dx=0.1", "output.progress=false"])
+    return run_case(case, tmp_path_factory.mktemp("sphysics4") / "case4.h5", progress=False).path
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("figure", [
+    pytest.param("surface_1.5", marks=pytest.mark.xfail(
+        strict=True, reason="case 4 at 1.5 m: RMS difference 0.0248 m at 2 dx, bound 0.0246 m; our surface "
+                            "stays 1-3 cm below SPHysics's (0.0285 m at dx)")),
+    "surface_3", "surface_4.5", "surface_6"])
+def test_case4_against_sphysics(case4_run, figure):
+    d = differences(4, case4_run)[figure]
+    bound = CASE4_BOUND[figure]
+    assert d["n"] >= 195
+    assert d["rms"] <= bound, f"case 4 {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+
+
+@pytest.mark.slow
+def test_case4_wedge_follows_the_measured_path(case4_run):
+    # the wedge's centre on SPHysics's path at every body sample: x0 - s(t), z0 - s(t) / 2
+    import h5py
+    data = np.loadtxt(ROOT / "cases" / "sphysics" / "case4_wedge_path.csv", delimiter=",", comments="#")
+    with h5py.File(case4_run, "r") as f:
+        g = f["bodies/wedge"]
+        t, x, z = g["time"][:], g["x"][:], g["z"][:]
+    assert t[-1] == pytest.approx(3.0)
+    np.testing.assert_allclose(x, 8.43 + np.interp(t, data[:, 0], data[:, 1]), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(z, 3.08 + np.interp(t, data[:, 0], data[:, 2]), rtol=0, atol=1e-9)

@@ -179,7 +179,8 @@ class Boundary:
     spacing: float = _spec(0.5, float, "repulsive: wall-particle spacing as a fraction of dx", gt=0.0, le=2.0)
     k_perp: float = _spec(20.0, float, "repulsive: k of eps(u_perp) (paper: 20, SPHysics code: 40)",
                           ge=0.0, le=1000.0)
-    strength: float = _spec(0.01, float, "repulsive: A = strength * c^2 / h", gt=0.0, le=10.0)
+    strength: float = _spec(0.01, float, "repulsive: A = strength * c^2 / h (SPHysics 2D's A = 0.01 (c / beta)^2 / h "
+                            "with beta = coef_sound / 10 is strength = 1 / coef_sound^2)", gt=0.0, le=10.0)
     wall_viscosity: float = _spec(0.0, float, "repulsive: wall friction, kinematic viscosity of the "
                                   "fluid-wall pairs [m^2/s] (SPHysics's visc_wall)", ge=0.0, le=10.0)
 
@@ -559,18 +560,22 @@ class Case:
                                 f"{b.height:g} m); the box needs at least 2 particle spacings each way")
             if b.z is not None and b.draft is not None:
                 raise CaseError(f"{where}.draft: give {where}.z or {where}.draft, not both")
-            if b.path is not None:
-                if b.velocity is not None:
-                    raise CaseError(f"{where}.path: give {where}.velocity or {where}.path, not both")
+            if b.path is not None and b.velocity is not None:
+                raise CaseError(f"{where}.path: give {where}.velocity or {where}.path, not both")
+            # a prescribed motion (velocity, a gate; path, a sliding wedge): no dof, a z, no turning
+            for name in ("velocity", "path"):
+                if getattr(b, name) is None:
+                    continue
                 if b.dofs:
-                    raise CaseError(f"{where}.path: a prescribed motion needs {where}.dof = 'none' "
+                    raise CaseError(f"{where}.{name}: a prescribed motion needs {where}.dof = 'none' "
                                     f"(got {b.dof!r}): the body cannot be both driven and free")
                 if b.z is None:
-                    raise CaseError(f"{where}.z: required with {where}.path (a driven body has no "
+                    raise CaseError(f"{where}.z: required with {where}.{name} (a driven body has no "
                                     "floating draft)")
                 if b.spin != 0.0 or b.tilt != 0.0:
-                    raise CaseError(f"{where}.path: a prescribed body moves without turning; "
+                    raise CaseError(f"{where}.{name}: a prescribed body moves without turning; "
                                     f"{where}.spin and {where}.tilt must be 0")
+            if b.path is not None:
                 t, ddx, ddz = self.body_path(i)
                 cx, cz = b.x + ddx, b.z + ddz
                 out = (cx < 0) | (cx > L) | (cz < 0) | (cz > H)
@@ -578,16 +583,6 @@ class Case:
                     k = int(out.argmax())
                     raise CaseError(f"{where}.path: at t = {t[k]:g} s the centre is at ({cx[k]:.4g}, {cz[k]:.4g}) m, "
                                     f"outside the tank (0..{L:g} x 0..{H:g} m)")
-            if b.velocity is not None:   # (a 2-vector of finite numbers: checked when read)
-                if b.dofs:
-                    raise CaseError(f"{where}.velocity: a prescribed motion needs {where}.dof = 'none' "
-                                    f"(got {b.dof!r}): the body cannot be both driven and free")
-                if b.z is None:
-                    raise CaseError(f"{where}.z: required with {where}.velocity (a driven body has no "
-                                    "floating draft)")
-                if b.spin != 0.0 or b.tilt != 0.0:
-                    raise CaseError(f"{where}.velocity: a prescribed body moves without turning; "
-                                    f"{where}.spin and {where}.tilt must be 0")
             if b.draft is not None and b.draft >= b.height:
                 raise CaseError(f"{where}.draft: {b.draft:g} m is not less than the box height {b.height:g} m")
             if b.density is None and b.mass is not None and b.mass <= 0:
@@ -599,11 +594,14 @@ class Case:
                 raise CaseError(f"{where}.x: the box spans x = {x0:.4g}..{x1:.4g} m, which overlaps the walls "
                                 f"or the paddle (the tank is 0..{L:g} m; keep 2 dx clear)")
             # a driven body (a gate) may stand on the bed; a floating one keeps 2 dx above it
-            bed_clear = -1e-9 if (b.velocity is not None or b.path is not None) else 2 * dx
+            driven = b.velocity is not None or b.path is not None
+            bed_clear = -1e-9 if driven else 2 * dx
             if z0 < bed_clear or z1 > H * (1 + 1e-9):
                 raise CaseError(f"{where}.z: the box spans z = {z0:.4g}..{z1:.4g} m, outside the tank "
                                 f"(bed at 0, walls {H:g} m high; keep 2 dx above the bed)")
-            if self.absorber.type != "none" and self.absorber_start < x1:
+            # a driven body may ride on a beach (SPHysics's sliding wedge); a floating one stays off it
+            if self.absorber.type != "none" and self.absorber_start < x1 and not (
+                    driven and self.absorber.type == "beach"):
                 raise CaseError(f"{where}.x: the box reaches x = {x1:.4g} m, into the absorber that starts "
                                 f"at x = {self.absorber_start:.4g} m")
             for j, (a0, a1, c0, c1) in enumerate(boxes):
