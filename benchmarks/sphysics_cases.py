@@ -75,14 +75,50 @@ PROVENANCE = {
         "8.0 m) moved down the slope by Benchmark_4_run30.txt, dx = dz = 0.05 m simple cubic, h = 0.92",
         "sqrt(2) dx, CFL 0.1, double precision, 3 s. surface_X = largest z of a fluid particle within",
         "0.05 m of x = X."],
+    6: ["floating bodies in waves on a beach",
+        "quadratic kernel, symplectic, no density filter, laminar viscosity (nu 1e-6), Tait",
+        "(coefficient of sound 16, h_SWL 0.18 m), repulsive (Monaghan-Kos) walls without wall",
+        "viscosity, the Riemann solver (Vila, conservative) with TVD slope limiter beta 1.3, 4.75 m",
+        "tank: flat 2 m then a 4.2364 deg beach, piston-flap paddle at x = 0.23 m hinged 0.1344 m",
+        "below the bed, stroke 0.2 m at its paddle_SWL 0.15 m, T = 1.4 s, from full stroke, water to",
+        "z = 0.18 m, three 0.06 x 0.06 m floating squares of specific weight 1.0 (friction 0.2)",
+        "with bottom-left corners at (2.38, 0.16), (2.70, 0.16) and (3.56, 0.22) m, the third",
+        "turning at 10 rad/s at the start, dx = dz = 0.01 m simple cubic, h = 0.92 sqrt(2) dx, CFL",
+        "0.2, double precision, 7 s. surface_X = largest z of a fluid particle within 0.01 m of",
+        "x = X; bodyJ_x, bodyJ_z = the mean of body J's particles (its outline's centre)."],
 }
+
+
+def floating_body_ranges(case_dir: Path, nb: int) -> list[tuple[int, int]]:
+    """0-based [first, last) particle ranges of SPHysics's floating bodies, from its
+    Floating_Bodies.txt: after the flag, each body's block starts with the index of the
+    particle before its first (the last of the walls, then of the body before), then the
+    body's number and eight lines of its properties; the last body ends at nb."""
+    lines = [ln.split() for ln in (case_dir / "Floating_Bodies.txt").read_text().splitlines() if ln.strip()]
+    if not lines or lines[0] != ["1"]:
+        return []
+    starts, k = [], 1
+    while k < len(lines) and len(lines[k]) == 1 and k + 1 < len(lines) and len(lines[k + 1]) == 1:
+        starts.append(int(lines[k][0]))
+        k += 10   # the start, the body's number and its eight property lines
+    return list(zip(starts, starts[1:] + [nb]))
+
+
+def body_centres(a: np.ndarray, ranges: list[tuple[int, int]]) -> dict[str, float]:
+    """Each floating body's centre, the mean of its particles (a square's outline)."""
+    out = {}
+    for j, (i0, i1) in enumerate(ranges, start=1):
+        out[f"body{j}_x"] = float(a[i0:i1, 0].mean())
+        out[f"body{j}_z"] = float(a[i0:i1, 1].mean())
+    return out
 
 
 def read_sphysics_run(case_dir: Path, case: int) -> tuple[np.ndarray, dict[str, np.ndarray], int]:
     """Times and figures of a SPHysics 2D run, with its number of fluid particles. The
-    boundary particles (walls, then moving ones: paddle, gate) come first in IPART and in
-    every PART file, nb of them as the generator printed (CaseN.out); each PART file's
-    time is the one sph.out prints after its name."""
+    boundary particles (walls, then moving ones: paddle, gate, floating bodies) come first in
+    IPART and in every PART file, nb of them as the generator printed (CaseN.out); each PART
+    file's time is the one sph.out prints after its name. Floating bodies' centres are added
+    to the figures."""
     ipart = np.loadtxt(case_dir / "IPART")
     m = re.search(r"^\s*nb\s+(\d+)\s*$", (case_dir / f"Case{case}.out").read_text(), re.M)
     if not m:
@@ -92,13 +128,17 @@ def read_sphysics_run(case_dir: Path, case: int) -> tuple[np.ndarray, dict[str, 
     times = {int(m.group(1)): float(m.group(2)) for m in re.finditer(
         r"PART_(\d+)\s+In poute_2D, itime =\s+\d+\s+time, dt\s+(\S+)", text)}
     parts = sorted(case_dir.glob("PART_*"), key=lambda p: int(p.name.split("_")[1]))
-    rows, t = [FIGURES[case](ipart[nb:, 0], ipart[nb:, 1])], [0.0]
+    ranges = floating_body_ranges(case_dir, nb) if (case_dir / "Floating_Bodies.txt").exists() else []
+
+    def figures(a: np.ndarray) -> dict[str, float]:
+        return {**FIGURES[case](a[nb:, 0], a[nb:, 1]), **body_centres(a, ranges)}
+
+    rows, t = [figures(ipart)], [0.0]
     for p in parts:
         k = int(p.name.split("_")[1])
         if k not in times:
             continue
-        a = np.loadtxt(p)[nb:]
-        rows.append(FIGURES[case](a[:, 0], a[:, 1]))
+        rows.append(figures(np.loadtxt(p)))
         t.append(times[k])
     return np.array(t), {k: np.array([r[k] for r in rows]) for k in rows[0]}, ipart.shape[0] - nb
 

@@ -60,7 +60,7 @@ def case3_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dic
 # (cases/sphysics/case3.toml, "Frames")
 FRAME_SHIFT = {3: (0.135, 0.005), 4: (0.025, 0.025)}
 # the spacing of SPHysics's runs behind the references with surface records
-SPHYSICS_DX = {3: 0.01, 4: 0.05}
+SPHYSICS_DX = {3: 0.01, 4: 0.05, 6: 0.01}
 
 
 def _surface_offset(case: int, name: str, dx: float) -> float:
@@ -80,13 +80,26 @@ def case4_figures(x: np.ndarray, z: np.ndarray, half: float = CASE4_HALF) -> dic
     return out
 
 
+CASE6_GAUGES = (1.0, 2.0)   # m (SPHysics's frame): over the flat bed, and at the slope's toe
+
+
+def case6_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dict[str, float]:
+    """The surface at CASE6_GAUGES as case 3's (the bodies' centres are read from the
+    bodies' own particles: benchmarks/sphysics_cases.py)."""
+    out = {}
+    for xg in CASE6_GAUGES:
+        near = np.abs(x - xg) <= half
+        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
+    return out
+
+
 FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {
-    1: case1_figures, 2: case2_figures, 3: case3_figures, 4: case4_figures}
+    1: case1_figures, 2: case2_figures, 3: case3_figures, 4: case4_figures, 6: case6_figures}
 UNITS = "m"
 # the comparison's end: case 1, the front reaches the right wall (x = 4 m) at about 0.68 s
 # in both codes, and after the impact the front is the wall (and a few particles past it);
 # case 2, the whole run (the bore is at x = 1.7 m when it ends)
-COMPARED_UNTIL = {1: 0.66, 2: 1.2, 3: 5.0, 4: 3.0}
+COMPARED_UNTIL = {1: 0.66, 2: 1.2, 3: 5.0, 4: 3.0, 6: 7.0}
 
 
 def read_reference(case: int) -> tuple[np.ndarray, dict[str, np.ndarray], dict]:
