@@ -12,7 +12,7 @@ module paddle
   use layout, only: PADDLE_NONE, PADDLE_PISTON, PADDLE_FLAP   ! codes: python/sphflume/layout.py
   implicit none
   private
-  public :: PADDLE_NONE, PADDLE_PISTON, PADDLE_FLAP, paddle_displacement, paddle_state
+  public :: PADDLE_NONE, PADDLE_PISTON, PADDLE_FLAP, paddle_displacement, signal_displacement, paddle_state
 
 contains
 
@@ -39,6 +39,33 @@ contains
       vel = vel + (dr * modes(m, 1) * sin(ph) + r * modes(m, 1) * modes(m, 2) * cos(ph))
     end do
   end subroutine paddle_displacement
+
+  !> X(t) and dX/dt of a paddle driven by a signal, rows (t, X) in time order: linear
+  !> between rows (the segment's slope as the velocity), the first value before the
+  !> first row and the last, at rest, after the last (wavemaker.signal).
+  pure subroutine signal_displacement(signal, t, disp, vel)
+    real(dp), intent(in) :: signal(:, :), t
+    real(dp), intent(out) :: disp, vel
+    integer :: k, n
+    n = size(signal, 1)
+    if (t >= signal(n, 1)) then
+      disp = signal(n, 2)
+      vel = 0
+      return
+    end if
+    if (t <= signal(1, 1)) then
+      disp = signal(1, 2)
+      vel = 0
+      return
+    end if
+    k = 1
+    do while (k < n - 1)
+      if (t < signal(k + 1, 1)) exit
+      k = k + 1
+    end do
+    vel = (signal(k + 1, 2) - signal(k, 2)) / (signal(k + 1, 1) - signal(k, 1))
+    disp = signal(k, 2) + (t - signal(k, 1)) * vel
+  end subroutine signal_displacement
 
   !> Position, velocity and normal of a paddle particle with rest position
   !> (x0, z0) and rest normal (nx0, nz0), for the displacement disp and velocity

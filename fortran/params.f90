@@ -33,6 +33,9 @@ module params
     ! point, each body's rows in time order; a body with rows is placed on the piecewise-
     ! linear path and moves at its slope (stepper.f90 follow_paths)
     real(dp), allocatable :: path(:, :)
+    ! a paddle driven by a signal: rows (t [s], X [m] at the still-water level), followed
+    ! piecewise-linearly instead of the modes (stepper.f90 paddle_motion)
+    real(dp), allocatable :: paddle_signal(:, :)
   end type sim_params
 
 contains
@@ -40,12 +43,13 @@ contains
   !> rp holds the N_REAL slots, then optionally the paddle's modes as triples
   !> (amplitude, omega, phase); without them the paddle makes the regular
   !> first-order wave of the stroke and omega slots (one mode, S/2, omega, 0).
-  !> Last come ip(I_PATH_POINTS) body-path rows of four (body, t, x, z).
+  !> Then come ip(I_SIGNAL_POINTS) paddle-signal rows of two (t, X) and last
+  !> ip(I_PATH_POINTS) body-path rows of four (body, t, x, z).
   pure function params_from_arrays(rp, ip) result(prm)
     real(dp), intent(in) :: rp(:)
     integer, intent(in) :: ip(N_INT)
     type(sim_params) :: prm
-    integer :: nmodes, m, npath
+    integer :: nmodes, m, npath, nsig, base
     prm%h = rp(R_H)
     prm%dx = rp(R_DX)
     prm%mass = rp(R_MASS)
@@ -79,7 +83,8 @@ contains
     prm%hinge_x = rp(R_HINGE_X)
     prm%hinge_z = rp(R_HINGE_Z)
     npath = max(0, ip(I_PATH_POINTS))
-    nmodes = (size(rp) - N_REAL - 4 * npath) / 3
+    nsig = max(0, ip(I_SIGNAL_POINTS))
+    nmodes = (size(rp) - N_REAL - 2 * nsig - 4 * npath) / 3
     if (nmodes > 0) then
       allocate (prm%paddle_modes(nmodes, 3))
       do m = 1, nmodes
@@ -88,9 +93,15 @@ contains
     else
       prm%paddle_modes = reshape([0.5_dp * prm%paddle_stroke, prm%paddle_omega, 0.0_dp], [1, 3])
     end if
+    allocate (prm%paddle_signal(nsig, 2))
+    base = N_REAL + 3 * nmodes
+    do m = 1, nsig
+      prm%paddle_signal(m, :) = rp(base + 2 * m - 1:base + 2 * m)
+    end do
     allocate (prm%path(npath, 4))
+    base = base + 2 * nsig
     do m = 1, npath
-      prm%path(m, :) = rp(N_REAL + 3 * nmodes + 4 * m - 3:N_REAL + 3 * nmodes + 4 * m)
+      prm%path(m, :) = rp(base + 4 * m - 3:base + 4 * m)
     end do
     prm%damp_x0 = rp(R_DAMP_X0)
     prm%damp_x1 = rp(R_DAMP_X1)
@@ -124,15 +135,16 @@ contains
   end function params_from_arrays
 
   !> A real-parameter array of n entries for the integer parameters ip: the N_REAL
-  !> slots, whole mode triples and the ip(I_PATH_POINTS) path rows of four.
+  !> slots, whole mode triples, the ip(I_SIGNAL_POINTS) signal rows of two and the
+  !> ip(I_PATH_POINTS) path rows of four.
   pure logical function valid_real_count(n, ip)
     integer, intent(in) :: n
     integer, intent(in) :: ip(:)
     integer :: rest
     valid_real_count = .false.
     if (size(ip) /= N_INT) return
-    if (ip(I_PATH_POINTS) < 0) return
-    rest = n - N_REAL - 4 * ip(I_PATH_POINTS)
+    if (ip(I_PATH_POINTS) < 0 .or. ip(I_SIGNAL_POINTS) < 0) return
+    rest = n - N_REAL - 4 * ip(I_PATH_POINTS) - 2 * ip(I_SIGNAL_POINTS)
     valid_real_count = rest >= 0 .and. mod(rest, 3) == 0
   end function valid_real_count
 

@@ -31,7 +31,7 @@ module stepper
   use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density, interpolate_ghost_pressures
-  use paddle, only: paddle_state, paddle_displacement
+  use paddle, only: paddle_state, paddle_displacement, signal_displacement
   use records, only: line_surface
   use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
@@ -460,7 +460,7 @@ contains
       complex(dp) :: rot, amp
       integer, allocatable :: near(:)
       integer :: aa
-      call paddle_displacement(prm%paddle_modes, prm%paddle_ramp, t_now, xt, ut)
+      call paddle_motion(prm, t_now, xt, ut)
       xm = prm%hinge_x + xt + ps(PS_XC) + prm%absorb_gap
       near = pack([(aa, aa = 1, nf)], abs(fs(:, FX) - xm) < 2.0_dp * prm%h .and. fs(:, FX) >= prm%xmin &
                   .and. fs(:, FX) <= prm%xmax .and. fs(:, FZ) >= prm%zmin .and. fs(:, FZ) <= prm%zmax)
@@ -666,6 +666,19 @@ contains
     call move_boundary(params_from_arrays(rp, ip), nb, bs, t, 0.0_dp, 0.0_dp, vmax)
   end subroutine place_paddle
 
+  !> The paddle's own motion at the still-water level: its signal if it has one
+  !> (wavemaker.signal), else its modes under the ramp.
+  pure subroutine paddle_motion(prm, t, disp, vel)
+    type(sim_params), intent(in) :: prm
+    real(dp), intent(in) :: t
+    real(dp), intent(out) :: disp, vel
+    if (size(prm%paddle_signal, 1) > 0) then
+      call signal_displacement(prm%paddle_signal, t, disp, vel)
+    else
+      call paddle_displacement(prm%paddle_modes, prm%paddle_ramp, t, disp, vel)
+    end if
+  end subroutine paddle_motion
+
   !> Place every moving boundary particle at time t; vmax gets their largest speed.
   subroutine move_boundary(prm, nb, bs, t, xc, uc, vmax)
     type(sim_params), intent(in) :: prm
@@ -677,7 +690,7 @@ contains
     real(dp) :: disp, vel
     vmax = 0
     ! the motion at the still-water level once per call, then each particle from it
-    call paddle_displacement(prm%paddle_modes, prm%paddle_ramp, t, disp, vel)
+    call paddle_motion(prm, t, disp, vel)
     disp = disp + xc
     vel = vel + uc
     do k = 1, nb

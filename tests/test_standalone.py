@@ -93,7 +93,7 @@ def solve_command(path, *extra):
 @needs_solver
 @pytest.mark.parametrize("scheme, flume", [("symplectic", "floating_breakwater"), ("verlet", "floating_breakwater"),
                                            ("verlet", "irregular_piston"), ("symplectic", "absorbing_piston"),
-                                           ("symplectic", "body_on_a_path")])
+                                           ("symplectic", "body_on_a_path"), ("verlet", "signal_piston")])
 def test_solver_matches_python_driver(tmp_path, scheme, flume):
     # irregular_piston: a JONSWAP sea, so the paddle's modes travel in the parameter array;
     # absorbing_piston: the absorbing paddle's state (correction, running means) in both drivers;
@@ -101,8 +101,12 @@ def test_solver_matches_python_driver(tmp_path, scheme, flume):
     # path's rows travel in the parameter array too)
     extra = {"floating_breakwater": [], "absorbing_piston": ["wavemaker.absorbing=true"],
              "irregular_piston": ['wavemaker.spectrum="jonswap"', "wavemaker.components=50",
-                                  "wavemaker.ramp_periods=0.5"], "body_on_a_path": []}[flume]
+                                  "wavemaker.ramp_periods=0.5"], "body_on_a_path": [],
+             # a paddle driven by a signal: its rows travel after the modes too
+             "signal_piston": [f'wavemaker.signal="{tmp_path / "signal.csv"}"', "wavemaker.ramp_periods=0"]}[flume]
+    (tmp_path / "signal.csv").write_text("0,0\n0.3,0.02\n0.6,-0.01\n")
     source = ROOT / "cases" / ("piston_flume.toml" if flume.endswith("piston") else "floating_breakwater.toml")
+    # irregular_piston, absorbing_piston, signal_piston: the piston flume
     if flume == "body_on_a_path":
         (tmp_path / "path.csv").write_text("0,0,0\n0.2,-0.05,0.02\n0.5,-0.1,0.0\n")
         text = source.read_text().replace('draft = 0.06\ndensity = 500.0\ndof = "heave"',

@@ -176,3 +176,59 @@ def test_beach_must_reach_above_still_water():
     raw["absorber"] = {"type": "beach", "slope": 0.05, "toe": 2.0}
     with pytest.raises(CaseError, match=r"absorber\.toe: the beach rises only to z = 0\.05 m"):
         case_from_dict(raw)
+
+
+@pytest.mark.parametrize("kind", ["piston", "flap"])
+def test_paddle_follows_its_signal(tmp_path, kind):
+    # wavemaker.signal (SPHysics's prescribed-motion piston, case 7): X(t) piecewise-linear
+    # through the file's rows and held after the last; X(0) != 0 starts the paddle there
+    # with the water filled in front. Against np.interp of the same rows and the kinematics
+    # written out here.
+    rows = np.array([[0.0, 0.02], [0.2, 0.05], [0.5, -0.03], [0.9, 0.0]])
+    (tmp_path / "signal.csv").write_text("# t, X\n" + "\n".join(f"{t},{x}" for t, x in rows) + "\n")
+    raw = flume(type=kind, ramp_periods=0.0, signal=str(tmp_path / "signal.csv"))
+    raw["water"] = [{"x": 0.0, "z": 0.0, "width": 3.0, "height": 0.25}]
+    case = case_from_dict(raw)
+    assert case.paddle_stroke == pytest.approx(2 * 0.05)
+    scene = build_scene(case)
+    h0 = case.still_water_level
+    rest = scene.boundary[scene.boundary_kind == L.KIND_PADDLE]
+
+    def placed(X):
+        if kind == "piston":
+            return rest[:, L.BX0] + X, rest[:, L.BZ0]
+        th = math.atan(X / h0)
+        rx, rz = rest[:, L.BX0], rest[:, L.BZ0]
+        return math.cos(th) * rx + math.sin(th) * rz, -math.sin(th) * rx + math.cos(th) * rz
+
+    bx, bz = placed(0.02)
+    np.testing.assert_allclose(rest[:, L.BX], bx, atol=1e-12)
+    np.testing.assert_allclose(rest[:, L.BZ], bz, atol=1e-12)
+    assert scene.fluid[:, L.FX].min() >= (0.02 if kind == "piston" else 0.0) + 0.5 * case.resolution.dx - 1e-9
+    sim = Simulation(scene)
+    for t in (0.1, 0.2, 0.37, 0.9, 1.1):
+        sim.advance(t)
+        b = sim.boundary_state()[sim.boundary_kind == L.KIND_PADDLE]
+        bx, bz = placed(float(np.interp(t, rows[:, 0], rows[:, 1])))
+        np.testing.assert_allclose(b[:, L.BX], bx, atol=1e-12)
+        np.testing.assert_allclose(b[:, L.BZ], bz, atol=1e-12)
+        # the velocity is the segment's slope (zero after the last row)
+        k = np.searchsorted(rows[:, 0], t, side="right") - 1
+        slope = 0.0 if k >= len(rows) - 1 else (rows[k + 1, 1] - rows[k, 1]) / (rows[k + 1, 0] - rows[k, 0])
+        if kind == "piston":
+            np.testing.assert_allclose(b[:, L.BU], slope, atol=1e-12)
+
+
+@pytest.mark.parametrize("change,fragment", [
+    ({"stroke": 0.02, "height": None}, "wavemaker.height: a paddle driven by wavemaker.signal"),
+    ({"ramp_periods": 2.0}, "wavemaker.ramp_periods: a paddle driven by wavemaker.signal"),
+    ({"order": 2}, "wavemaker.order: a paddle driven by wavemaker.signal"),
+    ({"signal": "missing.csv"}, "wavemaker.signal: "),
+])
+def test_paddle_signal_errors(tmp_path, change, fragment):
+    (tmp_path / "signal.csv").write_text("0,0\n0.5,0.01\n")
+    raw = flume(**{"ramp_periods": 0.0, "signal": str(tmp_path / "signal.csv"), **change})
+    raw["wavemaker"] = {k: v for k, v in raw["wavemaker"].items() if v is not None}
+    with pytest.raises(CaseError) as err:
+        case_from_dict(raw)
+    assert str(err.value).startswith(fragment), str(err.value)

@@ -223,6 +223,12 @@ class Wavemaker:
                        "the ramp) | full_stroke (S/2 forward at t = 0 and moving back, X = S/2 cos wt, "
                        "no ramp: SPHysics 2D's piston-flap; the water starts behind it)",
                        choices=("rest", "full_stroke"))
+    signal: str | None = _spec(None, str, "paddle motion from a file instead: a CSV (relative to the case "
+                               "file) of t [s], X [m] (the displacement at the still-water level), from t = 0, "
+                               "followed piecewise-linearly and held at its last value (a measured or designed "
+                               "group, SPHysics's prescribed-motion piston); height and period then only name "
+                               "the nominal wave for the checks and the analysis; X(0) != 0 starts the paddle "
+                               "there with the water filled in front", optional=True)
     hinge_below_bed: float = _spec(0.0, float, "flap_offset: hinge depth l below the bed [m]", ge=0.0)
     absorbing: bool = _spec(False, bool, "active absorption: the paddle also cancels the waves coming back "
                             "to it, from the surface it measures 2h in front of its face (first order, tuned to "
@@ -340,34 +346,47 @@ class Case:
     source: str = ""
 
     # ------------------------------------------------------------ derived
-    def body_path(self, index: int):
-        """(t, dx, dz) arrays of body `index`'s prescribed path (body.path, read relative
-        to the case file), checked: two or more rows of finite numbers, t strictly
-        increasing from 0, no displacement at t = 0."""
+    def _read_table(self, name: str, where: str, columns: str):
+        """Rows of numbers from the CSV file `name` (relative to the case file), checked:
+        two or more rows of len(columns) finite numbers, the first column (t) strictly
+        increasing from 0."""
         import numpy as np
-        b, where = self.bodies[index], f"body[{index}].path"
-        file = Path(b.path)
+        file = Path(name)
         if not file.is_absolute() and self.source:
             file = Path(self.source).parent / file
+        ncol = len(columns.split(", "))
         try:
             data = np.loadtxt(file, delimiter=",", comments="#", ndmin=2)
         except OSError as exc:
             raise CaseError(f"{where}: {str(file)!r} cannot be read ({exc.strerror or exc})") from None
         except ValueError as exc:
-            raise CaseError(f"{where}: {str(file)!r} is not a CSV of numbers t, dx, dz ({exc})") from None
-        if data.shape[1] != 3 or data.shape[0] < 2:
+            raise CaseError(f"{where}: {str(file)!r} is not a CSV of numbers {columns} ({exc})") from None
+        if data.shape[1] != ncol or data.shape[0] < 2:
             raise CaseError(f"{where}: {str(file)!r} has {data.shape[0]} rows of {data.shape[1]} columns; "
-                            "it needs two or more rows of t, dx, dz")
+                            f"it needs two or more rows of {columns}")
         if not np.all(np.isfinite(data)):
             raise CaseError(f"{where}: {str(file)!r} holds a value that is not a finite number")
-        t, ddx, ddz = data.T
-        if t[0] != 0.0 or ddx[0] != 0.0 or ddz[0] != 0.0:
-            raise CaseError(f"{where}: the first row must be t = 0 with dx = dz = 0 (the body starts where "
-                            f"the case puts it), got {data[0].tolist()}")
+        t = data[:, 0]
+        if t[0] != 0.0:
+            raise CaseError(f"{where}: the first row must be at t = 0, got t = {t[0]:g} s")
         if np.any(np.diff(t) <= 0):
             k = int(np.argmax(np.diff(t) <= 0)) + 1
             raise CaseError(f"{where}: t must increase strictly, but row {k + 1} has t = {t[k]:g} s after "
                             f"{t[k - 1]:g} s")
+        return data.T
+
+    def paddle_signal(self):
+        """(t, X) of the paddle's signal (wavemaker.signal), read and checked."""
+        return self._read_table(self.wavemaker.signal, "wavemaker.signal", "t, X")
+
+    def body_path(self, index: int):
+        """(t, dx, dz) arrays of body `index`'s prescribed path (body.path, read relative
+        to the case file), checked: two or more rows of finite numbers, t strictly
+        increasing from 0, no displacement at t = 0."""
+        t, ddx, ddz = self._read_table(self.bodies[index].path, f"body[{index}].path", "t, dx, dz")
+        if ddx[0] != 0.0 or ddz[0] != 0.0:
+            raise CaseError(f"body[{index}].path: the first row must be t = 0 with dx = dz = 0 (the body "
+                            f"starts where the case puts it), got {[t[0], ddx[0], ddz[0]]}")
         return t, ddx, ddz
 
     @property
@@ -671,7 +690,18 @@ class Case:
             if wm.height is not None or wm.stroke is not None:
                 raise CaseError("wavemaker.type: is 'none' but a height or stroke is given")
             return
-        if (wm.height is None) == (wm.stroke is None):
+        if wm.signal is not None:
+            if wm.height is None or wm.stroke is not None:
+                raise CaseError("wavemaker.height: a paddle driven by wavemaker.signal takes the nominal wave "
+                                "height (for the checks and the analysis) and no stroke")
+            for name, value, plain in (("order", wm.order, 1), ("spectrum", wm.spectrum, "none"),
+                                       ("absorbing", wm.absorbing, False), ("start", wm.start, "rest"),
+                                       ("ramp_periods", wm.ramp_periods, 0.0)):
+                if value != plain:
+                    raise CaseError(f"wavemaker.{name}: a paddle driven by wavemaker.signal follows the file "
+                                    f"alone; set {name} = {plain!r} (got {value!r})")
+            self.paddle_signal()   # read and checked now
+        elif (wm.height is None) == (wm.stroke is None):
             raise CaseError("wavemaker.height: give exactly one of wavemaker.height and wavemaker.stroke")
         if wm.order == 2 and wm.spectrum != "none":
             raise CaseError("wavemaker.order: 2 is for regular waves; irregular waves (spectrum) are first order")
@@ -730,6 +760,8 @@ class Case:
         """Full excursion of the paddle at the still-water level: S of first-order theory for
         a regular wave; for irregular waves twice the largest |X(t)| of the components' sum."""
         wm = self.wavemaker
+        if wm.signal is not None:   # twice its largest excursion either way: +-S/2 holds it
+            return 2.0 * float(abs(self.paddle_signal()[1]).max())
         if wm.spectrum != "none":
             return 2.0 * self._irregular_excursion
         return wm.stroke if wm.stroke is not None else wm.height / self._height_to_stroke

@@ -27,7 +27,7 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     # integer parameters ip(:)
     "integer parameters": ("I_", "N_INT", (
         "KERNEL", "VISC", "BC", "XSPH", "SHEPARD", "MAX_OUT", "TENSILE", "KGC", "PADDLE", "ABSORB",
-        "FILTER", "DBC_EVERY", "SCHEME", "WALL_GHOSTS", "PATH_POINTS")),
+        "FILTER", "DBC_EVERY", "SCHEME", "WALL_GHOSTS", "PATH_POINTS", "SIGNAL_POINTS")),
     # fluid state columns
     "fluid columns": ("F", "N_FLUID_COLS", ("X", "Z", "U", "W", "RHO")),
     # boundary state columns; X0..NZ0 are the rest position and normal of a paddle

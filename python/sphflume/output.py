@@ -137,6 +137,7 @@ class RunWriter:
                                 wavelength=case.wavelength, paddle_stroke=case.paddle_stroke,
                                 ramp_time=case.wavemaker.ramp_periods * case.wavemaker.period,
                                 paddle_start=case.wavemaker.start,
+                                paddle_signal=case.wavemaker.signal or "",
                                 wavemaker=case.wavemaker.type,
                                 absorbing_paddle=case.wavemaker.absorbing,
                                 wave_order=np.int32(case.wavemaker.order), spectrum=case.wavemaker.spectrum))

@@ -159,6 +159,8 @@ def _theory_wave(attrs, x: float, t: np.ndarray) -> tuple[np.ndarray, np.ndarray
     H, T, depth = attrs["wave_height"], attrs["wave_period"], attrs["still_water_level"]
     if attrs.get("spectrum", "none") != "none":   # irregular: compared as spectra (plot_gauge_spectra)
         return t[:0], t[:0]
+    if str(attrs.get("paddle_signal", "")):       # a paddle signal: no regular wave to draw
+        return t[:0], t[:0]
     paddle = str(attrs.get("wavemaker", ""))
     phase = 0.5 * np.pi if str(attrs.get("paddle_start", "rest")) == "full_stroke" else 0.0
     if paddle in ("piston", "flap"):

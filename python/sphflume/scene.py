@@ -220,7 +220,8 @@ def build_scene(case: Case) -> Scene:
     bodies = np.asfortranarray(np.array(body_rows).reshape(-1, L.N_BODY_COLS))
 
     rp, ip = parameter_arrays(case, fluid, boundary)
-    if case.wavemaker.type != "none" and case.wavemaker.start != "rest":
+    wm = case.wavemaker
+    if wm.type != "none" and (wm.start != "rest" or (wm.signal is not None and case.paddle_signal()[1][0] != 0.0)):
         fluid = _paddle_at_start(case, fluid, boundary, kind, rp, ip)
         rp, ip = parameter_arrays(case, fluid, boundary)
     return Scene(fluid=fluid, boundary=boundary, boundary_kind=kind, rp=rp, ip=ip, bodies=bodies,
@@ -229,7 +230,8 @@ def build_scene(case: Case) -> Scene:
 
 def _paddle_at_start(case: Case, fluid: np.ndarray, boundary: np.ndarray, kind: np.ndarray,
                      rp: np.ndarray, ip: np.ndarray) -> np.ndarray:
-    """A paddle that starts away from its rest position (wavemaker.start = "full_stroke"):
+    """A paddle that starts away from its rest position (wavemaker.start = "full_stroke", or a
+    signal whose X(0) is not 0):
     its particles are placed where the core's own kinematics put them at t = 0
     (fortran/paddle.f90, so the rotation is not written twice), and the water keeps the
     stand-off it has from the face at rest, dx/2, from the displaced face; the water in
@@ -506,6 +508,10 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
         modes = case.paddle_modes()
         if modes is not None:   # after the slots: (amplitude, omega, phase) per mode (fortran/params.f90)
             rp = np.concatenate([rp, np.asarray(modes, dtype=float).ravel()])
+        if wm.signal is not None:   # then the signal's rows (t, X), which the core follows instead
+            t_sig, x_sig = case.paddle_signal()
+            ip[L.I_SIGNAL_POINTS] = t_sig.size
+            rp = np.concatenate([rp, np.column_stack([t_sig, x_sig]).ravel()])
         rp[L.R_HINGE_X] = 0.0
         rp[L.R_HINGE_Z] = -wm.hinge_below_bed if wm.type == "flap_offset" else 0.0
         if wm.absorbing:
