@@ -656,7 +656,8 @@ contains
 
   !> Paddle particles where the paddle's own motion puts them at time t (no absorbing
   !> correction): the scene's start, so that a paddle starting away from its rest
-  !> position (wavemaker.start = "full_stroke") is written and filled around there.
+  !> position (wavemaker.start = "full_stroke", or a signal whose X(0) is not 0) is
+  !> written and filled around there.
   subroutine place_paddle(nb, bs, rp, ip, t)
     integer, intent(in) :: nb
     real(dp), intent(inout) :: bs(nb, N_BOUNDARY_COLS)
