@@ -349,8 +349,12 @@ class Case:
     def _read_table(self, name: str, where: str, columns: str):
         """Rows of numbers from the CSV file `name` (relative to the case file), checked:
         two or more rows of len(columns) finite numbers, the first column (t) strictly
-        increasing from 0."""
+        increasing from 0. Read once per case (validation, the stroke, the scene and the
+        parameters all ask)."""
         import numpy as np
+        cache = self.__dict__.setdefault("_tables", {})
+        if (name, where) in cache:
+            return cache[(name, where)]
         file = Path(name)
         if not file.is_absolute() and self.source:
             file = Path(self.source).parent / file
@@ -373,11 +377,20 @@ class Case:
             k = int(np.argmax(np.diff(t) <= 0)) + 1
             raise CaseError(f"{where}: t must increase strictly, but row {k + 1} has t = {t[k]:g} s after "
                             f"{t[k - 1]:g} s")
+        cache[(name, where)] = data.T
         return data.T
 
     def paddle_signal(self):
         """(t, X) of the paddle's signal (wavemaker.signal), read and checked."""
         return self._read_table(self.wavemaker.signal, "wavemaker.signal", "t, X")
+
+    @property
+    def paddle_starts_displaced(self) -> bool:
+        """The paddle stands away from its rest position at t = 0 (full-stroke start, or a
+        signal whose X(0) is not 0): the scene places it and fills the water in front."""
+        wm = self.wavemaker
+        return wm.type != "none" and (wm.start != "rest" or (wm.signal is not None and
+                                                             self.paddle_signal()[1][0] != 0.0))
 
     def body_path(self, index: int):
         """(t, dx, dz) arrays of body `index`'s prescribed path (body.path, read relative

@@ -220,8 +220,7 @@ def build_scene(case: Case) -> Scene:
     bodies = np.asfortranarray(np.array(body_rows).reshape(-1, L.N_BODY_COLS))
 
     rp, ip = parameter_arrays(case, fluid, boundary)
-    wm = case.wavemaker
-    if wm.type != "none" and (wm.start != "rest" or (wm.signal is not None and case.paddle_signal()[1][0] != 0.0)):
+    if case.paddle_starts_displaced:
         fluid = _paddle_at_start(case, fluid, boundary, kind, rp, ip)
         rp, ip = parameter_arrays(case, fluid, boundary)
     return Scene(fluid=fluid, boundary=boundary, boundary_kind=kind, rp=rp, ip=ip, bodies=bodies,
