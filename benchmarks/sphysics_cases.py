@@ -19,7 +19,9 @@
 The figures at each output time (tests/sphysics_reference.py): case 1 (dam break in a
 box), the front and the column's height at the left wall; case 2 (dam break over a wet
 bed, gate lifted), the bore's front and the depth at three gauges; case 3 (waves from a
-flap on a beach), the surface at five gauges. x is measured from the inner wall row in
+flap on a beach), the surface at five gauges; case 4 (a wedge sliding into the water), the
+surface at four; case 6 (floating bodies, reference only), the surface at two gauges and
+the bodies' centres. x is measured from the inner wall row in
 SPHysics and from the tank face in ours (each case file's header gives the stand-offs;
 case 3's frames differ by a shift, tests/sphysics_reference.py FRAME_SHIFT). With two or
 more --dx-factor, our own RMS change between consecutive resolutions is printed too (our

@@ -2,7 +2,7 @@
 run of the same input (issue 19). The references are SPHysics's numbers
 (tests/reference/sphysics_caseN.csv, how they were made in each header); the case files
 (cases/sphysics/caseN.toml) translate the inputs field by field and list what differs.
-Cases 1, 2 and 3 so far (4, 6 and 7 are not translated yet).
+Cases 1 to 4 so far (6 has a reference but no case file yet; 7 neither).
 
 Case 1, dam break in a box (column 1 x 2 m, box 4 x 4 m, its resolution: 4,418 fluid
 particles here, 4,322 there): the front and the column's height at the left wall at
@@ -102,7 +102,7 @@ def test_case2_gate_moves_as_prescribed(case2_runs):
 # Case 3, waves from a flap hinged below the bed running up a 4.24 deg beach (SPHysics's
 # input at dx = 0.01 m; 826 fluid particles here at dx = 0.02 m, 3,645 there at 0.01 m): the
 # surface at x = 0.5, 1, 1.5, 2 and 2.5 m (SPHysics's frame) at its outputs over the whole
-# 5 s, three waves. Run here at twice SPHysics's spacing (the suite's budget: ~35 s).
+# 5 s, three waves. Run here at twice SPHysics's spacing (the suite's budget: ~40 s).
 # Tolerance, code to code, from our own convergence and not from SPHysics: our RMS change
 # from 2 dx to dx is 0.008-0.013 m at the five gauges (python -m benchmarks.sphysics_cases
 # compare --case 3 --dx-factor 2 1, one thread, benchmarks/RESULTS.md session 18); for a
@@ -151,7 +151,7 @@ def test_case3_waves_in_phase_with_sphysics(case3_run, figure):
 # Case 4, a wedge sliding down a 1:2 slope into 3 m of water (a driven box on SPHysics's
 # measured path, body.path; 6,234 fluid particles here at SPHysics's dx = 0.05 m, 6,291 there):
 # the surface at x = 1.5, 3, 4.5 and 6 m (SPHysics's frame) over the whole 3 s, the wave the
-# wedge makes running to the left wall. Run here at twice SPHysics's spacing (~60 s).
+# wedge makes running to the left wall. Run here at twice SPHysics's spacing (~2 min on 2 cores).
 # Tolerance, code to code, from our own convergence: for each gauge twice our RMS change from
 # 2 dx to dx (the Richardson estimate of our error at 2 dx, first order): changes 0.0123 /
 # 0.0139 / 0.0264 / 0.0588 m (python -m benchmarks.sphysics_cases compare --case 4
