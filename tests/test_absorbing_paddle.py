@@ -72,7 +72,8 @@ def incident_heights(absorbing: bool, tmp_path):
     return rows
 
 
-@pytest.mark.slow
+# a long validation run (~100 s on a 2-core machine): python -m benchmarks.validation
+@pytest.mark.validation
 def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
     """Linear group speed 0.75 m/s: the ramped wave (2 periods) is at the gauges by
     ~2.4 s, off the wall at 2 s, back at the paddle at 4 s and, re-reflected by a

@@ -202,8 +202,13 @@ def settled_run(name: str):
     return _settled_cache[name]
 
 
+# the dx = 0.01 run (about a minute on a 2-core machine) is a long validation run, outside the
+# timed suite: python -m benchmarks.validation
+AT_DX_001 = [MK_NARROW, pytest.mark.validation]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("name", [pytest.param(n, marks=MK_NARROW) if "repulsive" in n else n for n in SETTLE_RUNS])
+@pytest.mark.parametrize("name", [pytest.param(n, marks=AT_DX_001) if "repulsive" in n else n for n in SETTLE_RUNS])
 def test_buoyancy_draft_matches_archimedes(name):
     # the issue's criterion: the settled draft within 3% of Archimedes', for both wall models
     # (python -m benchmarks.buoyancy, 1 m tank, h = 1.98 dx, at dx = 0.02 / 0.01: DBC -1.2 /
@@ -215,7 +220,8 @@ def test_buoyancy_draft_matches_archimedes(name):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", list(SETTLE_RUNS))
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.validation) if "repulsive" in n else n
+                                  for n in SETTLE_RUNS])
 def test_heave_only_keeps_x_and_theta_exactly(name):
     # with heave alone, surge and pitch never change: bit-for-bit equal to the start
     _, r = settled_run(name)

@@ -61,11 +61,23 @@ def test_energy_never_rises(dam_break_run):
 # ---------------------------------------------------------------- convergence, untuned numerics
 @pytest.fixture(scope="module")
 def untuned_runs(tmp_path_factory):
-    d = tmp_path_factory.mktemp("dam_untuned")
-    return {dx: run_case(case_at(dx), d / f"dam_break_{dx:g}.h5").path for dx in (0.02, 0.01)}
+    """The run at each dx, made when a test first asks for it: the timed suite runs a/50
+    only, the validation runs (python -m benchmarks.validation) a/100 too (about 2.5 min on
+    a 2-core machine)."""
+    d, cache = tmp_path_factory.mktemp("dam_untuned"), {}
+
+    def get(dx):
+        if dx not in cache:
+            cache[dx] = run_case(case_at(dx), d / f"dam_break_{dx:g}.h5").path
+        return cache[dx]
+    return get
 
 
-@pytest.mark.slow
+# a/100: a long validation run, outside the timed suite
+AT_A100 = pytest.param(0.01, marks=pytest.mark.validation)
+
+
+@pytest.mark.validation
 def test_front_converges_from_a100_to_a200(untuned_runs):
     """The issue's convergence criterion: the front history (Z at 200 instants, T <= 3.3)
     at a/100 within RMS 0.03 of a/200's. Measured: 0.006 (a/50 to a/100: 0.018;
@@ -73,13 +85,13 @@ def test_front_converges_from_a100_to_a200(untuned_runs):
     with the same settings (its header says the commit), because a/200 takes ~15 min."""
     dx_ref, z_ref = read_reference()
     assert dx_ref == pytest.approx(0.005)
-    z = front_history(untuned_runs[0.01])
+    z = front_history(untuned_runs(0.01))
     d = float(np.sqrt(np.mean((z - z_ref) ** 2)))
     assert d <= 0.03, f"a/100 to a/200: RMS front difference {d:.4f} (bound 0.03)"
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("dx", [0.02, 0.01])
+@pytest.mark.parametrize("dx", [0.02, AT_A100])
 def test_front_error_to_experiment_is_bounded(untuned_runs, reference_front_csv, dx):
     """RMS error of Z against the experiment (T <= 3.3) at most 0.35 at every resolution
     run. Measured 0.263 (a/50), 0.281 (a/100), 0.286 (a/200: RESULTS). With this little
@@ -88,16 +100,16 @@ def test_front_error_to_experiment_is_bounded(untuned_runs, reference_front_csv,
     friction, so the error is the model's, not one that refinement removes; the bound
     (about 0.06 above the largest measured) catches a front that goes wrong (a lost wall,
     a time-step error of a few dx), it is not a calibration."""
-    rms = front_rms_error(untuned_runs[dx], reference_front_csv, A, T_MAX)
+    rms = front_rms_error(untuned_runs(dx), reference_front_csv, A, T_MAX)
     assert rms <= 0.35, f"a/{1 / dx:.0f}: front RMS error {rms:.3f} (bound 0.35)"
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("dx", [0.02, 0.01])
+@pytest.mark.parametrize("dx", [0.02, AT_A100])
 def test_energy_never_rises_untuned(untuned_runs, dx):
     # as test_energy_never_rises, at alpha = 0.01 (the issue's 0.5% bound): the flow loses
     # 3-5% of the released potential energy by T = 3.3 and must never gain
-    with h5py.File(untuned_runs[dx]) as f:
+    with h5py.File(untuned_runs(dx)) as f:
         e = f["series/total"][:]
     assert np.max(e - e[0]) <= 0.005 * e[0]
     assert e[-1] < e[0]

@@ -49,54 +49,84 @@ def test_case1_against_sphysics(case1_run, figure):
 
 
 # Case 2, dam break over a wet bed released by a gate lifted at 1.5 m/s (7,206 fluid particles
-# here, 7,026 there): the bore's front and the depth at x = 0.6 and 0.9 m until t = 0.6 s
-# (the suite's budget; the benchmark compares the whole 1.2 s). Tolerance, code to code, from
-# our own convergence and not from SPHysics: the RMS change of each figure from 2 dx to dx
-# (our discretisation error at dx, first order), measured in the test itself.
-CASE2_UNTIL = 0.6
-CASE2_FIGURES = ["bore_front_x", "depth_0.6", "depth_0.9"]
+# here at SPHysics's particle volume, 7,026 there): the bore's front and the depth at x = 0.6,
+# 0.9 and 1.2 m at its outputs over the whole 1.2 s.
+# The timed suite runs it at twice that spacing (1,812 fluid, ~30 s). Tolerance, code to code,
+# from our own convergence and not from SPHysics, as for cases 3 and 4: twice our RMS change
+# from 2 dx to dx (the Richardson estimate of our error at 2 dx, first order). Changes over
+# the 1.2 s: front 0.0782, depth 0.6 m 0.0076, 0.9 m 0.0052, 1.2 m 0.0075 m (python -m
+# benchmarks.sphysics_cases compare --case 2 --dx-factor 2 1, benchmarks/RESULTS.md session
+# 19). Measured at 2 dx: 0.108 / 0.0103 / 0.0089 / 0.0087 m; at dx: 0.032 / 0.0066 / 0.0046 /
+# 0.0028 m.
+CASE2_FIGURES = ["bore_front_x", "depth_0.6", "depth_0.9", "depth_1.2"]
+CASE2_BOUND = {"bore_front_x": 2 * 0.0782, "depth_0.6": 2 * 0.0076, "depth_0.9": 2 * 0.0052,
+               "depth_1.2": 2 * 0.0075}   # m, RMS
+
+
+def case2_at(factor: float, t_end: float | None = None):
+    """Case 2 at factor x its spacing, the gate still two spacings wide."""
+    path = ROOT / "cases" / "sphysics" / "case2.toml"
+    base = load_case(path)
+    sets = ["output.progress=false"] + ([f"time.t_end={t_end}"] if t_end is not None else [])
+    if factor != 1:
+        sets += [f"resolution.dx={factor * base.resolution.dx}", f"body[0].width={factor * base.bodies[0].width}"]
+    return load_case(path, sets)
 
 
 @pytest.fixture(scope="module")
-def case2_runs(tmp_path_factory):
-    d = tmp_path_factory.mktemp("sphysics2")
-    path = ROOT / "cases" / "sphysics" / "case2.toml"
-    base = load_case(path)
-    sets = [f"time.t_end={CASE2_UNTIL}", "output.progress=false"]
-    fine = run_case(load_case(path, sets), d / "dx.h5", progress=False).path
-    # twice as coarse, the gate still two spacings wide
-    coarse = run_case(load_case(path, sets + [f"resolution.dx={2 * base.resolution.dx}",
-                                              f"body[0].width={2 * base.bodies[0].width}"]),
-                      d / "2dx.h5", progress=False).path
-    return fine, coarse
+def case2_coarse(tmp_path_factory):
+    return run_case(case2_at(2), tmp_path_factory.mktemp("sphysics2") / "2dx.h5", progress=False).path
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("figure", CASE2_FIGURES)
-def test_case2_against_sphysics(case2_runs, figure):
-    from sphysics_reference import our_figures, read_reference
-    fine, coarse = case2_runs
-    t_ref = read_reference(2)[0]
-    t_ref = t_ref[t_ref <= CASE2_UNTIL]
-    (ta, a), (tb, b) = our_figures(2, fine), our_figures(2, coarse)
-    change = np.interp(t_ref, tb, b[figure]) - np.interp(t_ref, ta, a[figure])
-    bound = float(np.sqrt(np.mean(change ** 2)))
-    d = differences(2, fine, CASE2_UNTIL)[figure]
-    assert d["n"] >= 55
-    assert d["rms"] <= bound, (f"case 2 {figure}: RMS difference from SPHysics {d['rms']:.4f} m, more than our "
-                               f"own change from 2 dx to dx ({bound:.4f} m)")
+def test_case2_against_sphysics(case2_coarse, figure):
+    d = differences(2, case2_coarse)[figure]
+    bound = CASE2_BOUND[figure]
+    assert d["n"] >= 115
+    assert d["rms"] <= bound, f"case 2 at 2 dx, {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
 
 
 @pytest.mark.slow
-def test_case2_gate_moves_as_prescribed(case2_runs):
+def test_case2_gate_moves_as_prescribed(case2_coarse):
     # the driven body keeps its velocity whatever the water pushes: z(t) = z0 + w t exactly
     import h5py
-    with h5py.File(case2_runs[0], "r") as f:
+    with h5py.File(case2_coarse, "r") as f:
         g = f["bodies/gate"]
         t, x, z, fz = g["time"][:], g["x"][:], g["z"][:], g["fz"][:]
+    assert t[-1] == pytest.approx(1.2)
     assert np.allclose(z, 0.08 + 1.5 * t, rtol=0, atol=1e-12)
     assert np.allclose(x, 0.3893, rtol=0, atol=1e-12)
     assert np.max(np.abs(fz)) > 0   # the water does push on it
+
+
+# At SPHysics's own resolution (a long validation run, ~2.5 min on 2 cores; python -m
+# benchmarks.validation), until t = 0.6 s: the difference from SPHysics within our own RMS change
+# from 2 dx to dx over the same outputs, measured in the test itself (the discretisation error
+# at dx for a first-order method).
+CASE2_FINE_UNTIL = 0.6
+
+
+@pytest.fixture(scope="module")
+def case2_runs(tmp_path_factory):
+    d = tmp_path_factory.mktemp("sphysics2_fine")
+    return tuple(run_case(case2_at(f, CASE2_FINE_UNTIL), d / f"{f}dx.h5", progress=False).path for f in (1, 2))
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("figure", CASE2_FIGURES[:3])
+def test_case2_at_sphysics_resolution(case2_runs, figure):
+    from sphysics_reference import our_figures, read_reference
+    fine, coarse = case2_runs
+    t_ref = read_reference(2)[0]
+    t_ref = t_ref[t_ref <= CASE2_FINE_UNTIL]
+    (ta, a), (tb, b) = our_figures(2, fine), our_figures(2, coarse)
+    change = np.interp(t_ref, tb, b[figure]) - np.interp(t_ref, ta, a[figure])
+    bound = float(np.sqrt(np.mean(change ** 2)))
+    d = differences(2, fine, CASE2_FINE_UNTIL)[figure]
+    assert d["n"] >= 55
+    assert d["rms"] <= bound, (f"case 2 {figure}: RMS difference from SPHysics {d['rms']:.4f} m, more than our "
+                               f"own change from 2 dx to dx ({bound:.4f} m)")
 
 
 # Case 3, waves from a flap hinged below the bed running up a 4.24 deg beach (SPHysics's

@@ -46,6 +46,11 @@ def needs_solver(test):
 OVERRIDES = ["resolution.dx=0.05", "output.progress=false", "output.snapshot_every=0.1"]
 
 
+# the stopped-and-resumed runs: long enough that a stop after the second checkpoint (0.2 s)
+# lands mid-run, short enough for the timed suite (about 4 s of run on a 2-core machine)
+T_STOPPED = 0.6
+
+
 def small_case(t_end: float):
     return load_case(ROOT / "cases" / "floating_breakwater.toml", OVERRIDES + [f"time.t_end={t_end}"])
 
@@ -133,7 +138,7 @@ def test_solver_matches_python_driver(tmp_path, scheme, flume):
 
 @needs_solver
 def test_killed_run_resumes_to_the_same_state(tmp_path):
-    case = small_case(1.2)
+    case = small_case(T_STOPPED)
     whole = prepare_case(case, tmp_path / "whole.h5")
     assert solve(whole).wait() == 0
     killed = prepare_case(case, tmp_path / "killed.h5")
@@ -190,9 +195,9 @@ def test_python_run_killed_and_resumed(tmp_path):
     # `sphflume run --resume`; every record equals an uninterrupted run's
     import sys
     case_args = [str(ROOT / "cases" / "floating_breakwater.toml"), "--no-progress"] + \
-        [a for o in OVERRIDES + ["time.t_end=1.2"] for a in ("--set", o)]
+        [a for o in OVERRIDES + [f"time.t_end={T_STOPPED}"] for a in ("--set", o)]
     whole = tmp_path / "whole.h5"
-    run_case(small_case(1.2), whole, progress=False)
+    run_case(small_case(T_STOPPED), whole, progress=False)
     killed = tmp_path / "killed.h5"
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
     cmd = [sys.executable, "-m", "sphflume", "run", *case_args, "-o", str(killed), "--checkpoint-every", "0"]
@@ -211,12 +216,12 @@ def test_python_run_killed_and_resumed(tmp_path):
 def test_solver_resumes_a_python_checkpoint(tmp_path):
     # the checkpoint format is shared: the Python driver stops (here: a short first run
     # whose checkpoint is kept), the solver continues it and matches an uninterrupted run
-    case = small_case(1.2)
+    case = small_case(T_STOPPED)
     whole = run_case(case, tmp_path / "whole.h5", progress=False).path
     prepared = prepare_case(case, tmp_path / "mixed.h5")
     # the python driver runs the same file from t = 0 with a checkpoint after every snapshot,
     # then we roll the file back to its fourth snapshot's checkpoint by stopping early
-    half = small_case(0.4)
+    half = small_case(0.3)
     run_case(half, tmp_path / "first.h5", progress=False, checkpoint_every=0.0, keep_checkpoint=True)
     ck = tmp_path / "first.h5.checkpoint"
     assert ck.exists()
@@ -242,12 +247,12 @@ def test_solver_resumes_a_python_checkpoint(tmp_path):
 
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory):
-    """The reference records of the 1.2 s case, from each driver."""
+    """The reference records of the stopped runs' case, uninterrupted, from each driver."""
     d = tmp_path_factory.mktemp("whole")
-    py = run_case(small_case(1.2), d / "python.h5", progress=False).path
+    py = run_case(small_case(T_STOPPED), d / "python.h5", progress=False).path
     out = {"python": records(py)}
     if SOLVER is not None:
-        prepared = prepare_case(small_case(1.2), d / "solver.h5")
+        prepared = prepare_case(small_case(T_STOPPED), d / "solver.h5")
         assert solve(prepared).wait() == 0
         out["solver"] = records(prepared)
     return out
@@ -266,11 +271,11 @@ def test_signal_stops_cleanly_and_resumes_bit_for_bit(uninterrupted, tmp_path, d
     env = dict(os.environ, OMP_NUM_THREADS=os.environ.get("OMP_NUM_THREADS", "2"))
     if driver == "python":
         cmd = [sys.executable, "-m", "sphflume", "run", str(ROOT / "cases" / "floating_breakwater.toml"),
-               "--no-progress", *[a for o in OVERRIDES + ["time.t_end=1.2"] for a in ("--set", o)],
+               "--no-progress", *[a for o in OVERRIDES + [f"time.t_end={T_STOPPED}"] for a in ("--set", o)],
                "-o", str(run), "--checkpoint-every", "0"]
         resume = cmd[:-2] + ["--resume"]
     else:
-        prepare_case(small_case(1.2), run)
+        prepare_case(small_case(T_STOPPED), run)
         cmd = solve_command(run, "--checkpoint-every", "0")
         resume = solve_command(run, "--resume")
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

@@ -3,10 +3,11 @@
 paddle within 10% of the target and the period within 2% (the issue's bounds), for
 a piston and a flap.
 
-The suite runs it at H/dx = 4 (the coarsest the validator accepts without a warning)
-with a one-period ramp, two and a half periods of record and the flume shortened to
-1.9 m (the damping zone, one wavelength, then starts 0.26 m behind the gauge; its
-reflection is ~2.5%), which keeps each run to about two minutes on a slow 2-core machine; the measured height at H/dx = 3, 4 and 6
+A long validation run, outside the timed suite (`python -m benchmarks.validation`). It
+runs at H/dx = 4 (the coarsest the validator accepts without a warning) with a one-period
+ramp, two and a half periods of record and the flume shortened to 1.9 m (the damping zone,
+one wavelength, then starts 0.26 m behind the gauge; its reflection is ~2.5%), which keeps
+each run to about two minutes on a slow 2-core machine; the measured height at H/dx = 3, 4 and 6
 is flat at 0.93-0.94 H (benchmarks/RESULTS.md; at alpha = 0.01, the flume's numerics before
 session 14), so the coarser run tests the same thing. The full-length H/dx = 6 run is `python -m benchmarks.wave_flume --case
 cases/test_flume.toml`."""
@@ -22,7 +23,7 @@ from sphflume.wave_analysis import zero_crossing_stats
 from conftest import ROOT
 
 
-@pytest.mark.slow
+@pytest.mark.validation
 @pytest.mark.parametrize("paddle", ["piston", "flap"])
 def test_wave_height_and_period_one_wavelength_out(paddle, tmp_path):
     case = load_case(ROOT / "cases" / "test_flume.toml", [
