@@ -227,13 +227,15 @@ def compare(case: int, factors: list[float]) -> None:
     # SPHysics's output times (the discretisation error at the coarser one, first order)
     runs = [OUT / f"case{case}_dx{dx:.5g}.h5" for dx, *_ in rows]
     sel = t_ref <= COMPARED_UNTIL[case]
+    changes = []
     for (dx_a, *_), (dx_b, *_), ra, rb in zip(rows, rows[1:], runs, runs[1:]):
         (ta, a), (tb, b) = our_figures(case, ra), our_figures(case, rb)
         ok = sel & (t_ref <= min(ta[-1], tb[-1]) + 1e-9)
         change = {k: float(np.sqrt(np.nanmean((np.interp(t_ref[ok], ta, a[k]) - np.interp(t_ref[ok], tb, b[k])) ** 2)))
                   for k in names}
-        print(f"our RMS change from dx = {dx_a:.4g} to {dx_b:.4g} m: "
-              + ", ".join(f"{k} {v:.4f}" for k, v in change.items()))
+        line = f"our RMS change from dx = {dx_a:.4g} to {dx_b:.4g} m: " + ", ".join(f"{k} {v:.4f}" for k, v in change.items())
+        changes.append(line)
+        print(line)
     table = TABLES / f"sphysics_case{case}.csv"
     with open(table, "w") as fh:
         fh.write(f"# python -m benchmarks.sphysics_cases compare --case {case} --dx-factor "
@@ -246,6 +248,8 @@ def compare(case: int, factors: list[float]) -> None:
             fh.write(",".join([f"{dx:.6g}", str(n), str(d[names[0]]["n"])]
                               + [f"{d[k][w]:.4f}" for k in names for w in ("rms", "max")]
                               + [f"{wall:.0f}", f"{base.time.t_end:g}", commit]) + "\n")
+        # the figures the tests' tolerances are made of (twice the change, tests/test_sphysics_cases.py)
+        fh.writelines(f"# {line}\n" for line in changes)
     print(f"wrote {table} and {png}")
 
 
