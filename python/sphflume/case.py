@@ -48,6 +48,13 @@ def _check_value(path: str, value: Any, meta: dict) -> Any:
     elif kind is str:
         if not isinstance(value, str):
             raise CaseError(f"{path}: expected a string, got {value!r}")
+    elif kind == "points":   # three or more [x, z] pairs of finite numbers
+        def pair(v):
+            return (isinstance(v, (list, tuple)) and len(v) == 2 and all(
+                not isinstance(c, bool) and isinstance(c, (int, float)) and math.isfinite(c) for c in v))
+        if not isinstance(value, (list, tuple)) or len(value) < 3 or not all(pair(v) for v in value):
+            raise CaseError(f"{path}: expected three or more points [[x, z], ...] of finite numbers, got {value!r}")
+        value = [[float(c) for c in v] for v in value]
     elif kind is list:   # a 2-vector [x, z] of finite numbers
         if (not isinstance(value, (list, tuple)) or len(value) != 2
                 or any(isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) for v in value)):
@@ -265,6 +272,13 @@ class Absorber:
 
 
 @dataclass(kw_only=True)
+class Obstacle:
+    points: list = _spec(dataclasses.MISSING, "points", "corners [[x, z], ...] of a fixed solid polygon on the bed "
+                         "or the beach (SPHysics's rectangle and trapezoid obstacles; closed back to the first "
+                         "point; edges lying on the bed get no wall particles) [m]")
+
+
+@dataclass(kw_only=True)
 class Gauge:
     name: str = _spec(dataclasses.MISSING, str, "gauge name (HDF5 group /gauges/<name>)")
     x: float = _spec(dataclasses.MISSING, float, "position along the flume [m]")
@@ -342,6 +356,7 @@ class Case:
     absorber: Absorber = dataclasses.field(default_factory=Absorber)
     gauges: list[Gauge] = dataclasses.field(default_factory=list)
     bodies: list[Body] = dataclasses.field(default_factory=list)
+    obstacles: list[Obstacle] = dataclasses.field(default_factory=list)
     warnings: list[str] = dataclasses.field(default_factory=list)
     source: str = ""
 
@@ -469,6 +484,7 @@ class Case:
                 raise CaseError(f"gauge.name: {name!r} is used twice")
         self._check_waves()
         self._check_bodies()
+        self._check_obstacles()
         self._check_gauge_clearance()
         self._check_stability()
         if self.absorber.type == "beach":
@@ -497,11 +513,31 @@ class Case:
                 gap = abs(g.x - b.x) - 0.5 * b.width
                 if gap < reach:
                     near.append((f"body {b.name!r}", gap))
+            for k, o in enumerate(self.obstacles):
+                gap = self._obstacle_gap_near_surface(o, g.x, reach)
+                if gap is not None:
+                    near.append((f"obstacle[{k}]", gap))
             for what, gap in near:
                 where = "inside" if gap < 0 else f"{gap:.4g} m from"
                 self.warnings.append(
                     f"gauge[{i}].x: gauge {g.name!r} at x = {g.x:g} m is {where} {what}, within the kernel "
                     f"reach 2h = {reach:.4g} m; its reading is biased by the solid (move it at least 2h away)")
+
+    def _obstacle_gap_near_surface(self, o: Obstacle, x: float, reach: float) -> float | None:
+        """Horizontal distance from x to the part of obstacle o that reaches within `reach`
+        of the still-water surface (negative: x is over it), None if no part does: a gauge's
+        kernel line is cut only by the solid near the surface it measures."""
+        import numpy as np
+        pts = np.array(o.points)
+        a, b = pts, np.roll(pts, -1, axis=0)
+        s = np.linspace(0.0, 1.0, 50)[:, None]
+        samples = (a[None, :, :] + s[..., None] * (b - a)[None, :, :]).reshape(-1, 2)
+        high = samples[samples[:, 1] > self.still_water_level - reach]
+        if high.size == 0:
+            return None
+        x0, x1 = high[:, 0].min(), high[:, 0].max()
+        gap = max(x0 - x, x - x1)
+        return gap if gap < reach else None
 
     def _check_stability(self) -> None:
         """Warnings for settings outside what the stability suite found safe
@@ -641,6 +677,43 @@ class Case:
                     raise CaseError(f"{where}.x: body {b.name!r} overlaps body {self.bodies[j].name!r} "
                                     "(keep 2 dx between bodies)")
             boxes.append((x0, x1, z0, z1))
+
+    def _check_obstacles(self) -> None:
+        """Each obstacle a simple polygon of some size inside the tank, clear of the paddle
+        and of every body by 2 dx."""
+        import numpy as np
+        from .geometry import polygon_contains, polygon_self_intersection, polygon_signed_area, segments_distance
+        L, H, dx = self.tank.length, self.tank.height, self.resolution.dx
+        left = 0.5 * self.paddle_stroke if self.wavemaker.type != "none" else 0.0
+        for i, o in enumerate(self.obstacles):
+            where = f"obstacle[{i}].points"
+            pts = np.array(o.points)
+            for x, z in pts:
+                if not (-1e-9 <= x <= L * (1 + 1e-9) and -1e-9 <= z <= H * (1 + 1e-9)):
+                    raise CaseError(f"{where}: the point [{x:g}, {z:g}] is outside the tank (0..{L:g} x 0..{H:g} m)")
+            crossing = polygon_self_intersection(pts)
+            if crossing is not None:
+                a, b = crossing
+                raise CaseError(f"{where}: the outline crosses itself (edge {a + 1} and edge {b + 1}, counting from "
+                                "the first point); give the corners in order around the solid")
+            span = pts.max(axis=0) - pts.min(axis=0)
+            if min(span) < 2 * dx or abs(polygon_signed_area(pts)) < 2 * dx * dx:
+                raise CaseError(f"resolution.dx: {dx:g} m is too coarse for obstacle[{i}] ({span[0]:.4g} m x "
+                                f"{span[1]:.4g} m); it needs at least 2 particle spacings each way")
+            if self.wavemaker.type != "none" and pts[:, 0].min() < left + 2 * dx:
+                raise CaseError(f"{where}: the obstacle reaches x = {pts[:, 0].min():.4g} m, within 2 dx of the "
+                                f"paddle's stroke (to x = {left:.4g} m)")
+            a, b = pts, np.roll(pts, -1, axis=0)
+            for j, body in enumerate(self.bodies):
+                x0, x1, z0, z1 = self.body_extent(body)
+                # the box's outline sampled at dx/4 against the polygon: overlap or a gap under 2 dx
+                s = np.linspace(0.0, 1.0, max(8, int(4 * max(x1 - x0, z1 - z0) / dx)))
+                bx = np.r_[x0 + s * (x1 - x0), x0 + s * (x1 - x0), np.full(s.size, x0), np.full(s.size, x1)]
+                bz = np.r_[np.full(s.size, z0), np.full(s.size, z1), z0 + s * (z1 - z0), z0 + s * (z1 - z0)]
+                inside = polygon_contains(pts[:, 0], pts[:, 1], np.array([[x0, z0], [x1, z0], [x1, z1], [x0, z1]]))
+                if inside.any() or polygon_contains(bx, bz, pts).any() or segments_distance(bx, bz, a, b).min() < 2 * dx:
+                    raise CaseError(f"{where}: obstacle[{i}] overlaps or touches body {body.name!r} (keep 2 dx "
+                                    "between them)")
 
     @staticmethod
     def _check_mass_distribution(b: Body, where: str, warnings: list[str]) -> None:
@@ -861,6 +934,10 @@ class Case:
             lines.append("[[body]]")
             lines += _toml_fields(b)
             lines.append("")
+        for o in self.obstacles:
+            lines.append("[[obstacle]]")
+            lines += _toml_fields(o)
+            lines.append("")
         return "\n".join(lines)
 
 
@@ -898,7 +975,7 @@ def _load_array(cls, raw: dict, name: str) -> list:
 def case_from_dict(raw: dict, source: str = "") -> Case:
     if not isinstance(raw, dict):
         raise CaseError(f"case: expected a table, got {raw!r}")
-    known = set(SECTIONS) | {"water", "gauge", "body"}
+    known = set(SECTIONS) | {"water", "gauge", "body", "obstacle"}
     for key in raw:
         if key not in known:
             raise CaseError(f"{key}: unknown section (known sections: {', '.join(sorted(known))})")
@@ -909,7 +986,8 @@ def case_from_dict(raw: dict, source: str = "") -> Case:
     water = _load_array(WaterBlock, raw, "water")
     gauges = _load_array(Gauge, raw, "gauge")
     bodies = _load_array(Body, raw, "body")
-    case = Case(water=water, gauges=gauges, bodies=bodies, source=source, **parts)
+    obstacles = _load_array(Obstacle, raw, "obstacle")
+    case = Case(water=water, gauges=gauges, bodies=bodies, obstacles=obstacles, source=source, **parts)
     case.check()
     return case
 
@@ -980,7 +1058,7 @@ def field_reference() -> str:
     """Markdown table of every field (for the README)."""
     rows = ["| field | default | meaning |", "|---|---|---|"]
     for sec, cls in list(SECTIONS.items()) + [("water", WaterBlock), ("gauge", Gauge),
-                                                  ("body", Body)]:
+                                                  ("body", Body), ("obstacle", Obstacle)]:
         for f in dataclasses.fields(cls):
             d = "required" if f.default is dataclasses.MISSING else _toml_value(f.default) if f.default is not None else "auto"
             doc = f.metadata["doc"].replace("|", "\\|")   # a bar inside a cell would end it

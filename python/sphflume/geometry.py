@@ -90,3 +90,61 @@ def hydrostatic_load(width: float, height: float, corner_radius: float, centre: 
     wet = z < swl
     fz = rho0 * gravity * wet.sum() * dA
     return float(fz), float(fz * (x[wet].mean() - about[0]))
+
+
+# ---------------------------------------------------------------- polygons (obstacles)
+def polygon_signed_area(points: np.ndarray) -> float:
+    """Shoelace area of the closed polygon through points (n x 2): > 0 counter-clockwise."""
+    x, z = points[:, 0], points[:, 1]
+    return 0.5 * float(np.sum(x * np.roll(z, -1) - np.roll(x, -1) * z))
+
+
+def polygon_contains(x: np.ndarray, z: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Points (x, z) strictly inside the closed polygon (even-odd rule; a point on an edge
+    may fall either way, which the callers' clearances absorb)."""
+    x, z = np.asarray(x, float), np.asarray(z, float)
+    inside = np.zeros(np.broadcast(x, z).shape, bool)
+    a, b = points, np.roll(points, -1, axis=0)
+    for (xa, za), (xb, zb) in zip(a, b):
+        crosses = (za > z) != (zb > z)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xc = xa + (z - za) * (xb - xa) / (zb - za)
+        inside ^= crosses & (x < xc)
+    return inside
+
+
+def segments_distance(x: np.ndarray, z: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distance from points (x, z) to the nearest of the segments a[k] -> b[k] (k x 2 each)."""
+    x, z = np.asarray(x, float), np.asarray(z, float)
+    best = np.full(np.broadcast(x, z).shape, np.inf)
+    for (xa, za), (xb, zb) in zip(a, b):
+        ex, ez = xb - xa, zb - za
+        s = np.clip(((x - xa) * ex + (z - za) * ez) / max(ex * ex + ez * ez, 1e-300), 0.0, 1.0)
+        best = np.minimum(best, np.hypot(x - xa - s * ex, z - za - s * ez))
+    return best
+
+
+def polygon_self_intersection(points: np.ndarray) -> tuple[int, int] | None:
+    """The first pair of non-adjacent edges (i, j) of the closed polygon that touch or
+    cross, else None (edge k runs from point k to point k + 1)."""
+    n = len(points)
+
+    def orient(p, q, r):
+        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+
+    def on_segment(p, q, r):
+        return min(p[0], q[0]) - 1e-12 <= r[0] <= max(p[0], q[0]) + 1e-12 and \
+            min(p[1], q[1]) - 1e-12 <= r[1] <= max(p[1], q[1]) + 1e-12
+
+    for i in range(n):
+        p1, p2 = points[i], points[(i + 1) % n]
+        for j in range(i + 1, n):
+            if j == i or (j + 1) % n == i or (i + 1) % n == j:
+                continue     # adjacent edges share a point
+            q1, q2 = points[j], points[(j + 1) % n]
+            d1, d2, d3, d4 = orient(q1, q2, p1), orient(q1, q2, p2), orient(p1, p2, q1), orient(p1, p2, q2)
+            if ((d1 > 0) != (d2 > 0) and (d3 > 0) != (d4 > 0) and d1 * d2 != 0 and d3 * d4 != 0) or \
+                    (d1 == 0 and on_segment(q1, q2, p1)) or (d2 == 0 and on_segment(q1, q2, p2)) or \
+                    (d3 == 0 and on_segment(p1, p2, q1)) or (d4 == 0 and on_segment(p1, p2, q2)):
+                return i, j
+    return None

@@ -161,6 +161,13 @@ def build_scene(case: Case) -> Scene:
         # first row, exactly dx/2 up, stays: a strict > dropped it before session 18)
         keep = zf >= beach_height(case, xf) + 0.5 * dx * (1.0 - 1e-9)
         xf, zf, df = xf[keep], zf[keep], df[keep]
+    for o in case.obstacles:
+        # no water inside an obstacle or within dx/2 of its outline (the lattice points there
+        # are its wall particles: the rule that keeps the beach's water, in every direction)
+        pts = np.array(o.points)
+        keep = ~geometry.polygon_contains(xf, zf, pts) & (
+            geometry.segments_distance(xf, zf, pts, np.roll(pts, -1, axis=0)) >= 0.5 * dx * (1.0 - 1e-9))
+        xf, zf, df = xf[keep], zf[keep], df[keep]
     for b in case.bodies:  # no water inside a body (its particles sit dx/2 inside the outline)
         bx, bz = _to_body_frame(case, b, xf, zf)
         keep = box_distance(bx, bz, b) > 0.45 * dx
@@ -199,6 +206,12 @@ def build_scene(case: Case) -> Scene:
         beach_start = boundary.shape[0]
         boundary = np.vstack([boundary, beach])
         left = np.r_[left, np.zeros(len(boundary) - len(left), bool)]
+    obstacle_ghosts = []
+    for o in case.obstacles:
+        parts = obstacle_particles(case, o)
+        obstacle_ghosts.append(np.r_[np.zeros(boundary.shape[0], bool), parts[:, L.BDB] <= 0])
+        boundary = np.vstack([boundary, parts])
+        left = np.r_[left, np.zeros(len(parts), bool)]
     boundary = np.asfortranarray(boundary)
     for rest, now in ((L.BX0, L.BX), (L.BZ0, L.BZ), (L.BNX0, L.BNX), (L.BNZ0, L.BNZ)):
         boundary[:, rest] = boundary[:, now]
@@ -209,6 +222,9 @@ def build_scene(case: Case) -> Scene:
     kind[ghost_rows] = L.KIND_GHOST
     if case.absorber.type == "beach" and case.boundary.model == "repulsive":
         kind[beach_start:beach_start + len(beach)][beach[:, L.BDB] <= 0] = L.KIND_GHOST
+    if case.boundary.model == "repulsive":
+        for ghost in obstacle_ghosts:
+            kind[np.r_[ghost, np.zeros(len(kind) - len(ghost), bool)]] = L.KIND_GHOST
 
     body_rows = []
     for j, b in enumerate(case.bodies):
@@ -441,6 +457,66 @@ def beach_particles(case: Case) -> np.ndarray:
         ghosts[:, L.BRHO] = case.physics.rho0
         b = np.vstack([b, ghosts])
     return b
+
+
+def bed_height(case: Case, x: np.ndarray) -> np.ndarray:
+    """Elevation of the bed under the water: the beach where there is one, else 0."""
+    if case.absorber.type == "beach":
+        return beach_height(case, x)
+    return np.zeros_like(np.asarray(x, float))
+
+
+def obstacle_particles(case: Case, obstacle) -> np.ndarray:
+    """Boundary particles of a fixed polygonal obstacle. Its exposed edges are those not
+    lying on the bed (or the beach): a block standing on the bed gets no wall along its
+    base. DBC: every lattice point not taken by the water (inside the outline or within
+    dx/2 of it) and above the bed's own particles, within `layers` spacings of an exposed
+    edge; repulsive: one row dx/2 inside each exposed edge (as the tank's walls), normals
+    out into the water, and with pressure ghosts the lattice points within 2h (db = 0)."""
+    dx = case.resolution.dx
+    pts = np.array(obstacle.points, float)
+    if geometry.polygon_signed_area(pts) > 0:   # clockwise: the water on each edge's left
+        pts = pts[::-1]
+    a, b = pts, np.roll(pts, -1, axis=0)
+    on_bed = (np.abs(a[:, 1] - bed_height(case, a[:, 0])) < 1e-9) & (np.abs(b[:, 1] - bed_height(case, b[:, 0])) < 1e-9)
+    ea, eb = a[~on_bed], b[~on_bed]
+
+    def lattice_near(n: int) -> np.ndarray:
+        X, Z = np.meshgrid((np.arange(int(round(case.tank.length / dx))) + 0.5) * dx,
+                           (np.arange(int(round(case.tank.height / dx))) + 0.5) * dx)
+        X, Z = X.ravel(), Z.ravel()
+        d = geometry.segments_distance(X, Z, ea, eb)
+        solid = geometry.polygon_contains(X, Z, pts) | (geometry.segments_distance(X, Z, a, b) < 0.5 * dx * (1.0 - 1e-9))
+        sel = solid & (d <= n * dx) & (Z >= bed_height(case, X) + 0.5 * dx * (1.0 - 1e-9))
+        out = np.zeros((int(sel.sum()), L.N_BOUNDARY_COLS))
+        out[:, L.BX], out[:, L.BZ] = X[sel], Z[sel]
+        return out
+
+    if case.boundary.model == "dbc":
+        out = lattice_near(case.boundary.layers)
+        out[:, L.BRHO] = hydrostatic_density(case, np.maximum(case.still_water_level - out[:, L.BZ], 0.0))
+        out[:, L.BDB] = dx
+        out[:, L.BNX] = 1.0
+        return out
+    db, rows = case.boundary.spacing * dx, []
+    for (xa, za), (xb, zb) in zip(ea, eb):
+        length = math.hypot(xb - xa, zb - za)
+        tx, tz = (xb - xa) / length, (zb - za) / length
+        nx, nz = -tz, tx            # out of the solid, into the water
+        m = max(2, int(round(length / db)))
+        u = (np.arange(m) + 0.5) * (length / m)
+        row = np.zeros((m, L.N_BOUNDARY_COLS))
+        row[:, L.BX], row[:, L.BZ] = xa + u * tx - 0.5 * dx * nx, za + u * tz - 0.5 * dx * nz
+        row[:, L.BTX], row[:, L.BTZ], row[:, L.BNX], row[:, L.BNZ] = tx, tz, nx, nz
+        row[:, L.BDB] = length / m
+        rows.append(row)
+    out = np.vstack(rows) if rows else np.zeros((0, L.N_BOUNDARY_COLS))
+    out[:, L.BRHO] = case.physics.rho0
+    if case.boundary.pressure_ghosts:
+        ghosts = lattice_near(int(np.ceil(2.0 * case.h / dx - 1e-9)))
+        ghosts[:, L.BRHO] = case.physics.rho0
+        out = np.vstack([out, ghosts])
+    return out
 
 
 def initial_dt(case: Case) -> float:
