@@ -414,6 +414,29 @@ def beach_height(case: Case, x: np.ndarray) -> np.ndarray:
     return np.maximum(0.0, case.absorber.slope * (x - case.beach_toe))
 
 
+def _tank_lattice(case: Case) -> tuple[np.ndarray, np.ndarray]:
+    """Every point of the water's lattice in the tank, (i + 1/2) dx each way, flattened."""
+    dx = case.resolution.dx
+    X, Z = np.meshgrid((np.arange(int(round(case.tank.length / dx))) + 0.5) * dx,
+                       (np.arange(int(round(case.tank.height / dx))) + 0.5) * dx)
+    return X.ravel(), Z.ravel()
+
+
+def _boundary_rows(x: np.ndarray, z: np.ndarray) -> np.ndarray:
+    b = np.zeros((x.size, L.N_BOUNDARY_COLS))
+    b[:, L.BX], b[:, L.BZ] = x, z
+    return b
+
+
+def _as_dbc(case: Case, b: np.ndarray) -> np.ndarray:
+    """Fixed DBC particles: hydrostatic density at their depth, spacing dx (the normal is
+    read only for a moving wall)."""
+    b[:, L.BRHO] = hydrostatic_density(case, np.maximum(case.still_water_level - b[:, L.BZ], 0.0))
+    b[:, L.BDB] = case.resolution.dx
+    b[:, L.BNX] = 1.0
+    return b
+
+
 def beach_particles(case: Case) -> np.ndarray:
     """Boundary particles of a plane beach from the toe to the right wall. DBC: the
     lattice points within `layers` spacings below the slope; repulsive: one row on
@@ -424,21 +447,13 @@ def beach_particles(case: Case) -> np.ndarray:
     cos = 1.0 / math.sqrt(1.0 + s * s)
 
     def lattice_below(n: int) -> np.ndarray:
-        X, Z = np.meshgrid((np.arange(int(round(Lx / dx))) + 0.5) * dx,
-                           (np.arange(int(round(case.tank.height / dx))) + 0.5) * dx)
-        X, Z = X.ravel(), Z.ravel()
+        X, Z = _tank_lattice(case)
         depth = (beach_height(case, X) - Z) * cos  # perpendicular distance below the slope
         sel = (X > toe) & (depth > -0.5 * dx * cos) & (depth <= n * dx) & (beach_height(case, X) > 0)
-        b = np.zeros((int(sel.sum()), L.N_BOUNDARY_COLS))
-        b[:, L.BX], b[:, L.BZ] = X[sel], Z[sel]
-        return b
+        return _boundary_rows(X[sel], Z[sel])
 
     if case.boundary.model == "dbc":
-        b = lattice_below(case.boundary.layers)
-        b[:, L.BRHO] = hydrostatic_density(case, np.maximum(case.still_water_level - b[:, L.BZ], 0.0))
-        b[:, L.BDB] = dx
-        b[:, L.BNX] = 1.0
-        return b
+        return _as_dbc(case, lattice_below(case.boundary.layers))
     db = case.boundary.spacing * dx
     length = (Lx - toe) / cos
     m = max(2, int(round(length / db)))
@@ -482,22 +497,14 @@ def obstacle_particles(case: Case, obstacle) -> np.ndarray:
     ea, eb = a[~on_bed], b[~on_bed]
 
     def lattice_near(n: int) -> np.ndarray:
-        X, Z = np.meshgrid((np.arange(int(round(case.tank.length / dx))) + 0.5) * dx,
-                           (np.arange(int(round(case.tank.height / dx))) + 0.5) * dx)
-        X, Z = X.ravel(), Z.ravel()
+        X, Z = _tank_lattice(case)
         d = geometry.segments_distance(X, Z, ea, eb)
         solid = geometry.polygon_contains(X, Z, pts) | (geometry.segments_distance(X, Z, a, b) < 0.5 * dx * (1.0 - 1e-9))
         sel = solid & (d <= n * dx) & (Z >= bed_height(case, X) + 0.5 * dx * (1.0 - 1e-9))
-        out = np.zeros((int(sel.sum()), L.N_BOUNDARY_COLS))
-        out[:, L.BX], out[:, L.BZ] = X[sel], Z[sel]
-        return out
+        return _boundary_rows(X[sel], Z[sel])
 
     if case.boundary.model == "dbc":
-        out = lattice_near(case.boundary.layers)
-        out[:, L.BRHO] = hydrostatic_density(case, np.maximum(case.still_water_level - out[:, L.BZ], 0.0))
-        out[:, L.BDB] = dx
-        out[:, L.BNX] = 1.0
-        return out
+        return _as_dbc(case, lattice_near(case.boundary.layers))
     db, rows = case.boundary.spacing * dx, []
     for (xa, za), (xb, zb) in zip(ea, eb):
         length = math.hypot(xb - xa, zb - za)
