@@ -16,6 +16,14 @@
         wall times; writes benchmarks/tables/sphysics_caseN.csv and .png (overlay). Runs
         already in benchmarks/out/sphysics are read back.
 
+    python -m benchmarks.sphysics_cases paddle-signal FocusWavePaddle.dat -o OUT.csv
+        SPHysics's prescribed piston motion (case 7) -> a wavemaker.signal file (t, X).
+        Its file holds two records, rows every 0.05 s to 20 s and then rows every 0.001 s
+        from 0.402 s whose times are printed to two decimals (U in them is dX/dt at that
+        spacing); SPHysics moves the paddle through the first up to 0.4 s and, keeping the
+        last interval that holds t, through the second's after it. The signal written is
+        the first record to 0.40 s and the second at its true times (0.402 + 0.001 k s).
+
 The figures at each output time (tests/sphysics_reference.py): case 1 (dam break in a
 box), the front and the column's height at the left wall; case 2 (dam break over a wet
 bed, gate lifted), the bore's front and the depth at three gauges; case 3 (waves from a
@@ -253,6 +261,29 @@ def compare(case: int, factors: list[float]) -> None:
     print(f"wrote {table} and {png}")
 
 
+def paddle_signal(source: Path, out: Path, t_max: float | None = None) -> None:
+    data = np.loadtxt(source)
+    t = data[:, 0]
+    split = int(np.argmax(np.diff(t) <= 0)) + 1          # where the second record starts
+    first, second = data[:split], data[split:]
+    t2 = 0.402 + 0.001 * np.arange(len(second))
+    if not np.allclose(np.round(t2 + 1e-9, 2), second[:, 0], atol=1e-9):
+        raise SystemExit(f"{source}: the second record's times are not 0.402 + 0.001 k s printed to two decimals")
+    dxdt = np.gradient(second[:, 1], t2)
+    if np.max(np.abs(dxdt - second[:, 2])) > 1e-3:
+        raise SystemExit(f"{source}: the second record's U is not its dX/dt at 0.001 s spacing")
+    keep = first[:, 0] <= 0.4 + 1e-9
+    rows = np.vstack([first[keep, :2], np.column_stack([t2, second[:, 1]])])
+    if t_max is not None:
+        rows = rows[rows[:, 0] <= t_max + 1e-9]
+    header = (f"SPHysics 2D v2.2 case 7's prescribed piston motion, from {source.name} by python -m "
+              "benchmarks.sphysics_cases paddle-signal: its first record (every 0.05 s) to 0.40 s, then its "
+              "second (every 0.001 s, times printed to two decimals there) at its true times 0.402 + 0.001 k s. "
+              "Columns: t [s], X [m] (the piston's position; SPHysics starts it at the first X)")
+    np.savetxt(out, rows, delimiter=",", fmt="%.6g", header=header)
+    print(f"wrote {out}: {len(rows)} rows, t = 0..{rows[-1, 0]:g} s, X = {rows[:, 1].min():.4f}..{rows[:, 1].max():.4f} m")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="what", required=True)
@@ -264,8 +295,14 @@ def main() -> None:
     c = sub.add_parser("compare", help="our run beside SPHysics's figures")
     c.add_argument("--case", type=int, default=1, choices=sorted(FIGURES))
     c.add_argument("--dx-factor", type=float, nargs="+", default=[1.0])
+    g = sub.add_parser("paddle-signal", help="SPHysics's prescribed paddle motion -> a wavemaker.signal CSV")
+    g.add_argument("source", type=Path)
+    g.add_argument("-o", "--output", type=Path, required=True)
+    g.add_argument("--t-max", type=float, help="keep the rows up to this time [s]")
     args = ap.parse_args()
-    if args.what == "extract":
+    if args.what == "paddle-signal":
+        paddle_signal(args.source, args.output, args.t_max)
+    elif args.what == "extract":
         extract(args.case_dir, args.case, args.wall_seconds, args.cpu_seconds)
     else:
         compare(args.case, args.dx_factor)

@@ -232,3 +232,14 @@ def test_paddle_signal_errors(tmp_path, change, fragment):
     with pytest.raises(CaseError) as err:
         case_from_dict(raw)
     assert str(err.value).startswith(fragment), str(err.value)
+
+
+def test_signal_stroke_is_bounded_by_the_tank_only(tmp_path):
+    # a regular wave's stroke is held to half the depth (first-order theory's range); a
+    # signal is the motion itself: SPHysics's case 7 moves its piston 0.3 m in 0.5 m of water
+    (tmp_path / "far.csv").write_text("0,0\n1,0.2\n2,0\n")       # 0.2 m in 0.25 m of water
+    case = case_from_dict(flume(ramp_periods=0.0, signal=str(tmp_path / "far.csv")))
+    assert case.paddle_stroke == pytest.approx(0.4)
+    (tmp_path / "too_far.csv").write_text("0,0\n1,0.8\n")         # more than a quarter of 3 m
+    with pytest.raises(CaseError, match=r"wavemaker\.signal: the paddle moves 0\.8 m"):
+        case_from_dict(flume(ramp_periods=0.0, signal=str(tmp_path / "too_far.csv")))

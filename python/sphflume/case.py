@@ -811,7 +811,13 @@ class Case:
         depth = self.still_water_level
         L_wave = waves.wavelength(wm.period, depth, self.physics.gravity)
         S = self.paddle_stroke
-        if wm.type == "piston" and S / 2 > min(0.25 * self.tank.length, 0.5 * depth):
+        # half the depth: the range where first-order theory's stroke stands for the wave; a
+        # signal is the motion itself (SPHysics's case 7 moves its piston 0.3 m in 0.5 m of
+        # water), bounded by the tank alone
+        if wm.signal is not None and S / 2 > 0.25 * self.tank.length:
+            raise CaseError(f"wavemaker.signal: the paddle moves {S / 2:.4g} m from its rest position, more than "
+                            f"a quarter of tank.length")
+        if wm.signal is None and wm.type == "piston" and S / 2 > min(0.25 * self.tank.length, 0.5 * depth):
             raise CaseError(f"wavemaker.stroke: S = {S:.4g} m is more than the flume allows (S/2 must stay "
                             f"below a quarter of tank.length and half the depth)")
         # a flap: first-order theory and the swept floor behind it need a moderate tilt
