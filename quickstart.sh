@@ -39,7 +39,11 @@ case "$mode" in
   setup)
     echo "sphflume is installed in .venv (activate with: source .venv/bin/activate)" ;;
   test)
-    exec $VPY -m pytest -q --durations=15 ;;
+    # one worker process per core, one OpenMP thread each (two processes use two cores better
+    # than two threads in one: the thread speed-up is 1.2-1.7x on 2 cores); a test file's tests
+    # stay on one worker, so its shared runs are made once
+    export OMP_NUM_THREADS="${OMP_NUM_THREADS:-1}"
+    exec $VPY -m pytest -q --durations=15 -n auto --dist loadfile ;;
   run)
     mkdir -p runs
     # The main job: the paper's pile-supported floating breakwater at the coarse default resolution
