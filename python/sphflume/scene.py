@@ -162,11 +162,8 @@ def build_scene(case: Case) -> Scene:
         keep = zf >= beach_height(case, xf) + 0.5 * dx * (1.0 - 1e-9)
         xf, zf, df = xf[keep], zf[keep], df[keep]
     for o in case.obstacles:
-        # no water inside an obstacle or within dx/2 of its outline (the lattice points there
-        # are its wall particles: the rule that keeps the beach's water, in every direction)
-        pts = np.array(o.points)
-        keep = ~geometry.polygon_contains(xf, zf, pts) & (
-            geometry.segments_distance(xf, zf, pts, np.roll(pts, -1, axis=0)) >= 0.5 * dx * (1.0 - 1e-9))
+        # the lattice points it takes are its wall particles
+        keep = ~obstacle_takes(case, o, xf, zf)
         xf, zf, df = xf[keep], zf[keep], df[keep]
     for b in case.bodies:  # no water inside a body (its particles sit dx/2 inside the outline)
         bx, bz = _to_body_frame(case, b, xf, zf)
@@ -206,10 +203,10 @@ def build_scene(case: Case) -> Scene:
         beach_start = boundary.shape[0]
         boundary = np.vstack([boundary, beach])
         left = np.r_[left, np.zeros(len(boundary) - len(left), bool)]
-    obstacle_ghosts = []
+    obstacle_ghosts = []   # (first row, which of its rows are pressure ghosts) per obstacle
     for o in case.obstacles:
         parts = obstacle_particles(case, o)
-        obstacle_ghosts.append(np.r_[np.zeros(boundary.shape[0], bool), parts[:, L.BDB] <= 0])
+        obstacle_ghosts.append((boundary.shape[0], parts[:, L.BDB] <= 0))
         boundary = np.vstack([boundary, parts])
         left = np.r_[left, np.zeros(len(parts), bool)]
     boundary = np.asfortranarray(boundary)
@@ -223,8 +220,8 @@ def build_scene(case: Case) -> Scene:
     if case.absorber.type == "beach" and case.boundary.model == "repulsive":
         kind[beach_start:beach_start + len(beach)][beach[:, L.BDB] <= 0] = L.KIND_GHOST
     if case.boundary.model == "repulsive":
-        for ghost in obstacle_ghosts:
-            kind[np.r_[ghost, np.zeros(len(kind) - len(ghost), bool)]] = L.KIND_GHOST
+        for start, ghost in obstacle_ghosts:
+            kind[start:start + len(ghost)][ghost] = L.KIND_GHOST
 
     body_rows = []
     for j, b in enumerate(case.bodies):
@@ -481,6 +478,14 @@ def bed_height(case: Case, x: np.ndarray) -> np.ndarray:
     return np.zeros_like(np.asarray(x, float))
 
 
+def obstacle_takes(case: Case, obstacle, x: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """The points an obstacle keeps from the water: inside its outline or within dx/2 of it
+    (the rule that keeps the beach's water, in every direction)."""
+    pts = np.array(obstacle.points, float)
+    near = geometry.segments_distance(x, z, pts, np.roll(pts, -1, axis=0)) < 0.5 * case.resolution.dx * (1.0 - 1e-9)
+    return geometry.polygon_contains(x, z, pts) | near
+
+
 def obstacle_particles(case: Case, obstacle) -> np.ndarray:
     """Boundary particles of a fixed polygonal obstacle. Its exposed edges are those not
     lying on the bed (or the beach): a block standing on the bed gets no wall along its
@@ -499,8 +504,7 @@ def obstacle_particles(case: Case, obstacle) -> np.ndarray:
     def lattice_near(n: int) -> np.ndarray:
         X, Z = _tank_lattice(case)
         d = geometry.segments_distance(X, Z, ea, eb)
-        solid = geometry.polygon_contains(X, Z, pts) | (geometry.segments_distance(X, Z, a, b) < 0.5 * dx * (1.0 - 1e-9))
-        sel = solid & (d <= n * dx) & (Z >= bed_height(case, X) + 0.5 * dx * (1.0 - 1e-9))
+        sel = obstacle_takes(case, obstacle, X, Z) & (d <= n * dx) & (Z >= bed_height(case, X) + 0.5 * dx * (1.0 - 1e-9))
         return _boundary_rows(X[sel], Z[sel])
 
     if case.boundary.model == "dbc":
