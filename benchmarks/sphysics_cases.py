@@ -29,7 +29,8 @@ box), the front and the column's height at the left wall; case 2 (dam break over
 bed, gate lifted), the bore's front and the depth at three gauges; case 3 (waves from a
 flap on a beach), the surface at five gauges; case 4 (a wedge sliding into the water), the
 surface at four; case 6 (floating bodies, reference only), the surface at two gauges and
-the bodies' centres. x is measured from the inner wall row in
+the bodies' centres; case 7 (a focused wave group onto a trapezoid), the surface at five
+gauges and the run-up on the trapezoid. x is measured from the inner wall row in
 SPHysics and from the tank face in ours (each case file's header gives the stand-offs;
 case 3's frames differ by a shift, tests/sphysics_reference.py FRAME_SHIFT). With two or
 more --dx-factor, our own RMS change between consecutive resolutions is printed too (our
@@ -96,6 +97,19 @@ PROVENANCE = {
         "turning at 10 rad/s at the start, dx = dz = 0.01 m simple cubic, h = 0.92 sqrt(2) dx, CFL",
         "0.2, double precision, 7 s. surface_X = largest z of a fluid particle within 0.01 m of",
         "x = X; bodyJ_x, bodyJ_z = the mean of body J's particles (its outline's centre)."],
+    7: ["a focused wave group on a 1:20 beach, over a trapezoid",
+        "cubic spline, symplectic, no density filter, laminar viscosity (nu 1e-6), Tait (coefficient",
+        "of sound 30, h_SWL 0.5 m), repulsive (Monaghan-Kos) walls with wall viscosity 8e-4, the",
+        "Riemann solver (Vila, conservative) with TVD slope limiter beta 1.3, 13 x 0.8 m tank: flat",
+        "1.48 m then a 2.8624 deg (1:20) beach, a trapezoid with corners (9.605, 0.40625), (10.065,",
+        "0.6085), (10.28, 0.6085), (10.62, 0.457) m, a piston moved by FocusWavePaddle.dat from X =",
+        "0.129 m, water to z = 0.50 m (particles 0.02-0.50 m), dx = dz = 0.02 m simple cubic, h = 0.92",
+        "sqrt(2) dx, CFL 0.4, double precision, 12 s. Run in two parts: interrupted after PART_0077",
+        "(t = 3.08 s) and restarted from it by SPHysics's own restart (i_restartRun = 1 in INDAT,",
+        "which reads the positions, velocities and densities that PART file holds to 8 digits);",
+        "PART times from sph.out, and from the DT file after the restart. surface_X = largest z of a",
+        "fluid particle within 0.02 m of x = X; runup_z = largest z of a fluid particle at x >= 9.605 m",
+        "(the trapezoid's toe)."],
 }
 
 
@@ -123,6 +137,28 @@ def body_centres(a: np.ndarray, ranges: list[tuple[int, int]]) -> dict[str, floa
     return out
 
 
+def part_times(case_dir: Path) -> dict[int, float]:
+    """Each PART file's time: as sph.out (SPHysics's standard output) prints it after the
+    file's name, and, for the files it does not name (a run restarted from its last PART
+    file, i_restartRun = 1, whose output went elsewhere), the time SPHysics writes to its DT
+    file at each output, whose k-th row is PART_k's (checked against sph.out where both
+    have it)."""
+    times: dict[int, float] = {}
+    log = case_dir / "sph.out"
+    if log.exists():
+        times = {int(m.group(1)): float(m.group(2)) for m in re.finditer(
+            r"PART_(\d+)\s+In poute_2D, itime =\s+\d+\s+time, dt\s+(\S+)", log.read_text())}
+    dt_file = case_dir / "DT"
+    if dt_file.exists():
+        rows = [ln.split() for ln in dt_file.read_text().splitlines()[1:] if ln.strip()]
+        for k, row in enumerate(rows, start=1):
+            t = float(row[0])
+            if k in times and abs(times[k] - t) > 1e-6:
+                raise SystemExit(f"{dt_file}: row {k} gives t = {t}, sph.out gives PART_{k:04d} at {times[k]}")
+            times.setdefault(k, t)
+    return times
+
+
 def read_sphysics_run(case_dir: Path, case: int) -> tuple[np.ndarray, dict[str, np.ndarray], int]:
     """Times and figures of a SPHysics 2D run, with its number of fluid particles. The
     boundary particles (walls, then moving ones: paddle, gate, floating bodies) come first in
@@ -134,9 +170,7 @@ def read_sphysics_run(case_dir: Path, case: int) -> tuple[np.ndarray, dict[str, 
     if not m:
         raise SystemExit(f"{case_dir}: Case{case}.out does not give nb (the generator's output)")
     nb = int(m.group(1))
-    text = (case_dir / "sph.out").read_text()
-    times = {int(m.group(1)): float(m.group(2)) for m in re.finditer(
-        r"PART_(\d+)\s+In poute_2D, itime =\s+\d+\s+time, dt\s+(\S+)", text)}
+    times = part_times(case_dir)
     parts = sorted(case_dir.glob("PART_*"), key=lambda p: int(p.name.split("_")[1]))
     ranges = floating_body_ranges(case_dir, nb) if (case_dir / "Floating_Bodies.txt").exists() else []
 
@@ -261,7 +295,8 @@ def compare(case: int, factors: list[float]) -> None:
     print(f"wrote {table} and {png}")
 
 
-def paddle_signal(source: Path, out: Path, t_max: float | None = None) -> None:
+def paddle_signal(source: Path, out: Path, t_max: float | None = None, second_only: bool = False,
+                  x_shift: float = 0.0) -> None:
     data = np.loadtxt(source)
     t = data[:, 0]
     split = int(np.argmax(np.diff(t) <= 0)) + 1          # where the second record starts
@@ -272,13 +307,25 @@ def paddle_signal(source: Path, out: Path, t_max: float | None = None) -> None:
     dxdt = np.gradient(second[:, 1], t2)
     if np.max(np.abs(dxdt - second[:, 2])) > 1e-3:
         raise SystemExit(f"{source}: the second record's U is not its dX/dt at 0.001 s spacing")
-    keep = first[:, 0] <= 0.4 + 1e-9
-    rows = np.vstack([first[keep, :2], np.column_stack([t2, second[:, 1]])])
+    if second_only:
+        # the second record from t = 0: the paddle held at its first X until 0.402 s
+        rows = np.vstack([[0.0, second[0, 1]], np.column_stack([t2, second[:, 1]])])
+        what = ("its second record (every 0.001 s, times printed to two decimals there) at its true times "
+                "0.402 + 0.001 k s, held at its first X from t = 0 (SPHysics runs its first record, a different "
+                "slower motion, up to 0.40 s and then jumps 6.4 mm in 2 ms to the second)")
+    else:
+        keep = first[:, 0] <= 0.4 + 1e-9
+        rows = np.vstack([first[keep, :2], np.column_stack([t2, second[:, 1]])])
+        what = ("its first record (every 0.05 s) to 0.40 s, then its second (every 0.001 s, times printed to "
+                "two decimals there) at its true times 0.402 + 0.001 k s")
+    rows[:, 1] += x_shift
+    if x_shift:
+        what += f", every X shifted by {x_shift:+.6g} m"
     if t_max is not None:
         rows = rows[rows[:, 0] <= t_max + 1e-9]
     header = (f"SPHysics 2D v2.2 case 7's prescribed piston motion, from {source.name} by python -m "
-              "benchmarks.sphysics_cases paddle-signal: its first record (every 0.05 s) to 0.40 s, then its "
-              "second (every 0.001 s, times printed to two decimals there) at its true times 0.402 + 0.001 k s. "
+              f"benchmarks.sphysics_cases paddle-signal{' --second-only' if second_only else ''}"
+              f"{f' --x-shift {x_shift:g}' if x_shift else ''}: {what}. "
               "Columns: t [s], X [m] (the piston's position; SPHysics starts it at the first X)")
     np.savetxt(out, rows, delimiter=",", fmt="%.6g", header=header)
     print(f"wrote {out}: {len(rows)} rows, t = 0..{rows[-1, 0]:g} s, X = {rows[:, 1].min():.4f}..{rows[:, 1].max():.4f} m")
@@ -299,9 +346,12 @@ def main() -> None:
     g.add_argument("source", type=Path)
     g.add_argument("-o", "--output", type=Path, required=True)
     g.add_argument("--t-max", type=float, help="keep the rows up to this time [s]")
+    g.add_argument("--second-only", action="store_true",
+                   help="the second record from t = 0, without SPHysics's switch from the first at 0.4 s")
+    g.add_argument("--x-shift", type=float, default=0.0, help="add this to every X [m]")
     args = ap.parse_args()
     if args.what == "paddle-signal":
-        paddle_signal(args.source, args.output, args.t_max)
+        paddle_signal(args.source, args.output, args.t_max, args.second_only, args.x_shift)
     elif args.what == "extract":
         extract(args.case_dir, args.case, args.wall_seconds, args.cpu_seconds)
     else:

@@ -4,7 +4,8 @@ committed reference files (tests/reference/sphysics_caseN.csv, written by
 them. Shared by tests/test_sphysics_cases.py and benchmarks/sphysics_cases.py.
 
 Every figure is read the same way from either code's fluid particles (x, z) at one output
-time, so the two are compared like for like. A surface record (cases 3 and 4) is the top
+time, so the two are compared like for like. A surface record (cases 3, 4, 6 and 7, and case
+7's run-up, the highest water on the trapezoid) is the top
 particle within one spacing of the gauge, its z plus half that spacing (the surface that
 particle stands for), so that runs at different spacings compare without the lattice's
 offset or gaps in the window; the reference files store the top particle's z as read within
@@ -57,14 +58,14 @@ def case3_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dic
 
 # SPHysics's coordinates of our particles (x + dx, z + dz), where the cases' frames differ:
 # case 3's paddle mean line is at x = 0.13 m there and its wall rows sit on the faces
-# (cases/sphysics/case3.toml, "Frames")
-FRAME_SHIFT = {3: (0.135, 0.005), 4: (0.025, 0.025)}
+# (cases/sphysics/case3.toml, "Frames"); case 7's beach and trapezoid are placed in its x frame
+FRAME_SHIFT = {3: (0.135, 0.005), 4: (0.025, 0.025), 7: (0.0, 0.01)}
 # the spacing of SPHysics's runs behind the references with surface records
-SPHYSICS_DX = {3: 0.01, 4: 0.05, 6: 0.01}
+SPHYSICS_DX = {3: 0.01, 4: 0.05, 6: 0.01, 7: 0.02}
 
 
 def _surface_offset(case: int, name: str, dx: float) -> float:
-    return 0.5 * dx if case in SPHYSICS_DX and name.startswith("surface_") else 0.0
+    return 0.5 * dx if case in SPHYSICS_DX and name.startswith(("surface_", "runup_")) else 0.0
 
 CASE4_GAUGES = (1.5, 3.0, 4.5, 6.0)   # m: the flat bed, the slope's foot, and down the slope
 CASE4_HALF = 0.05                      # m (case 4): its spacing, as GAUGE_HALF is case 2's and 3's
@@ -93,13 +94,31 @@ def case6_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dic
     return out
 
 
+CASE7_GAUGES = (1.0, 4.0, 7.0, 9.0, 9.7)   # m (SPHysics's frame): the flat bed (to 1.48 m), up the
+                                           # beach, and on the trapezoid's seaward face (9.605-10.065 m)
+CASE7_FACE = 9.605                         # m: the trapezoid's seaward toe
+
+
+def case7_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dict[str, float]:
+    """The surface at CASE7_GAUGES as case 3's, and the run-up: the highest water at or
+    beyond the trapezoid's toe (on its face, over its crest and behind it)."""
+    out = {}
+    for xg in CASE7_GAUGES:
+        near = np.abs(x - xg) <= half
+        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
+    on = x >= CASE7_FACE
+    out["runup_z"] = float(z[on].max()) if on.any() else float("nan")
+    return out
+
+
 FIGURES: dict[int, Callable[[np.ndarray, np.ndarray], dict[str, float]]] = {
-    1: case1_figures, 2: case2_figures, 3: case3_figures, 4: case4_figures, 6: case6_figures}
+    1: case1_figures, 2: case2_figures, 3: case3_figures, 4: case4_figures, 6: case6_figures,
+    7: case7_figures}
 UNITS = "m"
 # the comparison's end: case 1, the front reaches the right wall (x = 4 m) at about 0.68 s
 # in both codes, and after the impact the front is the wall (and a few particles past it);
 # case 2, the whole run (the bore is at x = 1.7 m when it ends)
-COMPARED_UNTIL = {1: 0.66, 2: 1.2, 3: 5.0, 4: 3.0, 6: 7.0}
+COMPARED_UNTIL = {1: 0.66, 2: 1.2, 3: 5.0, 4: 3.0, 6: 7.0, 7: 12.0}
 
 
 def read_reference(case: int) -> tuple[np.ndarray, dict[str, np.ndarray], dict]:

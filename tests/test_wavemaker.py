@@ -169,6 +169,47 @@ def test_beach_geometry(model):
         n = b[on_beach & (b[:, L.BNZ] > 0.9) & (b[:, L.BNZ] < 0.999), :]
         assert len(n) > 0.5 * (3.0 - toe) / (0.5 * case.resolution.dx)
         np.testing.assert_allclose(n[:, L.BNX] / n[:, L.BNZ], -s, rtol=1e-12)
+        # one wall row under the water: no floor (or right-wall foot) left buried under the
+        # beach's row, and no floor particle doubling the beach's first at the toe (each
+        # repelled the water a second time: a 1 m/s jet at SPHysics's case 7 before session 20)
+        walls = b[scene.boundary_kind != L.KIND_GHOST]
+        bed = s * np.maximum(walls[:, L.BX] - toe, 0)
+        assert np.all(walls[:, L.BZ] >= bed - 0.5 * dx * math.hypot(1, s) * (1 + 1e-9))   # dx/2 normal to it
+        d = np.hypot(walls[:, None, L.BX] - walls[None, :, L.BX], walls[:, None, L.BZ] - walls[None, :, L.BZ])
+        np.fill_diagonal(d, np.inf)
+        assert d.min() >= 0.45 * dx
+
+
+@pytest.mark.parametrize("kind", ["piston", "flap"])
+def test_repulsive_paddle_reaches_the_floor(kind):
+    # the paddle's chain ends one spacing above the floor's row, as a fixed corner does: a
+    # chain a row shorter left a slot of two spacings under the paddle (water ran out under it and off
+    # the floor behind, SPHysics's case 7 at dx = 0.04 m, before session 20)
+    raw = flume(type=kind)
+    raw["boundary"] = {"model": "repulsive", "pressure_ghosts": False, "spacing": 1.0}   # SPHysics's
+    case = case_from_dict(raw)
+    scene = build_scene(case)
+    b, k = scene.boundary, scene.boundary_kind
+    paddle_bottom = b[k == L.KIND_PADDLE, L.BZ].min()
+    floor = b[(k == L.KIND_WALL) & (b[:, L.BX] < 0.5), L.BZ].max()
+    dx = case.resolution.dx
+    assert floor == pytest.approx(-0.5 * dx)
+    assert paddle_bottom - floor <= 1.05 * dx
+
+
+def test_displaced_piston_start_off_the_lattice_warns(tmp_path):
+    # a piston starting at X(0) keeps the water dx/2 from its face only when the face lies
+    # on the lattice (faces at k dx here); off it the validator says so and by how much to shift
+    dx = 0.025
+    (tmp_path / "off.csv").write_text("0,0.0375\n1,0.05\n")   # 1.5 dx: the worst, a dx/2 slot
+    case = case_from_dict(flume(ramp_periods=0.0, signal=str(tmp_path / "off.csv")))
+    msg = [w for w in case.warnings if w.startswith("wavemaker: the piston starts")]
+    assert len(msg) == 1 and "0.0125 m further" in msg[0] and "-0.0125 m" in msg[0]
+    (tmp_path / "on.csv").write_text("0,0.05\n1,0.0625\n")    # 2 dx: on the lattice
+    case = case_from_dict(flume(ramp_periods=0.0, signal=str(tmp_path / "on.csv")))
+    assert not [w for w in case.warnings if w.startswith("wavemaker: the piston starts")]
+    x = build_scene(case).fluid[:, L.FX]
+    assert x.min() == pytest.approx(0.05 + 0.5 * dx, abs=1e-12)
 
 
 def test_beach_must_reach_above_still_water():

@@ -399,6 +399,27 @@ class Case:
         """(t, X) of the paddle's signal (wavemaker.signal), read and checked."""
         return self._read_table(self.wavemaker.signal, "wavemaker.signal", "t, X")
 
+    def _check_paddle_start_on_lattice(self) -> None:
+        """A piston that starts displaced (X(0) != 0) keeps the water dx/2 from its face only
+        when the face lies on the water's lattice; otherwise the scene leaves a slot of up to
+        dx more, into which the water runs (0.4 m/s in SPHysics's case 7 at X(0) = 0.137 m,
+        dx = 0.02 m, against 0.002 m/s with the face on the lattice)."""
+        dx = self.resolution.dx
+        x0 = float(self.paddle_signal()[1][0]) if self.wavemaker.signal is not None else 0.5 * self.paddle_stroke
+        for i, b in enumerate(self.water):
+            if not b.x <= x0 < b.x + b.width:
+                continue
+            first = b.x + (math.ceil((x0 - b.x) / dx - 1e-9) + 0.5) * dx   # the first column kept
+            gap = first - x0 - 0.5 * dx
+            if gap > 0.05 * dx:
+                r = (x0 - b.x) % dx
+                shift = -r if r <= 0.5 * dx else dx - r
+                self.warnings.append(
+                    f"wavemaker: the piston starts at X(0) = {x0:.6g} m, off water[{i}]'s lattice (faces at "
+                    f"x = {b.x:g} + k dx, dx = {dx:g} m); the water starts {gap:.3g} m further from the face than "
+                    "the dx/2 it keeps from a wall, and runs into that slot at the start. Shift the motion (or "
+                    f"the block) by {shift:+.4g} m to put the face on the lattice")
+
     @property
     def paddle_starts_displaced(self) -> bool:
         """The paddle stands away from its rest position at t = 0 (full-stroke start, or a
@@ -817,6 +838,8 @@ class Case:
         if wm.signal is not None and S / 2 > 0.25 * self.tank.length:
             raise CaseError(f"wavemaker.signal: the paddle moves {S / 2:.4g} m from its rest position, more than "
                             f"a quarter of tank.length")
+        if wm.type == "piston" and self.paddle_starts_displaced:
+            self._check_paddle_start_on_lattice()
         if wm.signal is None and wm.type == "piston" and S / 2 > min(0.25 * self.tank.length, 0.5 * depth):
             raise CaseError(f"wavemaker.stroke: S = {S:.4g} m is more than the flume allows (S/2 must stay "
                             f"below a quarter of tank.length and half the depth)")
