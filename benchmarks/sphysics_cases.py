@@ -13,7 +13,8 @@
     python -m benchmarks.sphysics_cases compare [--case N] [--dx-factor 1 0.5]
         Run cases/sphysics/caseN.toml (at its dx, and at dx times each factor), print our
         figures beside SPHysics's at each of its output times, the RMS differences and both
-        wall times; writes benchmarks/tables/sphysics_caseN.csv and .png (overlay). Runs
+        wall times (a piston that starts displaced is shifted onto each spacing's lattice:
+        wavemaker.signal_offset, printed); writes benchmarks/tables/sphysics_caseN.csv and .png (overlay). Runs
         already in benchmarks/out/sphysics are read back.
 
     python -m benchmarks.sphysics_cases paddle-signal FocusWavePaddle.dat -o OUT.csv
@@ -239,7 +240,14 @@ def compare(case: int, factors: list[float]) -> None:
         if not out.exists():
             # a body two spacings wide (case 2's gate) stays two spacings wide on a coarser lattice
             widths = [f"body[{i}].width={b.width * factor}" for i, b in enumerate(base.bodies) if factor > 1]
-            run_case(load_case(path, [f"resolution.dx={dx}", "output.progress=false", *widths]), out, progress=False)
+            sets = [f"resolution.dx={dx}", "output.progress=false", *widths]
+            # a piston that starts displaced (case 7) has its face put on this spacing's lattice,
+            # as the case file puts it on its own (the validator's shift)
+            slot = load_case(path, sets).piston_start_slot()
+            if slot is not None and slot[1] > 1e-9 * dx:
+                sets.append(f"wavemaker.signal_offset={base.wavemaker.signal_offset + slot[2]:.9g}")
+                print(f"dx = {dx:g} m: the paddle's motion shifted by {slot[2]:+.4g} m onto the lattice")
+            run_case(load_case(path, sets), out, progress=False)
         with h5py.File(out, "r") as f:
             wall, n_fluid = float(f.attrs["wall_seconds"]), int(f.attrs["n_fluid"])
             commit = f.attrs.get("source_commit", "")

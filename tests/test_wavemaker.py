@@ -205,6 +205,12 @@ def test_displaced_piston_start_off_the_lattice_warns(tmp_path):
     case = case_from_dict(flume(ramp_periods=0.0, signal=str(tmp_path / "off.csv")))
     msg = [w for w in case.warnings if w.startswith("wavemaker: the piston starts")]
     assert len(msg) == 1 and "0.0125 m further" in msg[0] and "-0.0125 m" in msg[0]
+    # the shift it names, as wavemaker.signal_offset, puts the face on the lattice: X + offset
+    shifted = case_from_dict(flume(ramp_periods=0.0, signal=str(tmp_path / "off.csv"), signal_offset=-0.0125))
+    assert not [w for w in shifted.warnings if w.startswith("wavemaker: the piston starts")]
+    np.testing.assert_allclose(shifted.paddle_signal()[1], [0.025, 0.0375], rtol=0, atol=1e-15)
+    with pytest.raises(CaseError, match=r"wavemaker\.signal_offset: 0\.01 m shifts wavemaker\.signal"):
+        case_from_dict(flume(signal_offset=0.01))
     (tmp_path / "on.csv").write_text("0,0.05\n1,0.0625\n")    # 2 dx: on the lattice
     case = case_from_dict(flume(ramp_periods=0.0, signal=str(tmp_path / "on.csv")))
     assert not [w for w in case.warnings if w.startswith("wavemaker: the piston starts")]

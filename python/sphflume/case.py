@@ -236,6 +236,9 @@ class Wavemaker:
                                "group, SPHysics's prescribed-motion piston); height and period then only name "
                                "the nominal wave for the checks and the analysis; X(0) != 0 starts the paddle "
                                "there with the water filled in front", optional=True)
+    signal_offset: float = _spec(0.0, float, "added to every X of wavemaker.signal [m]: e.g. to put a "
+                                 "displaced start on the particle lattice (the validator says by how much)",
+                                 ge=-1.0, le=1.0)
     hinge_below_bed: float = _spec(0.0, float, "flap_offset: hinge depth l below the bed [m]", ge=0.0)
     absorbing: bool = _spec(False, bool, "active absorption: the paddle also cancels the waves coming back "
                             "to it, from the surface it measures 2h in front of its face (first order, tuned to "
@@ -396,29 +399,42 @@ class Case:
         return data.T
 
     def paddle_signal(self):
-        """(t, X) of the paddle's signal (wavemaker.signal), read and checked."""
-        return self._read_table(self.wavemaker.signal, "wavemaker.signal", "t, X")
+        """(t, X) of the paddle's signal (wavemaker.signal, plus wavemaker.signal_offset), read and
+        checked."""
+        t, x = self._read_table(self.wavemaker.signal, "wavemaker.signal", "t, X")
+        return t, x + self.wavemaker.signal_offset
+
+    def piston_start_slot(self) -> tuple[int, float, float] | None:
+        """For a piston that starts displaced, inside a water block: (the block, the slot the
+        scene leaves between the water and dx/2 from the face [m], the shift of the motion that
+        puts the face on that block's lattice [m]); None otherwise."""
+        if self.wavemaker.type != "piston" or not self.paddle_starts_displaced:
+            return None
+        dx = self.resolution.dx
+        x0 = float(self.paddle_signal()[1][0]) if self.wavemaker.signal is not None else 0.5 * self.paddle_stroke
+        for i, b in enumerate(self.water):
+            if b.x <= x0 < b.x + b.width:
+                gap = (math.ceil((x0 - b.x) / dx - 1e-9)) * dx - (x0 - b.x)   # first column kept, less dx/2
+                r = (x0 - b.x) % dx
+                return i, gap, (-r if r <= 0.5 * dx else dx - r)
+        return None
 
     def _check_paddle_start_on_lattice(self) -> None:
         """A piston that starts displaced (X(0) != 0) keeps the water dx/2 from its face only
         when the face lies on the water's lattice; otherwise the scene leaves a slot of up to
         dx more, into which the water runs (0.4 m/s in SPHysics's case 7 at X(0) = 0.137 m,
         dx = 0.02 m, against 0.002 m/s with the face on the lattice)."""
-        dx = self.resolution.dx
+        slot = self.piston_start_slot()
+        if slot is None or slot[1] <= 0.05 * self.resolution.dx:
+            return
+        i, gap, shift = slot
         x0 = float(self.paddle_signal()[1][0]) if self.wavemaker.signal is not None else 0.5 * self.paddle_stroke
-        for i, b in enumerate(self.water):
-            if not b.x <= x0 < b.x + b.width:
-                continue
-            first = b.x + (math.ceil((x0 - b.x) / dx - 1e-9) + 0.5) * dx   # the first column kept
-            gap = first - x0 - 0.5 * dx
-            if gap > 0.05 * dx:
-                r = (x0 - b.x) % dx
-                shift = -r if r <= 0.5 * dx else dx - r
-                self.warnings.append(
-                    f"wavemaker: the piston starts at X(0) = {x0:.6g} m, off water[{i}]'s lattice (faces at "
-                    f"x = {b.x:g} + k dx, dx = {dx:g} m); the water starts {gap:.3g} m further from the face than "
-                    "the dx/2 it keeps from a wall, and runs into that slot at the start. Shift the motion (or "
-                    f"the block) by {shift:+.4g} m to put the face on the lattice")
+        b, dx = self.water[i], self.resolution.dx
+        self.warnings.append(
+            f"wavemaker: the piston starts at X(0) = {x0:.6g} m, off water[{i}]'s lattice (faces at "
+            f"x = {b.x:g} + k dx, dx = {dx:g} m); the water starts {gap:.3g} m further from the face than "
+            "the dx/2 it keeps from a wall, and runs into that slot at the start. Shift the motion "
+            f"(wavemaker.signal_offset, or the block) by {shift:+.4g} m to put the face on the lattice")
 
     @property
     def paddle_starts_displaced(self) -> bool:
@@ -838,8 +854,10 @@ class Case:
         if wm.signal is not None and S / 2 > 0.25 * self.tank.length:
             raise CaseError(f"wavemaker.signal: the paddle moves {S / 2:.4g} m from its rest position, more than "
                             f"a quarter of tank.length")
-        if wm.type == "piston" and self.paddle_starts_displaced:
-            self._check_paddle_start_on_lattice()
+        if wm.signal is None and wm.signal_offset != 0.0:
+            raise CaseError(f"wavemaker.signal_offset: {wm.signal_offset:g} m shifts wavemaker.signal, "
+                            "which is not given")
+        self._check_paddle_start_on_lattice()
         if wm.signal is None and wm.type == "piston" and S / 2 > min(0.25 * self.tank.length, 0.5 * depth):
             raise CaseError(f"wavemaker.stroke: S = {S:.4g} m is more than the flume allows (S/2 must stay "
                             f"below a quarter of tank.length and half the depth)")
