@@ -422,7 +422,7 @@ class Case:
     def _check_paddle_start_on_lattice(self) -> None:
         """A piston that starts displaced (X(0) != 0) keeps the water dx/2 from its face only
         when the face lies on the water's lattice; otherwise the scene leaves a slot of up to
-        dx more, into which the water runs (0.4 m/s in SPHysics's case 7 at X(0) = 0.137 m,
+        dx more, into which the water runs (0.4 m/s in SPHysics's case 7 at X(0) = 0.129 m,
         dx = 0.02 m, against 0.002 m/s with the face on the lattice)."""
         slot = self.piston_start_slot()
         if slot is None or slot[1] <= 0.05 * self.resolution.dx:
