@@ -267,7 +267,7 @@ def compare(case: int, factors: list[float]) -> None:
     fig.savefig(png, dpi=110)
     sph_time = (f"wall {meta['wall_seconds']:.0f} s" if meta["wall_seconds"] else
                 f"CPU {meta['cpu_seconds']:.0f} s" if meta["cpu_seconds"] else "time not recorded")
-    print(f"SPHysics 2D case {case}: SPHysics {sph_time} for its whole run (one core)")
+    print(f"SPHysics 2D case {case}: SPHysics {sph_time} (one core; what it covers: the reference's header)")
     print(f"differences from SPHysics at its outputs up to t = {COMPARED_UNTIL[case]} s (ours interpolated), "
           "RMS / max [m]:")
     print("| dx [m] | fluid particles | outputs | " + " | ".join(names) + f" | our wall [s] (t_end {base.time.t_end:g} s) |")
@@ -292,7 +292,7 @@ def compare(case: int, factors: list[float]) -> None:
     with open(table, "w") as fh:
         fh.write(f"# python -m benchmarks.sphysics_cases compare --case {case} --dx-factor "
                  f"{' '.join(f'{x:g}' for x in factors)}: cases/sphysics/case{case}.toml against "
-                 f"tests/reference/sphysics_case{case}.csv (SPHysics {sph_time} for its run), "
+                 f"tests/reference/sphysics_case{case}.csv (SPHysics {sph_time}: its header says for what), "
                  f"RMS / max differences [m] at its outputs up to t = {COMPARED_UNTIL[case]} s\n")
         fh.write(",".join(["dx_m", "n_fluid", "outputs"] + [f"{k}_{w}_m" for k in names for w in ("rms", "max")]
                           + ["our_wall_s", "t_end_s", "source_commit"]) + "\n")

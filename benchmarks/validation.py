@@ -1,7 +1,7 @@
 """The long validation runs: the tests marked `validation` (a minute or more each on a
 2-core machine), which the timed suite (`./quickstart.sh test`, CI) leaves out to stay
 within its ten minutes. They are ordinary pytest tests with stated tolerances; this runs
-them (about 10 minutes on a 2-core machine) and prints the slowest:
+them (about 20 minutes on a 2-core machine) and prints the slowest:
 
     python -m benchmarks.validation            # all of them
     python -m benchmarks.validation -k flume   # extra arguments go to pytest
@@ -9,7 +9,8 @@ them (about 10 minutes on a 2-core machine) and prints the slowest:
 What they are: the dam break's front at a/100 against the committed a/200 history and
 the experiment, generated waves one wavelength out (piston and flap), the absorbing
 paddle against a reflecting wall, a box floating between Monaghan-Kos walls at dx = 0.01
-(a strict xfail), and SPHysics's case 2 at its own resolution."""
+(a strict xfail), SPHysics's case 2 at its own resolution and its case 7 (the focused
+group onto a trapezoid, 12 s) at 1.25 times its spacing."""
 from __future__ import annotations
 
 import sys

@@ -2,7 +2,7 @@
 run of the same input (issue 19). The references are SPHysics's numbers
 (tests/reference/sphysics_caseN.csv, how they were made in each header); the case files
 (cases/sphysics/caseN.toml) translate the inputs field by field and list what differs.
-Cases 1 to 4 so far (6 has a reference but no case file yet; 7 neither).
+Cases 1 to 4 and 7 (6 has a reference but no case file yet: it needs contact between bodies).
 
 Case 1, dam break in a box (column 1 x 2 m, box 4 x 4 m, its resolution: 4,418 fluid
 particles here, 4,322 there): the front and the column's height at the left wall at
@@ -133,18 +133,20 @@ def test_case2_at_sphysics_resolution(case2_runs, figure):
 # input at dx = 0.01 m; 826 fluid particles here at dx = 0.02 m, 3,645 there at 0.01 m): the
 # surface at x = 0.5, 1, 1.5, 2 and 2.5 m (SPHysics's frame) at its outputs over the whole
 # 5 s, three waves. Run here at twice SPHysics's spacing (the suite's budget: ~40 s).
-# Tolerance, code to code, from our own convergence and not from SPHysics: our RMS change
-# from 2 dx to dx is 0.008-0.013 m at the five gauges (python -m benchmarks.sphysics_cases
-# compare --case 3 --dx-factor 2 1, one thread, benchmarks/RESULTS.md session 18); for a
-# first-order method the error at 2 dx is about twice that change (Richardson), so bound
-# 2 x 0.0133 = 0.027 m. Measured at 2 dx: 0.013-0.019 m; at dx: 0.009-0.012 m. The surface
-# is the top particle within one spacing of the gauge plus half a spacing, read the same way
-# from both codes' particles (tests/sphysics_reference.py).
+# Tolerance, code to code, from our own convergence and not from SPHysics: for each gauge
+# twice our RMS change from 2 dx to dx (the Richardson estimate of our error at 2 dx, first
+# order; per gauge since session 20, as cases 2 and 4): 0.0067 / 0.0120 / 0.0160 / 0.0172 /
+# 0.0136 m (python -m benchmarks.sphysics_cases compare --case 3 --dx-factor 2 1, one thread,
+# benchmarks/RESULTS.md session 20, after the repulsive paddle and beach fixes). Measured at
+# 2 dx: 0.0094 / 0.0124 / 0.0184 / 0.0213 / 0.0175 m; at dx: 0.0081 / 0.0059 / 0.0102 / 0.0092 /
+# 0.0091 m. The surface is the top particle within one spacing of the gauge plus half a
+# spacing, read the same way from both codes' particles (tests/sphysics_reference.py).
 # Phase: the paddle starts at full stroke as SPHysics's does; over the flat bed and at the
 # beach's toe (0.5 and 1 m: no shoaling or breaking yet) the records' best lag is within
 # one output interval (0.05 s; measured 0.00 s at 2 dx and at dx). A paddle started at rest
 # instead would lag by a quarter period, 0.35 s.
-CASE3_BOUND = 0.027  # m, RMS, see above
+CASE3_BOUND = {"surface_0.5": 2 * 0.0067, "surface_1": 2 * 0.0120, "surface_1.5": 2 * 0.0160,
+               "surface_2": 2 * 0.0172, "surface_2.5": 2 * 0.0136}   # m, RMS, see above
 CASE3_LAG = 0.05     # s
 
 
@@ -159,7 +161,8 @@ def case3_run(tmp_path_factory):
 def test_case3_against_sphysics(case3_run, figure):
     d = differences(3, case3_run)[figure]
     assert d["n"] >= 95
-    assert d["rms"] <= CASE3_BOUND, f"case 3 {figure}: RMS difference {d['rms']:.4f} m (bound {CASE3_BOUND} m)"
+    bound = CASE3_BOUND[figure]
+    assert d["rms"] <= bound, f"case 3 {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
 
 
 @pytest.mark.slow
@@ -224,3 +227,71 @@ def test_case4_wedge_follows_the_measured_path(case4_run):
     assert t[-1] == pytest.approx(3.0)
     np.testing.assert_allclose(x, 8.43 + np.interp(t, data[:, 0], data[:, 1]), rtol=0, atol=1e-9)
     np.testing.assert_allclose(z, 3.08 + np.interp(t, data[:, 0], data[:, 2]), rtol=0, atol=1e-9)
+
+
+# Case 7, a focused wave group from a piston with prescribed motion running up a 1:20 beach onto
+# a trapezoid (7,520 fluid particles here at SPHysics's dx = 0.02 m, 7,851 there): the surface at
+# x = 1, 4, 7, 9 and 9.7 m (the last on the trapezoid's face) and the run-up on the trapezoid, at
+# its outputs (every 0.04 s) over the whole 12 s. Our numerics differ from its input where ours
+# could not run it (cases/sphysics/case7.toml, "What differs and why": delta-SPH and artificial
+# viscosity at the standard 0.1 and the engine's 0.01 in place of its Riemann solver, pressure
+# ghosts, its paddle's second record from t = 0, on our lattice), each chosen from still water
+# and stability (python -m benchmarks.case7_numerics), not from this comparison.
+# A long validation run (python -m benchmarks.validation: ~12 min on one thread) at 1.25 x
+# SPHysics's spacing, dx = 0.025 m (the coarsest at which 0.5 m is a whole number of rows and
+# the paddle's face can be put on the lattice; at 2 dx the block would be filled to 0.48 m).
+# Tolerance, code to code, from our own convergence: for each figure five times our RMS change
+# from 1.25 dx to dx (the Richardson estimate of our error at 1.25 dx for a first-order method:
+# r / (r - 1) = 5 at r = 1.25), CASE7_CHANGE (python -m benchmarks.sphysics_cases compare
+# --case 7 --dx-factor 1.25 1, benchmarks/RESULTS.md session 20): 0.0020 / 0.0058 / 0.0077 /
+# 0.0067 / 0.0068 m at the five gauges, 0.0086 m for the run-up. Measured at 1.25 dx: 0.0127 /
+# 0.0113 / 0.0133 / 0.0115 / 0.0128 / 0.0190 m; at dx 0.0127 / 0.0115 / 0.0123 / 0.0122 / 0.0125
+# / 0.0210 m. At x = 1 m the criterion is not met (strict xfail): the difference there is the
+# paddles' (SPHysics's first 0.4 s of its first record and its 6.4 mm jump to the second, and
+# its stepped motion), which our convergence does not measure; up the beach SPHysics's jump
+# shows as a 1-2 cm precursor ahead of the group, within the bounds.
+CASE7_FIGURES = ["surface_1", "surface_4", "surface_7", "surface_9", "surface_9.7", "runup_z"]
+CASE7_CHANGE = {"surface_1": 0.0020, "surface_4": 0.0058, "surface_7": 0.0077, "surface_9": 0.0067,
+                "surface_9.7": 0.0068, "runup_z": 0.0086}   # m, RMS
+CASE7_LAG = 0.04    # s: one output interval
+
+
+@pytest.fixture(scope="module")
+def case7_coarse(tmp_path_factory):
+    case = load_case(ROOT / "cases" / "sphysics" / "case7.toml",
+                     ["resolution.dx=0.025", "wavemaker.signal_offset=0.01", "output.progress=false"])
+    assert not [w for w in case.warnings if w.startswith("wavemaker: the piston starts")]
+    return run_case(case, tmp_path_factory.mktemp("sphysics7") / "case7.h5", progress=False).path
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("figure", [
+    pytest.param("surface_1", marks=pytest.mark.xfail(
+        strict=True, reason="case 7 at x = 1 m: RMS difference 0.0127 m at 1.25 dx, bound 0.0100 m (5 x our "
+                            "change 0.0020 m); the paddles' motions differ there (the case file's header)")),
+    *CASE7_FIGURES[1:]])
+def test_case7_against_sphysics(case7_coarse, figure):
+    d = differences(7, case7_coarse)[figure]
+    bound = 5 * CASE7_CHANGE[figure]
+    assert d["n"] >= 250
+    assert d["rms"] <= bound, f"case 7 at 1.25 dx, {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("figure", ["surface_4", "surface_7"])
+def test_case7_group_in_phase_with_sphysics(case7_coarse, figure):
+    # the group's arrival up the beach, before it breaks: the best lag within one output
+    # interval (our paddle's 3.2 mm shift is 1.4 ms of travel; SPHysics's stepped paddle, which
+    # holds still for each 0.01 s of its record and then jumps, is within 0.01 s of it)
+    from sphysics_reference import our_figures, read_reference
+    t_ref, ref, _ = read_reference(7)
+    t, ours = our_figures(7, case7_coarse)
+    v = ref[figure] - np.nanmean(ref[figure])
+    ok = np.isfinite(v)
+    lags = np.arange(-0.5, 0.5001, 0.01)
+    corr = []
+    for lag in lags:
+        w = np.interp(t_ref[ok] + lag, t, ours[figure])
+        corr.append(np.sum((w - w.mean()) * v[ok]))
+    best = float(lags[int(np.argmax(corr))])
+    assert abs(best) <= CASE7_LAG + 1e-9, f"case 7 {figure}: ours lags SPHysics's by {best:.2f} s"
