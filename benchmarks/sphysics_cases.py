@@ -241,7 +241,8 @@ def compare(case: int, factors: list[float]) -> None:
         out = OUT / f"case{case}_dx{dx:.5g}.h5"
         if not out.exists():
             # a body two spacings wide (case 2's gate) stays two spacings wide on a coarser lattice
-            widths = [f"body[{i}].width={b.width * factor}" for i, b in enumerate(base.bodies) if factor > 1]
+            widths = [f"body[{i}].width={b.width * factor}" for i, b in enumerate(base.bodies)
+                      if factor > 1 and b.width <= 2 * base.resolution.dx * (1 + 1e-9)]
             sets = [f"resolution.dx={dx}", "output.progress=false", *widths]
             # a piston that starts displaced (case 7) has its face put on this spacing's lattice,
             # as the case file puts it on its own (the validator's shift)

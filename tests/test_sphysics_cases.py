@@ -186,15 +186,14 @@ def test_case3_waves_in_phase_with_sphysics(case3_run, figure):
 # the surface at x = 1.5, 3, 4.5 and 6 m (SPHysics's frame) over the whole 3 s, the wave the
 # wedge makes running to the left wall. Run here at twice SPHysics's spacing (~2 min on 2 cores).
 # Tolerance, code to code, from our own convergence: for each gauge twice our RMS change from
-# 2 dx to dx (the Richardson estimate of our error at 2 dx, first order): changes 0.0123 /
-# 0.0139 / 0.0264 / 0.0588 m (python -m benchmarks.sphysics_cases compare --case 4
-# --dx-factor 2 1, benchmarks/RESULTS.md session 18; the same on one and two threads).
-# Measured at 2 dx: 0.0248 / 0.0269 / 0.0262 / 0.0684 m. At 1.5 m the criterion is not met:
-# there our surface stays 1-3 cm below SPHysics's at both resolutions (0.0285 m RMS at dx,
-# more than our own change), the start settling more than SPHysics's does (RESULTS): a
-# strict xfail.
-CASE4_BOUND = {"surface_1.5": 2 * 0.0123, "surface_3": 2 * 0.0139, "surface_4.5": 2 * 0.0264,
-               "surface_6": 2 * 0.0588}   # m, RMS
+# 2 dx to dx (the Richardson estimate of our error at 2 dx, first order): changes 0.0170 /
+# 0.0159 / 0.0239 / 0.0556 m (python -m benchmarks.sphysics_cases compare --case 4
+# --dx-factor 2 1, benchmarks/RESULTS.md session 20, after the beach fix: no floor row left
+# under the beach's). Measured at 2 dx: 0.0182 / 0.0316 / 0.0299 / 0.0661 m; at dx: 0.0240 /
+# 0.0245 / 0.0203 / 0.0221 m. (Before the fix the 1.5 m gauge missed its bound at 2 dx, 0.0248
+# m against 0.0246 m, a strict xfail; at dx it was 0.0285 m.)
+CASE4_BOUND = {"surface_1.5": 2 * 0.0170, "surface_3": 2 * 0.0159, "surface_4.5": 2 * 0.0239,
+               "surface_6": 2 * 0.0556}   # m, RMS
 
 
 @pytest.fixture(scope="module")
@@ -204,11 +203,7 @@ def case4_run(tmp_path_factory):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("figure", [
-    pytest.param("surface_1.5", marks=pytest.mark.xfail(
-        strict=True, reason="case 4 at 1.5 m: RMS difference 0.0248 m at 2 dx, bound 0.0246 m; our surface "
-                            "stays 1-3 cm below SPHysics's (0.0285 m at dx)")),
-    "surface_3", "surface_4.5", "surface_6"])
+@pytest.mark.parametrize("figure", ["surface_1.5", "surface_3", "surface_4.5", "surface_6"])
 def test_case4_against_sphysics(case4_run, figure):
     d = differences(4, case4_run)[figure]
     bound = CASE4_BOUND[figure]
