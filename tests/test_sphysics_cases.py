@@ -33,6 +33,22 @@ from sphysics_reference import COMPARED_UNTIL, differences
 BOUND = 0.05      # m, RMS, see the module docstring
 
 
+def best_lag(case: int, run_file, figure: str) -> float:
+    """The lag [s] of our record of `figure` behind SPHysics's that correlates best, in steps
+    of 0.01 s within +-0.5 s (over SPHysics's outputs where it has a value)."""
+    from sphysics_reference import our_figures, read_reference
+    t_ref, ref, _ = read_reference(case)
+    t, ours = our_figures(case, run_file)
+    ok = np.isfinite(ref[figure])
+    v = ref[figure][ok] - ref[figure][ok].mean()
+    lags = np.arange(-0.5, 0.5001, 0.01)
+    corr = []
+    for lag in lags:
+        w = np.interp(t_ref[ok] + lag, t, ours[figure])
+        corr.append(np.sum((w - w.mean()) * v))
+    return float(lags[int(np.argmax(corr))])
+
+
 @pytest.fixture(scope="module")
 def case1_run(tmp_path_factory):
     case = load_case(ROOT / "cases" / "sphysics" / "case1.toml",
@@ -168,16 +184,7 @@ def test_case3_against_sphysics(case3_run, figure):
 @pytest.mark.slow
 @pytest.mark.parametrize("figure", ["surface_0.5", "surface_1"])
 def test_case3_waves_in_phase_with_sphysics(case3_run, figure):
-    from sphysics_reference import our_figures, read_reference
-    t_ref, ref, _ = read_reference(3)
-    t, ours = our_figures(3, case3_run)
-    v = ref[figure] - ref[figure].mean()
-    lags = np.arange(-0.5, 0.5001, 0.01)
-    corr = []
-    for lag in lags:
-        w = np.interp(t_ref + lag, t, ours[figure])
-        corr.append(np.sum((w - w.mean()) * v))
-    best = float(lags[int(np.argmax(corr))])
+    best = best_lag(3, case3_run, figure)
     assert abs(best) <= CASE3_LAG + 1e-9, f"case 3 {figure}: ours lags SPHysics's by {best:.2f} s"
 
 
@@ -278,15 +285,5 @@ def test_case7_group_in_phase_with_sphysics(case7_coarse, figure):
     # the group's arrival up the beach, before it breaks: the best lag within one output
     # interval (our paddle's 3.2 mm shift is 1.4 ms of travel; SPHysics's stepped paddle, which
     # holds still for each 0.01 s of its record and then jumps, is within 0.01 s of it)
-    from sphysics_reference import our_figures, read_reference
-    t_ref, ref, _ = read_reference(7)
-    t, ours = our_figures(7, case7_coarse)
-    v = ref[figure] - np.nanmean(ref[figure])
-    ok = np.isfinite(v)
-    lags = np.arange(-0.5, 0.5001, 0.01)
-    corr = []
-    for lag in lags:
-        w = np.interp(t_ref[ok] + lag, t, ours[figure])
-        corr.append(np.sum((w - w.mean()) * v[ok]))
-    best = float(lags[int(np.argmax(corr))])
+    best = best_lag(7, case7_coarse, figure)
     assert abs(best) <= CASE7_LAG + 1e-9, f"case 7 {figure}: ours lags SPHysics's by {best:.2f} s"
