@@ -410,14 +410,20 @@ class Case:
         puts the face on that block's lattice [m]); None otherwise."""
         if self.wavemaker.type != "piston" or not self.paddle_starts_displaced:
             return None
-        dx = self.resolution.dx
-        x0 = float(self.paddle_signal()[1][0]) if self.wavemaker.signal is not None else 0.5 * self.paddle_stroke
+        dx, x0 = self.resolution.dx, self.piston_start
         for i, b in enumerate(self.water):
             if b.x <= x0 < b.x + b.width:
                 gap = (math.ceil((x0 - b.x) / dx - 1e-9)) * dx - (x0 - b.x)   # first column kept, less dx/2
                 r = (x0 - b.x) % dx
                 return i, gap, (-r if r <= 0.5 * dx else dx - r)
         return None
+
+    @property
+    def piston_start(self) -> float:
+        """A piston's X(0) [m]: its signal's first X, or S/2 at a full-stroke start, else 0."""
+        if self.wavemaker.signal is not None:
+            return float(self.paddle_signal()[1][0])
+        return 0.5 * self.paddle_stroke if self.wavemaker.start == "full_stroke" else 0.0
 
     def _check_paddle_start_on_lattice(self) -> None:
         """A piston that starts displaced (X(0) != 0) keeps the water dx/2 from its face only
@@ -428,10 +434,9 @@ class Case:
         if slot is None or slot[1] <= 0.05 * self.resolution.dx:
             return
         i, gap, shift = slot
-        x0 = float(self.paddle_signal()[1][0]) if self.wavemaker.signal is not None else 0.5 * self.paddle_stroke
         b, dx = self.water[i], self.resolution.dx
         self.warnings.append(
-            f"wavemaker: the piston starts at X(0) = {x0:.6g} m, off water[{i}]'s lattice (faces at "
+            f"wavemaker: the piston starts at X(0) = {self.piston_start:.6g} m, off water[{i}]'s lattice (faces at "
             f"x = {b.x:g} + k dx, dx = {dx:g} m); the water starts {gap:.3g} m further from the face than "
             "the dx/2 it keeps from a wall, and runs into that slot at the start. Shift the motion "
             f"(wavemaker.signal_offset, or the block) by {shift:+.4g} m to put the face on the lattice")

@@ -137,8 +137,7 @@ def tank_repulsive(case: Case) -> tuple[np.ndarray, np.ndarray, float, np.ndarra
     right = np.column_stack([np.full(nz + 1, Lx), np.arange(nz + 1) * dbz])
     if case.wavemaker.type == "none":
         pts = np.vstack([left, floor, right]) - off
-        t = wall_chain(pts)
-        return pts, t, min(dbx, dbz), np.zeros(len(pts), bool)
+        return _off_the_beach(case, pts, wall_chain(pts), min(dbx, dbz), np.zeros(len(pts), bool))
     extra = int(np.ceil(_floor_behind_paddle(case) * case.resolution.dx / dbx))
     floor = np.column_stack([np.arange(-extra, nx) * dbx, np.zeros(nx + extra)])
     fixed = np.vstack([floor, right]) - off
@@ -146,7 +145,22 @@ def tank_repulsive(case: Case) -> tuple[np.ndarray, np.ndarray, float, np.ndarra
     # bed row): a chain stopped a row shorter left a 2 dx slot that the water ran out through
     paddle = left - off
     t = np.vstack([wall_chain(paddle), wall_chain(fixed)])
-    return np.vstack([paddle, fixed]), t, min(dbx, dbz), np.r_[np.ones(len(paddle), bool), np.zeros(len(fixed), bool)]
+    return _off_the_beach(case, np.vstack([paddle, fixed]), t, min(dbx, dbz),
+                          np.r_[np.ones(len(paddle), bool), np.zeros(len(fixed), bool)])
+
+
+def _off_the_beach(case: Case, pts: np.ndarray, t: np.ndarray, db: float, paddle: np.ndarray):
+    """The tank's chain without what a beach covers: its own row is the wall there, and the
+    floor (and the foot of the right wall) under it would repel the water twice within h of
+    the toe (a 1 m/s jet at SPHysics's case 7), as would a floor particle within half a
+    spacing of the beach's first."""
+    if case.absorber.type != "beach":
+        return pts, t, db, paddle
+    bed = beach_height(case, pts[:, 0])
+    buried = (bed > 0) & (pts[:, 1] < bed - 0.25 * case.resolution.dx)
+    at_toe = (pts[:, 1] < 0) & (pts[:, 0] > case.beach_toe - 0.5 * db * (1 - 1e-6))
+    keep = ~(buried | at_toe)
+    return pts[keep], t[keep], db, paddle[keep]
 
 
 def build_scene(case: Case) -> Scene:
@@ -186,15 +200,6 @@ def build_scene(case: Case) -> Scene:
         boundary[:, L.BNX] = 1.0   # only a moving DBC wall uses its normal (as the paddle's tangent)
     else:
         pts, t, db, left = tank_repulsive(case)
-        if case.absorber.type == "beach":
-            # the beach's own row is the wall there: the floor (and the foot of the right wall)
-            # under it would repel the water twice within h of the toe (a 1 m/s jet at case 7's),
-            # as would a floor particle within half a spacing of the beach's first
-            bed = beach_height(case, pts[:, 0])
-            buried = (bed > 0) & (pts[:, 1] < bed - 0.25 * dx)
-            at_toe = (pts[:, 1] < 0) & (pts[:, 0] > case.beach_toe - 0.5 * db * (1 - 1e-6))
-            keep = ~(buried | at_toe)
-            pts, t, left = pts[keep], t[keep], left[keep]
         boundary = np.zeros((pts.shape[0], L.N_BOUNDARY_COLS), order="F")
         boundary[:, L.BX], boundary[:, L.BZ] = pts[:, 0], pts[:, 1]
         boundary[:, L.BRHO] = ph.rho0
