@@ -110,9 +110,8 @@ PROVENANCE = {
         "which reads the positions, velocities and densities that PART file holds to 8 digits);",
         "PART times from sph.out, and from the DT file after the restart. The CPU time below is the",
         "restarted part's alone (t = 3.08-12 s; /usr/bin/time -v), the first part's was not recorded.",
-        "surface_X = largest z of a",
-        "fluid particle within 0.02 m of x = X; runup_z = largest z of a fluid particle at x >= 9.605 m",
-        "(the trapezoid's toe)."],
+        "surface_X = largest z of a fluid particle within 0.02 m of x = X; runup_z = largest z of a",
+        "fluid particle at x >= 9.605 m (the trapezoid's toe)."],
 }
 
 

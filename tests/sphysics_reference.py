@@ -43,17 +43,22 @@ def case2_figures(x: np.ndarray, z: np.ndarray) -> dict[str, float]:
     return out
 
 
+def surfaces(x: np.ndarray, z: np.ndarray, gauges, half: float) -> dict[str, float]:
+    """The top of the water within `half` of each gauge's x (NaN where there is none)."""
+    out = {}
+    for xg in gauges:
+        near = np.abs(x - xg) <= half
+        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
+    return out
+
+
 CASE3_GAUGES = (0.5, 1.0, 1.5, 2.0, 2.5)   # m: over the flat bed (to 1 m) and up the beach
 
 
 def case3_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dict[str, float]:
     """The top of the water within `half` (one spacing: GAUGE_HALF for SPHysics's run) of
     each gauge's x (a surface record)."""
-    out = {}
-    for xg in CASE3_GAUGES:
-        near = np.abs(x - xg) <= half
-        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
-    return out
+    return surfaces(x, z, CASE3_GAUGES, half)
 
 
 # SPHysics's coordinates of our particles (x + dx, z + dz), where the cases' frames differ:
@@ -74,11 +79,7 @@ CASE4_HALF = 0.05                      # m (case 4): its spacing, as GAUGE_HALF 
 def case4_figures(x: np.ndarray, z: np.ndarray, half: float = CASE4_HALF) -> dict[str, float]:
     """The top of the water within `half` (one spacing: CASE4_HALF for SPHysics's run) of
     each gauge's x (a surface record), SPHysics's frame (its still top row is z = 3.0 m)."""
-    out = {}
-    for xg in CASE4_GAUGES:
-        near = np.abs(x - xg) <= half
-        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
-    return out
+    return surfaces(x, z, CASE4_GAUGES, half)
 
 
 CASE6_GAUGES = (1.0, 2.0)   # m (SPHysics's frame): over the flat bed, and at the slope's toe
@@ -87,11 +88,7 @@ CASE6_GAUGES = (1.0, 2.0)   # m (SPHysics's frame): over the flat bed, and at th
 def case6_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dict[str, float]:
     """The surface at CASE6_GAUGES as case 3's (the bodies' centres are read from the
     bodies' own particles: benchmarks/sphysics_cases.py)."""
-    out = {}
-    for xg in CASE6_GAUGES:
-        near = np.abs(x - xg) <= half
-        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
-    return out
+    return surfaces(x, z, CASE6_GAUGES, half)
 
 
 CASE7_GAUGES = (1.0, 4.0, 7.0, 9.0, 9.7)   # m (SPHysics's frame): the flat bed (to 1.48 m), up the
@@ -102,10 +99,7 @@ CASE7_FACE = 9.605                         # m: the trapezoid's seaward toe
 def case7_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dict[str, float]:
     """The surface at CASE7_GAUGES as case 3's, and the run-up: the highest water at or
     beyond the trapezoid's toe (on its face, over its crest and behind it)."""
-    out = {}
-    for xg in CASE7_GAUGES:
-        near = np.abs(x - xg) <= half
-        out[f"surface_{xg:g}"] = float(z[near].max()) if near.any() else float("nan")
+    out = surfaces(x, z, CASE7_GAUGES, half)
     on = x >= CASE7_FACE
     out["runup_z"] = float(z[on].max()) if on.any() else float("nan")
     return out
