@@ -200,3 +200,19 @@ subroutine sph_place_paddle(nb, nbc, bs, nrp, rp, nip, ip, t)
     error stop 'sph_place_paddle: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call place_paddle(nb, bs, rp, ip, t)
 end subroutine sph_place_paddle
+
+!> Contact force and moment on each body (its columns CFX, CFZ, CMOM of ys) from the
+!> wall segments seg (rows x1, z1, x2, z2, corner) and the other bodies, at spacing dx
+!> and gravity g (bodies.f90 contact_forces). For tests.
+subroutine sph_contact_forces(nbody, nyc, ys, nseg, nsc, seg, dx, g)
+  use kinds, only: dp
+  use layout, only: N_BODY_COLS
+  use bodies, only: contact_forces
+  implicit none
+  integer, intent(in) :: nbody, nyc, nseg, nsc
+  real(dp), intent(inout) :: ys(nbody, nyc)
+  real(dp), intent(in) :: seg(nseg, nsc), dx, g
+  if (nyc /= N_BODY_COLS .or. nsc /= 5) &
+    error stop 'sph_contact_forces: array sizes differ from the calling convention (python/sphflume/layout.py)'
+  call contact_forces(nbody, ys, nseg, seg, dx, g)
+end subroutine sph_contact_forces

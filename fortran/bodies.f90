@@ -12,10 +12,16 @@ module bodies
   use kinds, only: dp
   ! the body-state columns (python/sphflume/layout.py)
   use layout, only: N_BODY_COLS, YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM, &
-                    DOF_FREE
+                    YHALF_W, YHALF_H, YRADIUS, YGCX, YGCZ, YFRICTION, YCFX, YCFZ, YCMOM, DOF_FREE
   implicit none
   private
-  public :: rigid_particle, sum_body_forces, body_accelerations
+  public :: rigid_particle, sum_body_forces, body_accelerations, contact_forces, box_distance
+  public :: CONTACT_OVERLAP, CONTACT_SLIP
+
+  ! Contact (docs/equations.md "Body contact"): a resting body's own weight in air
+  ! presses it CONTACT_OVERLAP dx into what it stands on (the stiffness), critically
+  ! damped; Coulomb friction is regularised below CONTACT_SLIP sqrt(g dx) of sliding speed.
+  real(dp), parameter :: CONTACT_OVERLAP = 0.01_dp, CONTACT_SLIP = 0.01_dp
 
 contains
 
@@ -56,15 +62,175 @@ contains
     end do
   end subroutine sum_body_forces
 
-  !> Accelerations (ax, az, angular) from the stored fluid force plus gravity,
-  !> zero for each degree of freedom that is off.
+  !> Accelerations (ax, az, angular) from the stored fluid and contact forces plus
+  !> gravity, zero for each degree of freedom that is off.
   pure subroutine body_accelerations(nbody, ys, gx, gz, acc)
     integer, intent(in) :: nbody
     real(dp), intent(in) :: ys(nbody, N_BODY_COLS), gx, gz
     real(dp), intent(out) :: acc(nbody, 3)
-    acc(:, 1) = merge(ys(:, YFX) / ys(:, YMASS) + gx, 0.0_dp, nint(ys(:, YSURGE)) == DOF_FREE)
-    acc(:, 2) = merge(ys(:, YFZ) / ys(:, YMASS) + gz, 0.0_dp, nint(ys(:, YHEAVE)) == DOF_FREE)
-    acc(:, 3) = merge(ys(:, YMOM) / ys(:, YINERTIA), 0.0_dp, nint(ys(:, YPITCH)) == DOF_FREE)
+    acc(:, 1) = merge((ys(:, YFX) + ys(:, YCFX)) / ys(:, YMASS) + gx, 0.0_dp, nint(ys(:, YSURGE)) == DOF_FREE)
+    acc(:, 2) = merge((ys(:, YFZ) + ys(:, YCFZ)) / ys(:, YMASS) + gz, 0.0_dp, nint(ys(:, YHEAVE)) == DOF_FREE)
+    acc(:, 3) = merge((ys(:, YMOM) + ys(:, YCMOM)) / ys(:, YINERTIA), 0.0_dp, nint(ys(:, YPITCH)) == DOF_FREE)
   end subroutine body_accelerations
+
+  !> Signed distance of the world point (px, pz) from body j's outline (a rectangle
+  !> with rounded corners; negative inside) and the outline's outward normal there.
+  pure subroutine box_distance(nbody, ys, j, px, pz, d, nx, nz)
+    integer, intent(in) :: nbody, j
+    real(dp), intent(in) :: ys(nbody, N_BODY_COLS), px, pz
+    real(dp), intent(out) :: d, nx, nz
+    real(dp) :: c, s, gx, gz, lx, lz, qx, qz, ox, oz, r, e
+    c = cos(ys(j, YTH))
+    s = sin(ys(j, YTH))
+    r = ys(j, YRADIUS)
+    gx = ys(j, YX) + c * ys(j, YGCX) - s * ys(j, YGCZ)
+    gz = ys(j, YZ) + s * ys(j, YGCX) + c * ys(j, YGCZ)
+    ! into the body frame about the geometric centre; the corners' circle centres at (+-qx0, +-qz0)
+    lx = c * (px - gx) + s * (pz - gz)
+    lz = -s * (px - gx) + c * (pz - gz)
+    qx = abs(lx) - (ys(j, YHALF_W) - r)
+    qz = abs(lz) - (ys(j, YHALF_H) - r)
+    if (qx > 0 .or. qz > 0) then
+      ox = max(qx, 0.0_dp)
+      oz = max(qz, 0.0_dp)
+      e = hypot(ox, oz)
+      d = e - r
+      ox = ox / e
+      oz = oz / e
+    else if (qx > qz) then
+      d = qx - r
+      ox = 1; oz = 0
+    else
+      d = qz - r
+      ox = 0; oz = 1
+    end if
+    ox = sign(ox, lx)
+    oz = sign(oz, lz)
+    nx = c * ox - s * oz
+    nz = s * ox + c * oz
+  end subroutine box_distance
+
+  !> Contact force and moment (YCFX, YCFZ, YCMOM) on each free body from the wall
+  !> segments and the other bodies (docs/equations.md "Body contact"). A segment row is
+  !> (x1, z1, x2, z2, corner), walked with the solid on its right (the water on its left),
+  !> corner = 1 where its first point is a convex corner of the solid. A body's four
+  !> corner circles (radius YRADIUS, 0 for a sharp box) are tested against each segment
+  !> (within dx behind its face) and against each other body's outline, and each convex
+  !> corner of the walls against the body's outline. An overlap p pushes along the normal
+  !> with k p - c v_n (never pulling), k = m g / 2 / (CONTACT_OVERLAP dx) per contact
+  !> (two carry a resting box) and c = sqrt(2 k m) (the two critically damped), with
+  !> Coulomb friction -mu F_n v_t / sqrt(v_t^2 + v_s^2), v_s = CONTACT_SLIP sqrt(g dx).
+  !> Between two bodies m is the reduced mass of the free ones and mu the larger.
+  subroutine contact_forces(nbody, ys, nseg, seg, dx, g)
+    integer, intent(in) :: nbody, nseg
+    real(dp), intent(inout) :: ys(nbody, N_BODY_COLS)
+    real(dp), intent(in) :: seg(nseg, 5), dx, g
+    integer :: j, i, k, m
+    real(dp) :: c, s, r, cx, cz, ex, ez, el, f, sd, qx, qz, d, nx, nz, mass, sx, sz
+    ys(:, YCFX) = 0
+    ys(:, YCFZ) = 0
+    ys(:, YCMOM) = 0
+    if (g <= 0 .or. dx <= 0) return
+    do j = 1, nbody
+      c = cos(ys(j, YTH))
+      s = sin(ys(j, YTH))
+      r = ys(j, YRADIUS)
+      do m = 1, 4
+        ! corner circle m's centre (world)
+        sx = merge(1.0_dp, -1.0_dp, m == 1 .or. m == 4) * (ys(j, YHALF_W) - r) + ys(j, YGCX)
+        sz = merge(1.0_dp, -1.0_dp, m <= 2) * (ys(j, YHALF_H) - r) + ys(j, YGCZ)
+        cx = ys(j, YX) + c * sx - s * sz
+        cz = ys(j, YZ) + s * sx + c * sz
+        if (free(j)) then
+          do k = 1, nseg
+            ex = seg(k, 3) - seg(k, 1)
+            ez = seg(k, 4) - seg(k, 2)
+            el = hypot(ex, ez)
+            if (el <= 0) cycle
+            ex = ex / el
+            ez = ez / el
+            ! along the segment, and the signed distance to the water's side (left) of its face
+            f = (cx - seg(k, 1)) * ex + (cz - seg(k, 2)) * ez
+            sd = ex * (cz - seg(k, 2)) - ez * (cx - seg(k, 1))
+            if (f >= 0 .and. f <= el) then
+              if (sd >= r .or. sd < -dx) cycle
+              call push(j, 0, r - sd, -ez, ex, cx + r * ez, cz - r * ex, ys(j, YMASS), ys(j, YFRICTION))
+            else if (r > 0 .and. sd > 0) then
+              ! a rounded corner beyond the segment's end, against that end point
+              qx = cx - merge(seg(k, 1), seg(k, 3), f < 0)
+              qz = cz - merge(seg(k, 2), seg(k, 4), f < 0)
+              d = hypot(qx, qz)
+              if (d >= r .or. d <= 0) cycle
+              call push(j, 0, r - d, qx / d, qz / d, cx - r * qx / d, cz - r * qz / d, ys(j, YMASS), &
+                        ys(j, YFRICTION))
+            end if
+          end do
+        end if
+        ! against every other body's outline (one of the two free)
+        do i = 1, nbody
+          if (i == j .or. .not. (free(i) .or. free(j))) cycle
+          if (hypot(ys(i, YX) - ys(j, YX), ys(i, YZ) - ys(j, YZ)) > reach(i) + reach(j)) cycle
+          call box_distance(nbody, ys, i, cx, cz, d, nx, nz)
+          if (d >= r) cycle
+          mass = merge(ys(i, YMASS), ys(j, YMASS), free(i) .and. .not. free(j))
+          if (free(i) .and. free(j)) mass = ys(i, YMASS) * ys(j, YMASS) / (ys(i, YMASS) + ys(j, YMASS))
+          call push(j, i, r - d, nx, nz, cx - r * nx, cz - r * nz, mass, max(ys(i, YFRICTION), ys(j, YFRICTION)))
+        end do
+      end do
+      if (.not. free(j)) cycle
+      ! the walls' convex corners into the body
+      do k = 1, nseg
+        if (seg(k, 5) < 0.5_dp) cycle
+        call box_distance(nbody, ys, j, seg(k, 1), seg(k, 2), d, nx, nz)
+        if (d >= 0 .or. d < -dx) cycle
+        call push(j, 0, -d, -nx, -nz, seg(k, 1), seg(k, 2), ys(j, YMASS), ys(j, YFRICTION))
+      end do
+    end do
+
+  contains
+
+    logical function free(b)
+      integer, intent(in) :: b
+      free = nint(ys(b, YSURGE)) == DOF_FREE .or. nint(ys(b, YHEAVE)) == DOF_FREE .or. nint(ys(b, YPITCH)) == DOF_FREE
+    end function free
+
+    !> Distance from body b's centre of mass that bounds its outline.
+    real(dp) function reach(b)
+      integer, intent(in) :: b
+      reach = hypot(ys(b, YHALF_W), ys(b, YHALF_H)) + hypot(ys(b, YGCX), ys(b, YGCZ))
+    end function reach
+
+    !> Overlap p at the world point (px, pz), pushing body a along the unit (ux, uz) and
+    !> body b (0: a wall) the other way, with the stiffness and damping of the mass given.
+    subroutine push(a, b, p, ux, uz, px, pz, mass, mu)
+      integer, intent(in) :: a, b
+      real(dp), intent(in) :: p, ux, uz, px, pz, mass, mu
+      real(dp) :: k, damp, vx, vz, vn, vt, fn, ft, fx, fz
+      k = 0.5_dp * mass * g / (CONTACT_OVERLAP * dx)
+      damp = sqrt(2.0_dp * k * mass)
+      ! velocity of a's point relative to b's (a wall is at rest)
+      vx = ys(a, YU) - ys(a, YOM) * (pz - ys(a, YZ))
+      vz = ys(a, YW) + ys(a, YOM) * (px - ys(a, YX))
+      if (b > 0) then
+        vx = vx - (ys(b, YU) - ys(b, YOM) * (pz - ys(b, YZ)))
+        vz = vz - (ys(b, YW) + ys(b, YOM) * (px - ys(b, YX)))
+      end if
+      vn = vx * ux + vz * uz
+      vt = -vx * uz + vz * ux
+      fn = max(0.0_dp, k * p - damp * vn)
+      ft = -mu * fn * vt / sqrt(vt * vt + (CONTACT_SLIP * sqrt(g * dx))**2)
+      fx = fn * ux - ft * uz
+      fz = fn * uz + ft * ux
+      ys(a, YCFX) = ys(a, YCFX) + fx
+      ys(a, YCFZ) = ys(a, YCFZ) + fz
+      ys(a, YCMOM) = ys(a, YCMOM) + (px - ys(a, YX)) * fz - (pz - ys(a, YZ)) * fx
+      if (b > 0) then
+        ys(b, YCFX) = ys(b, YCFX) - fx
+        ys(b, YCFZ) = ys(b, YCFZ) - fz
+        ys(b, YCMOM) = ys(b, YCMOM) - ((px - ys(b, YX)) * fz - (pz - ys(b, YZ)) * fx)
+      end if
+    end subroutine push
+
+  end subroutine contact_forces
 
 end module bodies

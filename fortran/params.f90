@@ -36,6 +36,9 @@ module params
     ! a paddle driven by a signal: rows (t [s], X [m] at the still-water level), followed
     ! piecewise-linearly instead of the modes (stepper.f90 paddle_motion)
     real(dp), allocatable :: paddle_signal(:, :)
+    ! the solid faces bodies touch (bodies.f90 contact_forces): one row (x1, z1, x2, z2 [m],
+    ! corner) per segment of the tank's outline and of each obstacle, the solid on its right
+    real(dp), allocatable :: walls(:, :)
   end type sim_params
 
 contains
@@ -43,13 +46,14 @@ contains
   !> rp holds the N_REAL slots, then optionally the paddle's modes as triples
   !> (amplitude, omega, phase); without them the paddle makes the regular
   !> first-order wave of the stroke and omega slots (one mode, S/2, omega, 0).
-  !> Then come ip(I_SIGNAL_POINTS) paddle-signal rows of two (t, X) and last
-  !> ip(I_PATH_POINTS) body-path rows of four (body, t, x, z).
+  !> Then come ip(I_SIGNAL_POINTS) paddle-signal rows of two (t, X), then
+  !> ip(I_PATH_POINTS) body-path rows of four (body, t, x, z) and last
+  !> ip(I_CONTACT_SEGMENTS) wall segments of five (x1, z1, x2, z2, corner).
   pure function params_from_arrays(rp, ip) result(prm)
     real(dp), intent(in) :: rp(:)
     integer, intent(in) :: ip(N_INT)
     type(sim_params) :: prm
-    integer :: nmodes, m, npath, nsig, base
+    integer :: nmodes, m, npath, nsig, nseg, base
     prm%h = rp(R_H)
     prm%dx = rp(R_DX)
     prm%mass = rp(R_MASS)
@@ -84,7 +88,8 @@ contains
     prm%hinge_z = rp(R_HINGE_Z)
     npath = max(0, ip(I_PATH_POINTS))
     nsig = max(0, ip(I_SIGNAL_POINTS))
-    nmodes = (size(rp) - N_REAL - 2 * nsig - 4 * npath) / 3
+    nseg = max(0, ip(I_CONTACT_SEGMENTS))
+    nmodes = (size(rp) - N_REAL - 2 * nsig - 4 * npath - 5 * nseg) / 3
     if (nmodes > 0) then
       allocate (prm%paddle_modes(nmodes, 3))
       do m = 1, nmodes
@@ -102,6 +107,11 @@ contains
     base = base + 2 * nsig
     do m = 1, npath
       prm%path(m, :) = rp(base + 4 * m - 3:base + 4 * m)
+    end do
+    allocate (prm%walls(nseg, 5))
+    base = base + 4 * npath
+    do m = 1, nseg
+      prm%walls(m, :) = rp(base + 5 * m - 4:base + 5 * m)
     end do
     prm%damp_x0 = rp(R_DAMP_X0)
     prm%damp_x1 = rp(R_DAMP_X1)
@@ -136,15 +146,15 @@ contains
 
   !> A real-parameter array of n entries for the integer parameters ip: the N_REAL
   !> slots, whole mode triples, the ip(I_SIGNAL_POINTS) signal rows of two and the
-  !> ip(I_PATH_POINTS) path rows of four.
+  !> ip(I_PATH_POINTS) path rows of four and the ip(I_CONTACT_SEGMENTS) segments of five.
   pure logical function valid_real_count(n, ip)
     integer, intent(in) :: n
     integer, intent(in) :: ip(:)
     integer :: rest
     valid_real_count = .false.
     if (size(ip) /= N_INT) return
-    if (ip(I_PATH_POINTS) < 0 .or. ip(I_SIGNAL_POINTS) < 0) return
-    rest = n - N_REAL - 4 * ip(I_PATH_POINTS) - 2 * ip(I_SIGNAL_POINTS)
+    if (ip(I_PATH_POINTS) < 0 .or. ip(I_SIGNAL_POINTS) < 0 .or. ip(I_CONTACT_SEGMENTS) < 0) return
+    rest = n - N_REAL - 4 * ip(I_PATH_POINTS) - 2 * ip(I_SIGNAL_POINTS) - 5 * ip(I_CONTACT_SEGMENTS)
     valid_real_count = rest >= 0 .and. mod(rest, 3) == 0
   end function valid_real_count
 

@@ -367,15 +367,15 @@ contains
 
   subroutine write_bodies()
     ! columns of fortran/bodies.f90 in the order of python/sphflume/output.py BODY_FIELDS
-    character(len=6), parameter :: names(9) = ['x     ', 'z     ', 'theta ', 'u     ', 'w     ', 'omega ', &
-                                               'fx    ', 'fz    ', 'moment']
-    integer, parameter :: cols(9) = [YX, YZ, YTH, YU, YW, YOM, YFX, YFZ, YMOM]
+    character(len=14), parameter :: names(12) = [character(len=14) :: 'x', 'z', 'theta', 'u', 'w', 'omega', &
+                                                  'fx', 'fz', 'moment', 'contact_fx', 'contact_fz', 'contact_moment']
+    integer, parameter :: cols(12) = [YX, YZ, YTH, YU, YW, YOM, YFX, YFZ, YMOM, YCFX, YCFZ, YCMOM]
     integer :: j, c
     character(len=:), allocatable :: base
     do j = 1, size(body_names)
       base = 'bodies/' // trim(body_names(j)) // '/'
       call append_real_1d(file, base // 'time', [t])
-      do c = 1, 9
+      do c = 1, size(cols)
         call append_real_1d(file, base // trim(names(c)), [ys(body_row(j), cols(c))])
       end do
     end do

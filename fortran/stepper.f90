@@ -36,7 +36,7 @@ module stepper
   use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
   !$ use omp_lib, only: omp_get_max_threads
-  use bodies, only: rigid_particle, sum_body_forces, body_accelerations
+  use bodies, only: rigid_particle, sum_body_forces, body_accelerations, contact_forces
   implicit none
   private
   public :: advance, sort_boundary, evaluate_rates, filtered_density, place_paddle
@@ -514,7 +514,7 @@ contains
     end subroutine list_body_particles
 
     !> Fluid force on every body at the fluid state given (boundary state as
-    !> placed), then the body accelerations into yacc.
+    !> placed), the contact forces at the body state, then the body accelerations into yacc.
     subroutine body_forces(xq, zq, uq, wq, rhoq, rhobq)
       real(dp), intent(in) :: xq(nf), zq(nf), uq(nf), wq(nf), rhoq(nf), rhobq(nb)
       call compute_body_forces(g, prm, nbl, blist(1:nbl), bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
@@ -523,6 +523,7 @@ contains
                                cstf, nf, nb, fbx(1:nbl), fbz(1:nbl))
       call sum_body_forces(nbody, ys, nbl, bowner(1:nbl), bs(blist(1:nbl), BX), bs(blist(1:nbl), BZ), &
                            fbx(1:nbl), fbz(1:nbl))
+      call contact_forces(nbody, ys, size(prm%walls, 1), prm%walls, prm%dx, hypot(prm%gx, prm%gz))
       call body_accelerations(nbody, ys, prm%gx, prm%gz, yacc(1:nbody, :))
     end subroutine body_forces
 

@@ -63,8 +63,8 @@ def case3_figures(x: np.ndarray, z: np.ndarray, half: float = GAUGE_HALF) -> dic
 
 # SPHysics's coordinates of our particles (x + dx, z + dz), where the cases' frames differ:
 # case 3's paddle mean line is at x = 0.13 m there and its wall rows sit on the faces
-# (cases/sphysics/case3.toml, "Frames"); case 7's beach and trapezoid are placed in its x frame
-FRAME_SHIFT = {3: (0.135, 0.005), 4: (0.025, 0.025), 7: (0.0, 0.01)}
+# (cases/sphysics/case3.toml, "Frames"), case 6's at 0.23 m; case 7's beach and trapezoid are placed in its x frame
+FRAME_SHIFT = {3: (0.135, 0.005), 4: (0.025, 0.025), 6: (0.235, 0.005), 7: (0.0, 0.01)}
 # the spacing of SPHysics's runs behind the references with surface records
 SPHYSICS_DX = {3: 0.01, 4: 0.05, 6: 0.01, 7: 0.02}
 
@@ -146,7 +146,14 @@ def our_figures(case: int, run_file: str | Path) -> tuple[np.ndarray, dict[str, 
         rows = [FIGURES[case](f["snapshots/x"][i][fluid].astype(float) + sx,
                               f["snapshots/z"][i][fluid].astype(float) + sz, **window)
                 for i in range(times.size)]
-    return times, {k: np.array([r[k] for r in rows]) + _surface_offset(case, k, dx) for k in rows[0]}
+        out = {k: np.array([r[k] for r in rows]) + _surface_offset(case, k, dx) for k in rows[0]}
+        # floating bodies (case 6): bodyJ = the J-th [[body]], its centre from its own record
+        # (the centre of its outline: the mean of its particles, as read from SPHysics's)
+        for name, grp in (f["bodies"].items() if "bodies" in f else ()):
+            j = int(grp.attrs["index"]) + 1
+            for c, shift in (("x", sx), ("z", sz)):
+                out[f"body{j}_{c}"] = np.interp(times, grp["time"][:], grp[c][:]) + shift
+    return times, out
 
 
 def differences(case: int, run_file: str | Path, t_max: float | None = None) -> dict[str, dict[str, float]]:

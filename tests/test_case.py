@@ -120,3 +120,19 @@ def test_readme_field_reference_is_the_declarations():
     from sphflume.case import field_reference
     text = (ROOT / "README.md").read_text()
     assert field_reference() in text, "README field reference is stale: paste sphflume.case.field_reference()"
+
+
+def test_a_floating_body_may_float_over_a_beach_but_not_on_it():
+    # SPHysics's case 6 floats its squares over the slope: allowed 2 dx clear of it; a
+    # box whose bottom comes within 2 dx of the slope under its seaward corner is refused
+    path = ROOT / "cases" / "sphysics" / "case6.toml"
+    case = load_case(path)
+    x1 = case.bodies[2].x + 0.5 * case.bodies[2].width
+    bed = case.absorber.slope * (x1 - case.beach_toe)
+    assert case.body_extent(case.bodies[2])[2] > bed + 2 * case.resolution.dx
+    low = bed + case.resolution.dx + 0.5 * case.bodies[2].height   # its bottom 1 dx above the slope
+    with pytest.raises(CaseError, match=r"body\[2\]\.z: the box's bottom z = .* is within 2 dx of the beach"):
+        load_case(path, [f"body[2].z={low}"])
+    # a damping zone still takes no body
+    with pytest.raises(CaseError, match=r"body\[0\]\.x: the box reaches .* into the absorber"):
+        load_case(path, ["absorber.type=damping", "absorber.length=2.5"])

@@ -2,7 +2,7 @@
 run of the same input (issue 19). The references are SPHysics's numbers
 (tests/reference/sphysics_caseN.csv, how they were made in each header); the case files
 (cases/sphysics/caseN.toml) translate the inputs field by field and list what differs.
-Cases 1 to 4 and 7 (6 has a reference but no case file yet: it needs contact between bodies).
+Cases 1 to 4, 6 and 7.
 
 Case 1, dam break in a box (column 1 x 2 m, box 4 x 4 m, its resolution: 4,418 fluid
 particles here, 4,322 there): the front and the column's height at the left wall at
@@ -287,3 +287,97 @@ def test_case7_group_in_phase_with_sphysics(case7_coarse, figure):
     # holds still for each 0.01 s of its record and then jumps, is within 0.01 s of it)
     best = best_lag(7, case7_coarse, figure)
     assert abs(best) <= CASE7_LAG + 1e-9, f"case 7 {figure}: ours lags SPHysics's by {best:.2f} s"
+
+
+# Case 6, three 0.06 m squares of specific weight 1.0 in waves from case 3's paddle on a beach
+# (5,042 fluid particles here at SPHysics's dx = 0.01 m, 5,254 there; cases/sphysics/case6.toml):
+# the surface at x = 1 and 2 m and the squares' centres at its outputs (every 0.05 s) over the
+# whole 7 s. Its Riemann solver is replaced as in case 7 (delta-SPH, alpha = 0.01, pressure
+# ghosts); its bodies' contact with the beach and each other is ours (body.friction = 0.2).
+# A validation run (~2.5 min on one thread) at twice SPHysics's spacing. Tolerance, code to
+# code, from our own convergence as for cases 3 and 4: twice our RMS change from 2 dx to dx,
+# CASE6_CHANGE (python -m benchmarks.sphysics_cases compare --case 6 --dx-factor 2 1,
+# benchmarks/RESULTS.md session 21). Measured at 2 dx (at dx): surface 0.0102 (0.0104) and
+# 0.0108 (0.0112) m; bodies' x 0.076 (0.088), 0.067 (0.102), 0.121 (0.115) m and z 0.081
+# (0.021), 0.028 (0.021), 0.021 (0.022) m.
+# Where the criterion is not met (strict xfails):
+# - surface at x = 1 m: 0.0102 m against 0.0068 m; the difference is the same at dx (0.0104 m),
+#   so it is not our discretisation error: our troughs there are up to 1 cm deeper (as in case
+#   3, whose paddle this is; ours rotates the flap, SPHysics's shears it).
+# - the third square: SPHysics's bodies float higher than their density says. In still water
+#   before the waves arrive (0.35-1.05 s) its squares ride with their centres at 0.170 and
+#   0.172 m, 1.5 cm above the still surface less half their height (bottom 0.140 m, the
+#   surface 0.185 m in its frame: 75% submerged, as a body of density 750 would), ours at
+#   0.154 and 0.157 m at dx (fully submerged, neutrally buoyant, as density 1000 is). So the
+#   third, dropped in from above the water, bobs back up there but settles onto the beach
+#   here (test_case6_third_square_lands_on_the_beach), 2-3 cm lower and no longer carried
+#   shoreward by the waves.
+CASE6_CHANGE = {"surface_1": 0.0034, "surface_2": 0.0071, "body1_x": 0.1248, "body1_z": 0.0658,
+                "body2_x": 0.0546, "body2_z": 0.0142, "body3_x": 0.0258, "body3_z": 0.0033}   # m, RMS
+CASE6_XFAIL = {
+    "surface_1": "RMS difference 0.0102 m at 2 dx, bound 0.0068 m (2 x our change 0.0034 m); 0.0104 m at dx: "
+                 "ours has deeper troughs at x = 1 m, as in case 3 with this paddle",
+    "body3_x": "RMS difference 0.121 m at 2 dx, bound 0.052 m: our neutrally buoyant square rests on the beach, "
+               "SPHysics's floats (it rides 75% submerged)",
+    "body3_z": "RMS difference 0.0205 m at 2 dx, bound 0.0066 m: our square rests on the beach, SPHysics's floats "
+               "(it rides 75% submerged)"}
+CASE6_LAG = 0.05    # s: one output interval
+
+
+@pytest.fixture(scope="module")
+def case6_coarse(tmp_path_factory):
+    case = load_case(ROOT / "cases" / "sphysics" / "case6.toml", ["resolution.dx=0.02", "output.progress=false"])
+    return run_case(case, tmp_path_factory.mktemp("sphysics6") / "case6.h5", progress=False).path
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("figure", [
+    pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=f"case 6 {k}: {CASE6_XFAIL[k]}"))
+    if k in CASE6_XFAIL else k for k in CASE6_CHANGE])
+def test_case6_against_sphysics(case6_coarse, figure):
+    d = differences(6, case6_coarse)[figure]
+    bound = 2 * CASE6_CHANGE[figure]
+    assert d["n"] >= 135
+    assert d["rms"] <= bound, f"case 6 at 2 dx, {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("figure", ["surface_1", "surface_2"])
+def test_case6_waves_in_phase_with_sphysics(case6_coarse, figure):
+    # as case 3's: the paddle starts at full stroke in both codes; measured 0.00 and 0.05 s at 2 dx
+    best = best_lag(6, case6_coarse, figure)
+    assert abs(best) <= CASE6_LAG + 1e-9, f"case 6 {figure}: ours lags SPHysics's by {best:.2f} s"
+
+
+def _lowest_corner_above_beach(case, x, z, theta, width, height):
+    """Height of a box's lowest corner above the bed under it (the flat bed, then the beach)."""
+    c, s = np.cos(theta), np.sin(theta)
+    gaps = []
+    for sx in (-0.5, 0.5):
+        for sz in (-0.5, 0.5):
+            px = x + c * sx * width - s * sz * height
+            pz = z + s * sx * width + c * sz * height
+            gaps.append(pz - np.maximum(0.0, case.absorber.slope * (px - case.beach_toe)))
+    return np.min(gaps, axis=0)
+
+
+def test_case6_third_square_lands_on_the_beach(tmp_path):
+    # the third square (density 1000, neutrally buoyant) is dropped in turning from above the
+    # water and sinks onto the beach (above); contact then holds it there: no corner ever below
+    # the slope by more than the contact's resting overlap under its weight in air (0.01 dx:
+    # docs/equations.md, "Body contact") and a tenth of dx for landing on a corner, and at rest
+    # on it once landed. 1.2 s at 2 dx (the waves reach it later), ~25 s.
+    case = load_case(ROOT / "cases" / "sphysics" / "case6.toml",
+                     ["resolution.dx=0.02", "time.t_end=1.2", "output.progress=false"])
+    run = run_case(case, tmp_path / "case6.h5", progress=False).path
+    import h5py
+    with h5py.File(run, "r") as f:
+        g = f["bodies/square3"]
+        t, x, z, th, w, cfz = (g[k][:] for k in ("time", "x", "z", "theta", "w", "contact_fz"))
+    b = case.bodies[2]
+    gap = _lowest_corner_above_beach(case, x, z, th, b.width, b.height)
+    assert gap.min() > -0.1 * case.resolution.dx, f"a corner {-gap.min():.4f} m under the beach"
+    landed = t >= 0.8
+    assert np.abs(gap[landed]).max() < 0.1 * case.resolution.dx   # on it, not above
+    assert np.abs(w[landed]).max() < 0.01                          # m/s: at rest
+    assert cfz[landed].min() > 0                                   # the beach carries it

@@ -313,6 +313,9 @@ class Body:
     tilt: float = _spec(0.0, float, "initial pitch angle about the centre of mass [degrees], anticlockwise; "
                         "the water starts level around the turned box, with the lattice's gaps along its faces "
                         "(benchmarks/RESULTS.md, session 10)", ge=-45.0, le=45.0)
+    friction: float = _spec(0.0, float, "Coulomb friction coefficient where the body touches the bed, a wall, an "
+                            "obstacle or another body (contact: docs/equations.md, \"Body contact\"); 0 = "
+                            "frictionless", ge=0.0, le=2.0)
     spin: float = _spec(0.0, float, "initial angular velocity [rad/s], anticlockwise: a free-roll decay "
                         "started upright, with the water at rest around the box (needs pitch free)")
     velocity: list | None = _spec(None, list, "[u, w] prescribed velocity [m/s] from t = 0: the body moves so "
@@ -709,9 +712,15 @@ class Case:
             if z0 < bed_clear or z1 > H * (1 + 1e-9):
                 raise CaseError(f"{where}.z: the box spans z = {z0:.4g}..{z1:.4g} m, outside the tank "
                                 f"(bed at 0, walls {H:g} m high; keep 2 dx above the bed)")
-            # a driven body may ride on a beach (SPHysics's sliding wedge); a floating one stays off it
-            if self.absorber.type != "none" and self.absorber_start < x1 and not (
-                    driven and self.absorber.type == "beach"):
+            # a driven body may ride on a beach (SPHysics's sliding wedge); a floating one may float
+            # over it (SPHysics's case 6) 2 dx clear of the slope, and stays out of a damping zone
+            if self.absorber.type == "beach" and not driven and self.beach_toe < x1:
+                bed = self.absorber.slope * (x1 - self.beach_toe)   # the slope's highest point under the box
+                if z0 < bed + 2 * dx:
+                    raise CaseError(f"{where}.z: the box's bottom z = {z0:.4g} m is within 2 dx of the beach "
+                                    f"(z = {bed:.4g} m under its seaward corner at x = {x1:.4g} m); a floating "
+                                    "body keeps 2 dx above the bed")
+            elif self.absorber.type == "damping" and self.absorber_start < x1:
                 raise CaseError(f"{where}.x: the box reaches x = {x1:.4g} m, into the absorber that starts "
                                 f"at x = {self.absorber_start:.4g} m")
             for j, (a0, a1, c0, c1) in enumerate(boxes):

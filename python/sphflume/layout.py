@@ -27,7 +27,7 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     # integer parameters ip(:)
     "integer parameters": ("I_", "N_INT", (
         "KERNEL", "VISC", "BC", "XSPH", "SHEPARD", "MAX_OUT", "TENSILE", "KGC", "PADDLE", "ABSORB",
-        "FILTER", "DBC_EVERY", "SCHEME", "WALL_GHOSTS", "PATH_POINTS", "SIGNAL_POINTS")),
+        "FILTER", "DBC_EVERY", "SCHEME", "WALL_GHOSTS", "PATH_POINTS", "SIGNAL_POINTS", "CONTACT_SEGMENTS")),
     # fluid state columns
     "fluid columns": ("F", "N_FLUID_COLS", ("X", "Z", "U", "W", "RHO")),
     # boundary state columns; X0..NZ0 are the rest position and normal of a paddle
@@ -39,9 +39,13 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     # floating-body state columns (fortran/bodies.f90): position of the centre of mass,
     # angle, velocities, mass [kg/m], moment of inertia [kg m], degree-of-freedom flags
     # (DOF_FREE, DOF_FIXED, or DOF_DRIVEN: moves at its given velocity, no acceleration)
-    # and the fluid force and moment at the last rate evaluation
+    # and the fluid force and moment at the last rate evaluation; for contact with the
+    # walls and other bodies (fortran/bodies.f90 contact_forces) its shape (half width,
+    # half height, corner radius, the geometric centre's body-frame offset from the centre
+    # of mass), its friction coefficient and the contact force and moment at the last evaluation
     "body columns": ("Y", "N_BODY_COLS", (
-        "X", "Z", "TH", "U", "W", "OM", "MASS", "INERTIA", "SURGE", "HEAVE", "PITCH", "FX", "FZ", "MOM")),
+        "X", "Z", "TH", "U", "W", "OM", "MASS", "INERTIA", "SURGE", "HEAVE", "PITCH", "FX", "FZ", "MOM",
+        "HALF_W", "HALF_H", "RADIUS", "GCX", "GCZ", "FRICTION", "CFX", "CFZ", "CMOM")),
     # paddle state (advance() argument ps): correction displacement and velocity of an
     # absorbing paddle at the still-water level, the surface it last measured, the two
     # stages of that surface's running mean (less its design-frequency part), the complex

@@ -39,8 +39,10 @@ from .runfile import LAYOUT_VERSION
 
 SNAPSHOT_FIELDS = ("x", "z", "u", "w", "rho", "p")
 SERIES_FIELDS = ("time", "kinetic", "potential", "elastic", "total", "front_x", "top_z")
+# fx, fz, moment: the water's force on the body; contact_*: the walls' and other bodies' (zero
+# unless it touches them: fortran/bodies.f90 contact_forces)
 BODY_FIELDS = dict(x=L.YX, z=L.YZ, theta=L.YTH, u=L.YU, w=L.YW, omega=L.YOM, fx=L.YFX, fz=L.YFZ,
-                   moment=L.YMOM)
+                   moment=L.YMOM, contact_fx=L.YCFX, contact_fz=L.YCFZ, contact_moment=L.YCMOM)
 
 
 def _appendable(group: h5py.Group, name: str, shape_tail: tuple = (), dtype="f8", chunk_rows: int = 1024):

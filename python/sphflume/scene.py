@@ -306,6 +306,10 @@ def body_state_row(case: Case, b: Body) -> np.ndarray:
     row[L.YTH] = np.radians(b.tilt)
     row[L.YOM] = b.spin
     row[L.YMASS] = mass
+    # its shape and friction for contact (fortran/bodies.f90 contact_forces)
+    row[L.YHALF_W], row[L.YHALF_H], row[L.YRADIUS] = 0.5 * b.width, 0.5 * b.height, b.corner_radius
+    row[L.YGCX], row[L.YGCZ] = -np.asarray(_com_offset(b), dtype=float)
+    row[L.YFRICTION] = b.friction
     # given (a ballasted model), else uniform density about the centre of mass
     row[L.YINERTIA] = b.inertia if b.inertia is not None else geometry.uniform_inertia(
         b.width, b.height, b.corner_radius, mass, _com_offset(b))
@@ -629,7 +633,47 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
     if case.absorber.type == "damping":
         rp[L.R_DAMP_X0], rp[L.R_DAMP_X1], rp[L.R_DAMP_RATE] = case.damping_zone
     paths = body_path_rows(case)
-    if paths.size:   # last, after any paddle modes (fortran/params.f90)
+    if paths.size:   # after any paddle modes and signal (fortran/params.f90)
         ip[L.I_PATH_POINTS] = paths.shape[0]
         rp = np.concatenate([rp, paths.ravel()])
+    if case.bodies:   # last, the faces bodies touch
+        segments = contact_segments(case)
+        ip[L.I_CONTACT_SEGMENTS] = segments.shape[0]
+        rp = np.concatenate([rp, segments.ravel()])
     return rp, ip
+
+
+def contact_segments(case: Case) -> np.ndarray:
+    """Rows (x1, z1, x2, z2, corner) of the solid faces a body can touch
+    (fortran/bodies.f90 contact_forces): the tank's outline from the top of its left wall
+    (or from behind the paddle: the paddle itself is not a contact face) down, along the
+    bed and any beach, up the right wall; then each obstacle's outline. Each is walked
+    with the solid on its right; corner = 1 where the first point is a convex corner of
+    the solid (an obstacle's), which is then tested against the body's outline too."""
+    L_, H = case.tank.length, case.tank.height
+    if case.wavemaker.type != "none":
+        chain = [(-case.paddle_stroke - 2 * case.resolution.dx, 0.0)]
+    else:
+        chain = [(0.0, H), (0.0, 0.0)]
+    if case.absorber.type == "beach":
+        toe, slope = case.beach_toe, case.absorber.slope
+        top = min(H, slope * (L_ - toe))
+        chain += [(toe, 0.0), (toe + top / slope, top)]
+        if top < H:
+            chain += [(L_, top)]
+    else:
+        chain += [(L_, 0.0)]
+    chain += [(L_, H)]
+    # the chain runs down the left wall and rightwards along the bed: solid on the right
+    rows = [(x1, z1, x2, z2, 0.0) for (x1, z1), (x2, z2) in zip(chain, chain[1:]) if (x1, z1) != (x2, z2)]
+    for o in case.obstacles:
+        pts = np.asarray(o.points, dtype=float)
+        if geometry.polygon_signed_area(pts) > 0:   # anticlockwise: walk it clockwise (solid on the right)
+            pts = pts[::-1]
+        n = len(pts)
+        for k in range(n):
+            a, b, prev = pts[k], pts[(k + 1) % n], pts[k - 1]
+            # convex (clockwise walk): the turn from the edge into k to the edge out of k is to the right
+            turn = (a[0] - prev[0]) * (b[1] - a[1]) - (a[1] - prev[1]) * (b[0] - a[0])
+            rows.append((a[0], a[1], b[0], b[1], 1.0 if turn < 0 else 0.0))
+    return np.array(rows, dtype=float).reshape(-1, 5)
