@@ -29,8 +29,8 @@ The figures at each output time (tests/sphysics_reference.py): case 1 (dam break
 box), the front and the column's height at the left wall; case 2 (dam break over a wet
 bed, gate lifted), the bore's front and the depth at three gauges; case 3 (waves from a
 flap on a beach), the surface at five gauges; case 4 (a wedge sliding into the water), the
-surface at four; case 6 (floating bodies, reference only), the surface at two gauges and
-the bodies' centres; case 7 (a focused wave group onto a trapezoid), the surface at five
+surface at four; case 6 (floating bodies), the surface at two gauges and the bodies'
+centres; case 7 (a focused wave group onto a trapezoid), the surface at five
 gauges and the run-up on the trapezoid. x is measured from the inner wall row in
 SPHysics and from the tank face in ours (each case file's header gives the stand-offs;
 case 3's frames differ by a shift, tests/sphysics_reference.py FRAME_SHIFT). With two or
@@ -275,6 +275,11 @@ def compare(case: int, factors: list[float]) -> None:
     for dx, n, d, wall, _ in rows:
         cells = " | ".join(f"{d[k]['rms']:.4f} / {d[k]['max']:.4f}" for k in names)
         print(f"| {dx:.4g} | {n} | {d[names[0]]['n']} | {cells} | {wall:.0f} |")
+    # a difference that is mostly an offset (a mean level) shows here
+    offsets = [f"dx = {dx:.4g} m, mean difference (ours - SPHysics) / RMS about it [m]: "
+               + ", ".join(f"{k} {d[k]['mean']:+.4f} / {d[k]['rms_demeaned']:.4f}" for k in names)
+               for dx, n, d, wall, _ in rows]
+    print("\n".join(offsets))
     # our own convergence: the RMS change of each figure between consecutive resolutions, at
     # SPHysics's output times (the discretisation error at the coarser one, first order)
     runs = [OUT / f"case{case}_dx{dx:.5g}.h5" for dx, *_ in rows]
@@ -302,6 +307,7 @@ def compare(case: int, factors: list[float]) -> None:
                               + [f"{wall:.0f}", f"{base.time.t_end:g}", commit]) + "\n")
         # the figures the tests' tolerances are made of (twice the change, tests/test_sphysics_cases.py)
         fh.writelines(f"# {line}\n" for line in changes)
+        fh.writelines(f"# {line}\n" for line in offsets)
     print(f"wrote {table} and {png}")
 
 
@@ -352,6 +358,10 @@ def main() -> None:
     c = sub.add_parser("compare", help="our run beside SPHysics's figures")
     c.add_argument("--case", type=int, default=1, choices=sorted(FIGURES))
     c.add_argument("--dx-factor", type=float, nargs="+", default=[1.0])
+    d = sub.add_parser("differences", help="any run file of a case (e.g. one with a field changed) against "
+                       "SPHysics's figures")
+    d.add_argument("run", type=Path)
+    d.add_argument("--case", type=int, required=True, choices=sorted(FIGURES))
     g = sub.add_parser("paddle-signal", help="SPHysics's prescribed paddle motion -> a wavemaker.signal CSV")
     g.add_argument("source", type=Path)
     g.add_argument("-o", "--output", type=Path, required=True)
@@ -362,6 +372,11 @@ def main() -> None:
     args = ap.parse_args()
     if args.what == "paddle-signal":
         paddle_signal(args.source, args.output, args.t_max, args.second_only, args.x_shift)
+    elif args.what == "differences":
+        print(f"{args.run} against SPHysics's case {args.case} up to t = {COMPARED_UNTIL[args.case]} s: "
+              "RMS / max / mean (ours - SPHysics) / RMS about the mean [m]")
+        for k, v in differences(args.case, args.run).items():
+            print(f"  {k}: {v['rms']:.4f} / {v['max']:.4f} / {v['mean']:+.4f} / {v['rms_demeaned']:.4f} ({v['n']} outputs)")
     elif args.what == "extract":
         extract(args.case_dir, args.case, args.wall_seconds, args.cpu_seconds)
     else:

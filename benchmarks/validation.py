@@ -9,8 +9,9 @@ them (about 20 minutes on a 2-core machine) and prints the slowest:
 What they are: the dam break's front at a/100 against the committed a/200 history and
 the experiment, generated waves one wavelength out (piston and flap), the absorbing
 paddle against a reflecting wall, a box floating between Monaghan-Kos walls at dx = 0.01
-(a strict xfail), SPHysics's case 2 at its own resolution and its case 7 (the focused
-group onto a trapezoid, 12 s) at 1.25 times its spacing."""
+(a strict xfail), SPHysics's case 2 at its own resolution, its case 6 (three floating
+squares in waves on a beach, 7 s) at twice its spacing and its case 7 (the focused group
+onto a trapezoid, 12 s) at 1.25 times its spacing."""
 from __future__ import annotations
 
 import sys

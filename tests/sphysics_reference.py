@@ -159,8 +159,9 @@ def our_figures(case: int, run_file: str | Path) -> tuple[np.ndarray, dict[str, 
 def differences(case: int, run_file: str | Path, t_max: float | None = None) -> dict[str, dict[str, float]]:
     """For each figure: RMS and largest difference from SPHysics's at its output times up to
     t_max (default COMPARED_UNTIL), ours interpolated in time (our snapshots are as frequent
-    as its outputs); n = the number of output times compared: those where both codes have a
-    value (a surface gauge finds no particle in its window while a wave breaks over it)."""
+    as its outputs), its mean (ours less SPHysics's) and its RMS about that mean; n = the
+    number of output times compared: those where both codes have a value (a surface gauge
+    finds no particle in its window while a wave breaks over it)."""
     t_max = COMPARED_UNTIL[case] if t_max is None else t_max
     t_ref, ref, _ = read_reference(case)
     t, ours = our_figures(case, run_file)
@@ -170,5 +171,7 @@ def differences(case: int, run_file: str | Path, t_max: float | None = None) -> 
         ok = sel & np.isfinite(values)
         d = np.interp(t_ref[ok], t, ours[name]) - values[ok]
         d = d[np.isfinite(d)]
-        out[name] = dict(n=int(d.size), rms=float(np.sqrt(np.mean(d ** 2))), max=float(np.max(np.abs(d))))
+        # the mean difference (a level's offset) and what is left of the RMS without it
+        out[name] = dict(n=int(d.size), rms=float(np.sqrt(np.mean(d ** 2))), max=float(np.max(np.abs(d))),
+                         mean=float(np.mean(d)), rms_demeaned=float(np.std(d)))
     return out
