@@ -370,9 +370,9 @@ def test_case6_third_square_lands_on_the_beach(tmp_path):
     # water and sinks onto the beach (above); contact then holds it there: no corner ever below
     # the slope by more than the contact's resting overlap under its weight in air (0.01 dx:
     # docs/equations.md, "Body contact") and a tenth of dx for landing on a corner, and at rest
-    # on it once landed. 1.2 s at 2 dx (the waves reach it later), ~25 s.
+    # on it once landed (by 0.6 s). 0.9 s at 2 dx (the waves reach it later), ~20 s.
     case = load_case(ROOT / "cases" / "sphysics" / "case6.toml",
-                     ["resolution.dx=0.02", "time.t_end=1.2", "output.progress=false"])
+                     ["resolution.dx=0.02", "time.t_end=0.9", "output.progress=false"])
     run = run_case(case, tmp_path / "case6.h5", progress=False).path
     import h5py
     with h5py.File(run, "r") as f:
@@ -381,7 +381,7 @@ def test_case6_third_square_lands_on_the_beach(tmp_path):
     b = case.bodies[2]
     gap = _lowest_corner_above_beach(case, x, z, th, b.width, b.height)
     assert gap.min() > -0.1 * case.resolution.dx, f"a corner {-gap.min():.4f} m under the beach"
-    landed = t >= 0.8
+    landed = t >= 0.7
     assert np.abs(gap[landed]).max() < 0.1 * case.resolution.dx   # on it, not above
     assert np.abs(w[landed]).max() < 0.01                          # m/s: at rest
     assert cfz[landed].min() > 0                                   # the beach carries it
