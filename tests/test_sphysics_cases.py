@@ -49,6 +49,20 @@ def best_lag(case: int, run_file, figure: str) -> float:
     return float(lags[int(np.argmax(corr))])
 
 
+def assert_within(case: int, run_file, figure: str, bound: float, min_outputs: int, where: str = "") -> None:
+    """Our figure's RMS difference from SPHysics's within `bound` [m], over at least
+    `min_outputs` of its output times (the message gives the measured value)."""
+    d = differences(case, run_file)[figure]
+    assert d["n"] >= min_outputs
+    assert d["rms"] <= bound, f"case {case}{where}, {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+
+
+def assert_in_phase(case: int, run_file, figure: str, lag: float) -> None:
+    """The best lag of our record behind SPHysics's within `lag` [s]."""
+    best = best_lag(case, run_file, figure)
+    assert abs(best) <= lag + 1e-9, f"case {case} {figure}: ours lags SPHysics's by {best:.2f} s"
+
+
 @pytest.fixture(scope="module")
 def case1_run(tmp_path_factory):
     case = load_case(ROOT / "cases" / "sphysics" / "case1.toml",
@@ -59,9 +73,7 @@ def case1_run(tmp_path_factory):
 @pytest.mark.slow
 @pytest.mark.parametrize("figure", ["front_x", "wall_height"])
 def test_case1_against_sphysics(case1_run, figure):
-    d = differences(1, case1_run)[figure]
-    assert d["n"] >= 30
-    assert d["rms"] <= BOUND, f"case 1 {figure}: RMS difference {d['rms']:.4f} m (bound {BOUND} m)"
+    assert_within(1, case1_run, figure, BOUND, 30)
 
 
 # Case 2, dam break over a wet bed released by a gate lifted at 1.5 m/s (7,206 fluid particles
@@ -97,10 +109,7 @@ def case2_coarse(tmp_path_factory):
 @pytest.mark.slow
 @pytest.mark.parametrize("figure", CASE2_FIGURES)
 def test_case2_against_sphysics(case2_coarse, figure):
-    d = differences(2, case2_coarse)[figure]
-    bound = CASE2_BOUND[figure]
-    assert d["n"] >= 115
-    assert d["rms"] <= bound, f"case 2 at 2 dx, {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+    assert_within(2, case2_coarse, figure, CASE2_BOUND[figure], 115, " at 2 dx")
 
 
 @pytest.mark.slow
@@ -175,17 +184,13 @@ def case3_run(tmp_path_factory):
 @pytest.mark.slow
 @pytest.mark.parametrize("figure", [f"surface_{x:g}" for x in (0.5, 1.0, 1.5, 2.0, 2.5)])
 def test_case3_against_sphysics(case3_run, figure):
-    d = differences(3, case3_run)[figure]
-    assert d["n"] >= 95
-    bound = CASE3_BOUND[figure]
-    assert d["rms"] <= bound, f"case 3 {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+    assert_within(3, case3_run, figure, CASE3_BOUND[figure], 95, " at 2 dx")
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("figure", ["surface_0.5", "surface_1"])
 def test_case3_waves_in_phase_with_sphysics(case3_run, figure):
-    best = best_lag(3, case3_run, figure)
-    assert abs(best) <= CASE3_LAG + 1e-9, f"case 3 {figure}: ours lags SPHysics's by {best:.2f} s"
+    assert_in_phase(3, case3_run, figure, CASE3_LAG)
 
 
 # Case 4, a wedge sliding down a 1:2 slope into 3 m of water (a driven box on SPHysics's
@@ -212,10 +217,7 @@ def case4_run(tmp_path_factory):
 @pytest.mark.slow
 @pytest.mark.parametrize("figure", ["surface_1.5", "surface_3", "surface_4.5", "surface_6"])
 def test_case4_against_sphysics(case4_run, figure):
-    d = differences(4, case4_run)[figure]
-    bound = CASE4_BOUND[figure]
-    assert d["n"] >= 195
-    assert d["rms"] <= bound, f"case 4 {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+    assert_within(4, case4_run, figure, CASE4_BOUND[figure], 195, " at 2 dx")
 
 
 @pytest.mark.slow
@@ -273,10 +275,7 @@ def case7_coarse(tmp_path_factory):
                             "change 0.0020 m); the paddles' motions differ there (the case file's header)")),
     *CASE7_FIGURES[1:]])
 def test_case7_against_sphysics(case7_coarse, figure):
-    d = differences(7, case7_coarse)[figure]
-    bound = 5 * CASE7_CHANGE[figure]
-    assert d["n"] >= 250
-    assert d["rms"] <= bound, f"case 7 at 1.25 dx, {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+    assert_within(7, case7_coarse, figure, 5 * CASE7_CHANGE[figure], 250, " at 1.25 dx")
 
 
 @pytest.mark.validation
@@ -285,8 +284,7 @@ def test_case7_group_in_phase_with_sphysics(case7_coarse, figure):
     # the group's arrival up the beach, before it breaks: the best lag within one output
     # interval (our paddle's 3.2 mm shift is 1.4 ms of travel; SPHysics's stepped paddle, which
     # holds still for each 0.01 s of its record and then jumps, is within 0.01 s of it)
-    best = best_lag(7, case7_coarse, figure)
-    assert abs(best) <= CASE7_LAG + 1e-9, f"case 7 {figure}: ours lags SPHysics's by {best:.2f} s"
+    assert_in_phase(7, case7_coarse, figure, CASE7_LAG)
 
 
 # Case 6, three 0.06 m squares of specific weight 1.0 in waves from case 3's paddle on a beach
@@ -339,18 +337,14 @@ def case6_coarse(tmp_path_factory):
     pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=f"case 6 {k}: {CASE6_XFAIL[k]}"))
     if k in CASE6_XFAIL else k for k in CASE6_CHANGE])
 def test_case6_against_sphysics(case6_coarse, figure):
-    d = differences(6, case6_coarse)[figure]
-    bound = 2 * CASE6_CHANGE[figure]
-    assert d["n"] >= 135
-    assert d["rms"] <= bound, f"case 6 at 2 dx, {figure}: RMS difference {d['rms']:.4f} m (bound {bound:.4f} m)"
+    assert_within(6, case6_coarse, figure, 2 * CASE6_CHANGE[figure], 135, " at 2 dx")
 
 
 @pytest.mark.validation
 @pytest.mark.parametrize("figure", ["surface_1", "surface_2"])
 def test_case6_waves_in_phase_with_sphysics(case6_coarse, figure):
     # as case 3's: the paddle starts at full stroke in both codes; measured 0.00 and 0.05 s at 2 dx
-    best = best_lag(6, case6_coarse, figure)
-    assert abs(best) <= CASE6_LAG + 1e-9, f"case 6 {figure}: ours lags SPHysics's by {best:.2f} s"
+    assert_in_phase(6, case6_coarse, figure, CASE6_LAG)
 
 
 def _lowest_corner_above_beach(case, x, z, theta, width, height):
