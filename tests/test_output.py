@@ -74,3 +74,49 @@ def test_resume_refuses_other_numerics_and_allows_a_longer_run(tmp_path):
     _check_same_case(out, make_case(**{**small, "time": {"t_end": 0.5}}))
     with pytest.raises(CaseError, match=r"physics\.alpha = 0\.01.*0\.2"):
         run_case(make_case(**small, physics={"alpha": 0.2}), out, progress=False, resume=True)
+
+
+def test_a_run_started_before_body_contact_resumes(tmp_path):
+    # a run file and checkpoint as the sphflume before session 21 wrote them (no body.friction
+    # in the stored case, 14 body columns in the checkpoint, no contact records) resume, and
+    # the body follows the same track as an uninterrupted run of today's code, bit for bit
+    # (the columns added are the case's shape and the contact force, recomputed each step);
+    # the contact records of the samples before the resume are NaN
+    import tomllib
+
+    from sphflume.case import load_case
+    from sphflume.output import checkpoint_path
+    from conftest import ROOT
+    sets = ["resolution.dx=0.02", "water[0].height=0.2", "body[0].draft=0.03", "output.progress=false",
+            "output.snapshot_every=0.02"]
+    whole = tmp_path / "whole.h5"
+    run_case(load_case(ROOT / "cases" / "floating_box.toml", [*sets, "time.t_end=0.08"]), whole, progress=False)
+    old = tmp_path / "old.h5"
+    run_case(load_case(ROOT / "cases" / "floating_box.toml", [*sets, "time.t_end=0.04"]), old, progress=False,
+             checkpoint_every=0.0, keep_checkpoint=True)
+    with h5py.File(old, "r+") as f:
+        case = tomllib.loads(f.attrs["case_toml"])
+        for b in case["body"]:
+            b.pop("friction")
+        lines = []
+        for sec, body in case.items():   # back to TOML, the few value kinds a case has
+            for entry in (body if isinstance(body, list) else [body]):
+                lines.append(f"[[{sec}]]" if isinstance(body, list) else f"[{sec}]")
+                lines += [f"{k} = {v!r}".replace("'", '"').replace("True", "true").replace("False", "false")
+                          for k, v in entry.items()]
+        f.attrs["case_toml"] = "\n".join(lines)
+        for name in ("contact_fx", "contact_fz", "contact_moment"):
+            del f["bodies/box"][name]
+    with h5py.File(checkpoint_path(old), "r+") as ck:
+        t_ck = float(ck["clock"][0])   # the last snapshot before t_end
+        bodies = ck["bodies"][:14]     # stored transposed: (columns, bodies)
+        del ck["bodies"]
+        ck["bodies"] = bodies
+    run_case(load_case(ROOT / "cases" / "floating_box.toml", [*sets, "time.t_end=0.08"]), old, progress=False,
+             resume=True)
+    with h5py.File(whole, "r") as a, h5py.File(old, "r") as b:
+        for name in ("time", "z", "w", "fz"):
+            np.testing.assert_array_equal(b["bodies/box"][name][:], a["bodies/box"][name][:])
+        cfz, t = b["bodies/box/contact_fz"][:], b["bodies/box/time"][:]
+        assert 0 < t_ck < 0.04
+        assert np.isnan(cfz[t <= t_ck + 1e-9]).all() and (cfz[t > t_ck + 1e-9] == 0).all()

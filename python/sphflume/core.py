@@ -93,7 +93,16 @@ class Simulation:
         self.fluid_id = np.ascontiguousarray(state["fluid_id"], dtype=np.int32)
         self.boundary = np.asfortranarray(state["boundary"], dtype=np.float64)
         self.boundary_id = np.ascontiguousarray(state["boundary_id"], dtype=np.int32)
-        self.bodies = np.asfortranarray(state["bodies"].reshape(self.bodies.shape), dtype=np.float64)
+        # older checkpoints hold fewer body columns (before session 21 none from HALF_W on: the
+        # body's shape and friction, which come from the case, and the contact force, which
+        # the next step computes); the columns they have are the same
+        old = np.asarray(state["bodies"], dtype=np.float64)
+        bodies = self.bodies.copy()
+        if old.ndim == 2 and old.shape[0] == bodies.shape[0] and old.shape[1] < bodies.shape[1]:
+            bodies[:, :old.shape[1]] = old
+        else:
+            bodies = old.reshape(bodies.shape)
+        self.bodies = np.asfortranarray(bodies)
         # older checkpoints hold fewer slots (before session 15 no UC_RE, UC_IM; before
         # session 16 no ETA_RE, ETA_IM, ETA_MEAN2: those start again from zero)
         self.paddle = np.zeros(L.N_PADDLE_STATE)

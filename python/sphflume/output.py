@@ -90,6 +90,12 @@ class RunWriter:
         if resume_counts is not None:
             self.file = h5py.File(self.path, "r+")
             truncate_records(self.file, resume_counts)
+            # a run started by an older sphflume lacks the body records added since (the
+            # contact force, session 21): they start here, NaN for the samples before
+            for grp in self.file["bodies"].values():
+                for name in BODY_FIELDS:
+                    if name not in grp:
+                        _append(_appendable(grp, name), np.full(resume_counts[4], np.nan))
             self.n = self.file["particles/kind"].shape[0]
             self.file.attrs["status"] = "running"
             self.file.flush()

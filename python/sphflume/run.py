@@ -3,6 +3,7 @@ output times, writes snapshots and samples, shows progress, and stops cleanly
 (keeping everything written so far) when the numerics fail or on SIGINT/SIGTERM."""
 from __future__ import annotations
 
+import dataclasses
 import math
 import signal
 import sys
@@ -107,6 +108,19 @@ def _flatten(d: dict, prefix: str = "") -> dict:
     return flat
 
 
+def _field_default(key: str):
+    """The declared default of a flattened case key ("body[0].friction"), or a marker
+    that equals nothing when the key names no field with a default."""
+    from .case import SECTIONS, Body, Gauge, Obstacle, WaterBlock
+    section, _, name = key.partition(".")
+    cls = {**SECTIONS, "body": Body, "gauge": Gauge, "obstacle": Obstacle, "water": WaterBlock}.get(
+        section.split("[")[0])
+    field = {f.name: f for f in dataclasses.fields(cls)}.get(name) if cls is not None else None
+    if field is None or field.default is dataclasses.MISSING:
+        return object()
+    return field.default
+
+
 # fields a resumed run may change: how long it runs and how it reports
 RESUMABLE_CHANGES = ("time.t_end", "output.progress")
 
@@ -128,6 +142,8 @@ def _check_same_case(out: Path, case: Case) -> None:
     for key in sorted(set(was) | set(now)):
         if key in RESUMABLE_CHANGES or was.get(key) == now.get(key):
             continue
+        if key not in was and now[key] == _field_default(key):
+            continue    # a field added since the run was started, at its default
         raise CaseError(f"--resume: {str(out)!r} was started with {key} = {was.get(key, '(unset)')!r}, this case "
                         f"has {now.get(key, '(unset)')!r}; resume it with the case it was started with "
                         "(e.g. --set), or start again with --overwrite")
