@@ -52,7 +52,7 @@ OUT = ROOT / "benchmarks" / "out" / "sphysics"
 TABLES = ROOT / "benchmarks" / "tables"
 sys.path.insert(0, str(ROOT / "tests"))
 # the figures and their comparison: one copy, shared with tests/test_sphysics_cases.py
-from sphysics_reference import (COMPARED_UNTIL, FIGURES, REFERENCE, differences,  # noqa: E402
+from sphysics_reference import (COMPARED_UNTIL, FIGURES, FRAME_SHIFT, REFERENCE, differences,  # noqa: E402
                                 our_figures, read_reference)
 
 # how each reference was made: SPHysics's input and what the figures are
@@ -311,6 +311,42 @@ def compare(case: int, factors: list[float]) -> None:
     print(f"wrote {table} and {png}")
 
 
+def water_budget(case_dir: Path, case: int, run: Path, edges: list[float], t_from: float) -> None:
+    """Where the water is: the fluid particles of SPHysics's run (CASE_DIR) and of ours (RUN,
+    in SPHysics's frame) between consecutive x `edges`, at the start and on average from
+    t_from on; each count times dx^2 is that reach's water per metre of flume."""
+    ipart = np.loadtxt(case_dir / "IPART")
+    m = re.search(r"^\s*nb\s+(\d+)\s*$", (case_dir / f"Case{case}.out").read_text(), re.M)
+    nb = int(m.group(1))
+    times = part_times(case_dir)
+    bins = np.asarray(edges, dtype=float)
+
+    def counts(x: np.ndarray) -> np.ndarray:
+        return np.histogram(x, bins=bins)[0]
+
+    sph = [counts(ipart[nb:, 0])]
+    t_sph = [0.0]
+    for k in sorted(times):
+        p = case_dir / f"PART_{k:04d}"
+        if p.exists():
+            sph.append(counts(np.loadtxt(p)[nb:, 0]))
+            t_sph.append(times[k])
+    sx, _ = FRAME_SHIFT.get(case, (0.0, 0.0))
+    with h5py.File(run, "r") as f:
+        fluid = f["particles/kind"][:] == 0
+        t_ours = f["snapshots/time"][:]
+        ours = [counts(f["snapshots/x"][i][fluid] + sx) for i in range(t_ours.size)]
+    sph, ours, t_sph = np.array(sph), np.array(ours), np.array(t_sph)
+    print(f"fluid particles by reach (SPHysics's frame), at t = 0 and the mean over t >= {t_from:g} s: "
+          f"SPHysics {int(sph[0].sum())} in all, ours {int(ours[0].sum())}")
+    print("| x [m] | SPHysics t = 0 | ours t = 0 | SPHysics mean | ours mean | change SPHysics | change ours |")
+    print("|---|---|---|---|---|---|---|")
+    for j in range(bins.size - 1):
+        a, b = sph[0, j], ours[0, j]
+        ma, mb = sph[t_sph >= t_from, j].mean(), ours[t_ours >= t_from, j].mean()
+        print(f"| {bins[j]:g}-{bins[j + 1]:g} | {a} | {b} | {ma:.0f} | {mb:.0f} | {ma - a:+.0f} | {mb - b:+.0f} |")
+
+
 def paddle_signal(source: Path, out: Path, t_max: float | None = None, second_only: bool = False,
                   x_shift: float = 0.0) -> None:
     data = np.loadtxt(source)
@@ -362,6 +398,12 @@ def main() -> None:
                        "SPHysics's figures")
     d.add_argument("run", type=Path)
     d.add_argument("--case", type=int, required=True, choices=sorted(FIGURES))
+    w = sub.add_parser("water-budget", help="fluid particles by reach of the flume, SPHysics's run against ours")
+    w.add_argument("case_dir", type=Path)
+    w.add_argument("run", type=Path)
+    w.add_argument("--case", type=int, required=True, choices=sorted(FIGURES))
+    w.add_argument("--edges", type=float, nargs="+", required=True, help="reach boundaries in x [m], SPHysics's frame")
+    w.add_argument("--from", dest="t_from", type=float, default=2.0, help="average from this time [s]")
     g = sub.add_parser("paddle-signal", help="SPHysics's prescribed paddle motion -> a wavemaker.signal CSV")
     g.add_argument("source", type=Path)
     g.add_argument("-o", "--output", type=Path, required=True)
@@ -372,6 +414,8 @@ def main() -> None:
     args = ap.parse_args()
     if args.what == "paddle-signal":
         paddle_signal(args.source, args.output, args.t_max, args.second_only, args.x_shift)
+    elif args.what == "water-budget":
+        water_budget(args.case_dir, args.case, args.run, args.edges, args.t_from)
     elif args.what == "differences":
         print(f"{args.run} against SPHysics's case {args.case} up to t = {COMPARED_UNTIL[args.case]} s: "
               "RMS / max / mean (ours - SPHysics) / RMS about the mean [m]")

@@ -305,7 +305,10 @@ def test_case7_group_in_phase_with_sphysics(case7_coarse, figure):
 #   0.183 m, where both start at 0.177 m over the first second), and about that mean the
 #   difference is 0.0063 m, within the bound; the waves' height agrees (standard deviation
 #   0.0297 against 0.0300 m from 2 s). At x = 2 m the level differs by 7 mm too (-0.0072 m),
-#   there within the bound. (compare prints the mean difference and the RMS about it.)
+#   there within the bound. (compare prints the mean difference and the RMS about it.) The
+#   water is up the beach: over 0.5-2 m both start with 2,700 particles, and from 2 s on ours
+#   holds 94 fewer than SPHysics's (6.3 mm of level) while beyond 3 m ours gains 49 where
+#   SPHysics's loses 65 (python -m benchmarks.sphysics_cases water-budget; RESULTS session 21).
 # - the third square: SPHysics's bodies float higher than their density says. In still water
 #   before the waves arrive (0.35-1.05 s) its squares ride with their centres at 0.170 and
 #   0.172 m, 1.5 cm above the still surface less half their height (bottom 0.140 m, the
@@ -318,7 +321,7 @@ CASE6_CHANGE = {"surface_1": 0.0034, "surface_2": 0.0071, "body1_x": 0.1248, "bo
                 "body2_x": 0.0546, "body2_z": 0.0142, "body3_x": 0.0258, "body3_z": 0.0033}   # m, RMS
 CASE6_XFAIL = {
     "surface_1": "RMS difference 0.0102 m at 2 dx, bound 0.0068 m (2 x our change 0.0034 m); 0.0104 m at dx: "
-                 "our mean level is 8 mm lower (-0.0080 m; 0.0063 m RMS about it)",
+                 "our mean level is 8 mm lower (-0.0080 m; 0.0063 m RMS about it): more of our water runs up the beach",
     "body3_x": "RMS difference 0.121 m at 2 dx, bound 0.052 m: our neutrally buoyant square rests on the beach, "
                "SPHysics's floats (it rides 75% submerged)",
     "body3_z": "RMS difference 0.0205 m at 2 dx, bound 0.0066 m: our square rests on the beach, SPHysics's floats "
