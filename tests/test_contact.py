@@ -194,3 +194,12 @@ def test_a_heavy_box_in_water_lands_on_the_bed(tmp_path):
     assert abs(sim.bodies[0, L.YW]) < 0.01
     # the bed carries most of its weight in water, (2000 - 1000) g V
     assert sim.bodies[0, L.YCFZ] > 0.5 * (2000 - 1000) * 0.2 * 0.1 * G
+
+
+def test_the_run_says_when_a_body_touched(tmp_path, capsys):
+    # sphflume run reports contact: the heavy box lands on the bed within its first second
+    from sphflume.cli import main
+    (tmp_path / "heavy.toml").write_text(HEAVY_BOX.replace("t_end = 1.5", "t_end = 0.6"))
+    assert main(["run", str(tmp_path / "heavy.toml"), "-o", str(tmp_path / "heavy.h5"), "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert "body 'box' touched the bed, a wall or another body at t = " in out

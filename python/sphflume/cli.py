@@ -147,8 +147,30 @@ def _plot(run_file: Path, field: str, count: int, incident: Path | None = None) 
     return [p for p in out if p is not None]
 
 
+def _print_contact_summary(run_file: Path) -> None:
+    """For each body that touched the walls or another body: when first, for how much of
+    the run after that, and the largest contact force against its weight."""
+    import h5py
+    import numpy as np
+    with h5py.File(run_file, "r") as f:
+        for name, g in (f["bodies"].items() if "bodies" in f else ()):
+            if "contact_fx" not in g:
+                continue
+            t = g["time"][:]
+            force = np.hypot(g["contact_fx"][:], g["contact_fz"][:])
+            touching = force > 0
+            if not touching.any():
+                continue
+            first = int(np.argmax(touching))
+            weight = float(g.attrs["mass"]) * 9.81
+            print(f"body '{name}' touched the bed, a wall or another body at t = {t[first]:.3f} s; in contact at "
+                  f"{100 * touching[first:].mean():.0f}% of the samples after that, largest contact force "
+                  f"{force.max():.3g} N/m ({force.max() / weight:.2f} x its weight in air)")
+
+
 def _print_body_summary(run_file: Path, incident: Path | None = None) -> None:
     import h5py
+    _print_contact_summary(run_file)
     with h5py.File(run_file, "r") as f:
         if "bodies" not in f or not len(f["bodies"]) or "wave_height" not in f.attrs:
             return
