@@ -182,18 +182,22 @@ friction = 0.5
 
 def test_a_heavy_box_in_water_lands_on_the_bed(tmp_path):
     # density 2000 released 2.5 dx above the bed of 0.2 m of still water: without contact
-    # it sinks through the bed (its particles do not meet the walls'); with it, it comes to
-    # rest on the bed: centre at half its height (the resting overlap is 1e-4 m), within
-    # dx/4 for the water film the lattice leaves under it
+    # it sinks through the bed (its particles do not meet the walls'; at z = -7.5 m after
+    # 1.5 s); with it, it comes to rest flat on the bed, its overlap the contact law's for
+    # the load it carries: 0.01 dx times that load over its weight in air (two corners),
+    # to 1% (the rest of its settling). The load is more than its weight in water,
+    # (2000 - 1000) g V: no water gets under it to hold it up.
     (tmp_path / "heavy.toml").write_text(HEAVY_BOX)
     case = load_case(tmp_path / "heavy.toml")
     sim = Simulation(build_scene(case))
     report = sim.advance(1.5)
     assert not report.failed
-    assert sim.bodies[0, L.YZ] == pytest.approx(0.05, abs=0.25 * 0.02)
-    assert abs(sim.bodies[0, L.YW]) < 0.01
-    # the bed carries most of its weight in water, (2000 - 1000) g V
-    assert sim.bodies[0, L.YCFZ] > 0.5 * (2000 - 1000) * 0.2 * 0.1 * G
+    b = sim.bodies[0]
+    weight = b[L.YMASS] * G
+    overlap = 0.05 - b[L.YZ]
+    assert overlap == pytest.approx(0.01 * 0.02 * b[L.YCFZ] / weight, rel=0.01)
+    assert abs(b[L.YW]) < 1e-3 and abs(b[L.YTH]) < 1e-3
+    assert b[L.YCFZ] > (2000 - 1000) * 0.2 * 0.1 * G
 
 
 def test_the_run_says_when_a_body_touched(tmp_path, capsys):
