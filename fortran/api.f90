@@ -202,17 +202,34 @@ subroutine sph_place_paddle(nb, nbc, bs, nrp, rp, nip, ip, t)
 end subroutine sph_place_paddle
 
 !> Contact force and moment on each body (its columns CFX, CFZ, CMOM of ys) from the
-!> wall segments seg (rows x1, z1, x2, z2, corner) and the other bodies, at spacing dx
-!> and gravity g (bodies.f90 contact_forces). For tests.
+!> wall segments seg (rows of the layout's SEG_* columns) and the other bodies, at
+!> spacing dx and gravity g (bodies.f90 contact_forces). For tests.
 subroutine sph_contact_forces(nbody, nyc, ys, nseg, nsc, seg, dx, g)
   use kinds, only: dp
-  use layout, only: N_BODY_COLS
+  use layout, only: N_BODY_COLS, N_SEGMENT_COLS
   use bodies, only: contact_forces
   implicit none
   integer, intent(in) :: nbody, nyc, nseg, nsc
   real(dp), intent(inout) :: ys(nbody, nyc)
   real(dp), intent(in) :: seg(nseg, nsc), dx, g
-  if (nyc /= N_BODY_COLS .or. nsc /= 5) &
+  if (nyc /= N_BODY_COLS .or. nsc /= N_SEGMENT_COLS) &
     error stop 'sph_contact_forces: array sizes differ from the calling convention (python/sphflume/layout.py)'
   call contact_forces(nbody, ys, nseg, seg, dx, g)
 end subroutine sph_contact_forces
+
+!> The paddle's face as a contact segment (one row of the layout's SEG_* columns) from the
+!> boundary state bs as placed (bodies.f90 paddle_face). For tests.
+subroutine sph_paddle_face(nb, nbc, bs, dx, nsc, row)
+  use kinds, only: dp
+  use layout, only: N_BOUNDARY_COLS, N_SEGMENT_COLS, BX0, BMOVE
+  use bodies, only: paddle_face
+  implicit none
+  integer, intent(in) :: nb, nbc, nsc
+  real(dp), intent(in) :: bs(nb, nbc), dx
+  real(dp), intent(out) :: row(nsc)
+  if (nbc /= N_BOUNDARY_COLS .or. nsc /= N_SEGMENT_COLS) &
+    error stop 'sph_paddle_face: array sizes differ from the calling convention (python/sphflume/layout.py)'
+  row = 0
+  if (.not. any(abs(bs(:, BMOVE) - 1.0_dp) < 0.5_dp)) return
+  call paddle_face(nb, bs, maxval(bs(:, BX0), mask=abs(bs(:, BMOVE) - 1.0_dp) < 0.5_dp), dx, row)
+end subroutine sph_paddle_face

@@ -12,10 +12,12 @@ module bodies
   use kinds, only: dp
   ! the body-state columns (python/sphflume/layout.py)
   use layout, only: N_BODY_COLS, YX, YZ, YTH, YU, YW, YOM, YMASS, YINERTIA, YSURGE, YHEAVE, YPITCH, YFX, YFZ, YMOM, &
-                    YHALF_W, YHALF_H, YRADIUS, YGCX, YGCZ, YFRICTION, YCFX, YCFZ, YCMOM, DOF_FREE
+                    YHALF_W, YHALF_H, YRADIUS, YGCX, YGCZ, YFRICTION, YCFX, YCFZ, YCMOM, DOF_FREE, &
+                    N_BOUNDARY_COLS, BX, BZ, BU, BW, BX0, BZ0, BMOVE, &
+                    N_SEGMENT_COLS, SEG_X1, SEG_Z1, SEG_X2, SEG_Z2, SEG_CORNER, SEG_U1, SEG_W1, SEG_U2, SEG_W2
   implicit none
   private
-  public :: rigid_particle, sum_body_forces, body_accelerations, contact_forces, box_distance
+  public :: rigid_particle, sum_body_forces, body_accelerations, contact_forces, box_distance, paddle_face
   public :: CONTACT_OVERLAP, CONTACT_SLIP
 
   ! Contact (docs/equations.md "Body contact"): a resting body's own weight in air
@@ -112,8 +114,9 @@ contains
 
   !> Contact force and moment (YCFX, YCFZ, YCMOM) on each free body from the wall
   !> segments and the other bodies (docs/equations.md "Body contact"). A segment row is
-  !> (x1, z1, x2, z2, corner), walked with the solid on its right (the water on its left),
-  !> corner = 1 where its first point is a convex corner of the solid. A body's four
+  !> (x1, z1, x2, z2, corner, u1, w1, u2, w2), walked with the solid on its right (the water
+  !> on its left), corner = 1 where its first point is a convex corner of the solid, moving
+  !> with its end points' velocities (the paddle's face; the tank's are at rest). A body's four
   !> corner circles (radius YRADIUS, 0 for a sharp box) are tested against each segment
   !> (within dx behind its face) and against each other body's outline, and each convex
   !> corner of the walls against the body's outline. An overlap p pushes along the normal
@@ -124,9 +127,9 @@ contains
   subroutine contact_forces(nbody, ys, nseg, seg, dx, g)
     integer, intent(in) :: nbody, nseg
     real(dp), intent(inout) :: ys(nbody, N_BODY_COLS)
-    real(dp), intent(in) :: seg(nseg, 5), dx, g
+    real(dp), intent(in) :: seg(nseg, N_SEGMENT_COLS), dx, g
     integer :: j, i, k, m
-    real(dp) :: c, s, r, cx, cz, ex, ez, el, f, sd, qx, qz, d, nx, nz, mass, sx, sz
+    real(dp) :: c, s, r, cx, cz, ex, ez, el, f, sd, qx, qz, d, nx, nz, mass, sx, sz, a, su, sw
     ys(:, YCFX) = 0
     ys(:, YCFZ) = 0
     ys(:, YCMOM) = 0
@@ -143,26 +146,30 @@ contains
         cz = ys(j, YZ) + s * sx + c * sz
         if (free(j)) then
           do k = 1, nseg
-            ex = seg(k, 3) - seg(k, 1)
-            ez = seg(k, 4) - seg(k, 2)
+            ex = seg(k, SEG_X2) - seg(k, SEG_X1)
+            ez = seg(k, SEG_Z2) - seg(k, SEG_Z1)
             el = hypot(ex, ez)
             if (el <= 0) cycle
             ex = ex / el
             ez = ez / el
             ! along the segment, and the signed distance to the water's side (left) of its face
-            f = (cx - seg(k, 1)) * ex + (cz - seg(k, 2)) * ez
-            sd = ex * (cz - seg(k, 2)) - ez * (cx - seg(k, 1))
+            f = (cx - seg(k, SEG_X1)) * ex + (cz - seg(k, SEG_Z1)) * ez
+            sd = ex * (cz - seg(k, SEG_Z1)) - ez * (cx - seg(k, SEG_X1))
+            ! the segment's velocity at the nearest point (linear along it: rigid motion)
+            a = min(1.0_dp, max(0.0_dp, f / el))
+            su = (1 - a) * seg(k, SEG_U1) + a * seg(k, SEG_U2)
+            sw = (1 - a) * seg(k, SEG_W1) + a * seg(k, SEG_W2)
             if (f >= 0 .and. f <= el) then
               if (sd >= r .or. sd < -dx) cycle
-              call push(j, 0, r - sd, -ez, ex, cx + r * ez, cz - r * ex, ys(j, YMASS), ys(j, YFRICTION))
+              call push(j, 0, r - sd, -ez, ex, cx + r * ez, cz - r * ex, ys(j, YMASS), ys(j, YFRICTION), su, sw)
             else if (r > 0 .and. sd > 0) then
               ! a rounded corner beyond the segment's end, against that end point
-              qx = cx - merge(seg(k, 1), seg(k, 3), f < 0)
-              qz = cz - merge(seg(k, 2), seg(k, 4), f < 0)
+              qx = cx - merge(seg(k, SEG_X1), seg(k, SEG_X2), f < 0)
+              qz = cz - merge(seg(k, SEG_Z1), seg(k, SEG_Z2), f < 0)
               d = hypot(qx, qz)
               if (d >= r .or. d <= 0) cycle
               call push(j, 0, r - d, qx / d, qz / d, cx - r * qx / d, cz - r * qz / d, ys(j, YMASS), &
-                        ys(j, YFRICTION))
+                        ys(j, YFRICTION), su, sw)
             end if
           end do
         end if
@@ -174,16 +181,18 @@ contains
           if (d >= r) cycle
           mass = merge(ys(i, YMASS), ys(j, YMASS), free(i) .and. .not. free(j))
           if (free(i) .and. free(j)) mass = ys(i, YMASS) * ys(j, YMASS) / (ys(i, YMASS) + ys(j, YMASS))
-          call push(j, i, r - d, nx, nz, cx - r * nx, cz - r * nz, mass, max(ys(i, YFRICTION), ys(j, YFRICTION)))
+          call push(j, i, r - d, nx, nz, cx - r * nx, cz - r * nz, mass, max(ys(i, YFRICTION), ys(j, YFRICTION)), &
+                    0.0_dp, 0.0_dp)
         end do
       end do
       if (.not. free(j)) cycle
       ! the walls' convex corners into the body
       do k = 1, nseg
-        if (seg(k, 5) < 0.5_dp) cycle
-        call box_distance(nbody, ys, j, seg(k, 1), seg(k, 2), d, nx, nz)
+        if (seg(k, SEG_CORNER) < 0.5_dp) cycle
+        call box_distance(nbody, ys, j, seg(k, SEG_X1), seg(k, SEG_Z1), d, nx, nz)
         if (d >= 0 .or. d < -dx) cycle
-        call push(j, 0, -d, -nx, -nz, seg(k, 1), seg(k, 2), ys(j, YMASS), ys(j, YFRICTION))
+        call push(j, 0, -d, -nx, -nz, seg(k, SEG_X1), seg(k, SEG_Z1), ys(j, YMASS), ys(j, YFRICTION), &
+                  seg(k, SEG_U1), seg(k, SEG_W1))
       end do
     end do
 
@@ -201,16 +210,17 @@ contains
     end function reach
 
     !> Overlap p at the world point (px, pz), pushing body a along the unit (ux, uz) and
-    !> body b (0: a wall) the other way, with the stiffness and damping of the mass given.
-    subroutine push(a, b, p, ux, uz, px, pz, mass, mu)
+    !> body b (0: a wall moving at (wu, ww) there) the other way, with the stiffness and
+    !> damping of the mass given.
+    subroutine push(a, b, p, ux, uz, px, pz, mass, mu, wu, ww)
       integer, intent(in) :: a, b
-      real(dp), intent(in) :: p, ux, uz, px, pz, mass, mu
+      real(dp), intent(in) :: p, ux, uz, px, pz, mass, mu, wu, ww
       real(dp) :: k, damp, vx, vz, vn, vt, fn, ft, fx, fz
       k = 0.5_dp * mass * g / (CONTACT_OVERLAP * dx)
       damp = sqrt(2.0_dp * k * mass)
-      ! velocity of a's point relative to b's (a wall is at rest)
-      vx = ys(a, YU) - ys(a, YOM) * (pz - ys(a, YZ))
-      vz = ys(a, YW) + ys(a, YOM) * (px - ys(a, YX))
+      ! velocity of a's point relative to b's (or the wall's)
+      vx = ys(a, YU) - ys(a, YOM) * (pz - ys(a, YZ)) - wu
+      vz = ys(a, YW) + ys(a, YOM) * (px - ys(a, YX)) - ww
       if (b > 0) then
         vx = vx - (ys(b, YU) - ys(b, YOM) * (pz - ys(b, YZ)))
         vz = vz - (ys(b, YW) + ys(b, YOM) * (px - ys(b, YX)))
@@ -232,5 +242,43 @@ contains
     end subroutine push
 
   end subroutine contact_forces
+
+  !> The paddle's face as a contact segment row: the front chain of paddle particles
+  !> (BMOVE = 1 and the largest rest x, front_x0) from its highest particle to its lowest,
+  !> moved dx/2 forward along the chain's normal (the face is dx/2 in front of the particle
+  !> line, as every wall's), with those two particles' velocities; zero length if the
+  !> boundary holds no paddle.
+  pure subroutine paddle_face(nb, bs, front_x0, dx, row)
+    integer, intent(in) :: nb
+    real(dp), intent(in) :: bs(nb, N_BOUNDARY_COLS), front_x0, dx
+    real(dp), intent(out) :: row(N_SEGMENT_COLS)
+    integer :: k, top, low
+    real(dp) :: ex, ez, el
+    row = 0
+    top = 0
+    low = 0
+    do k = 1, nb
+      if (abs(bs(k, BMOVE) - 1.0_dp) > 0.5_dp .or. bs(k, BX0) < front_x0 - 1e-9_dp * max(1.0_dp, abs(front_x0))) cycle
+      if (top == 0) then
+        top = k
+        low = k
+      end if
+      if (bs(k, BZ0) > bs(top, BZ0)) top = k
+      if (bs(k, BZ0) < bs(low, BZ0)) low = k
+    end do
+    if (top == 0 .or. top == low) return
+    ex = bs(low, BX) - bs(top, BX)
+    ez = bs(low, BZ) - bs(top, BZ)
+    el = hypot(ex, ez)
+    ! walked down the face: the water is on the left, (-ez, ex) / el
+    row(SEG_X1) = bs(top, BX) - 0.5_dp * dx * ez / el
+    row(SEG_Z1) = bs(top, BZ) + 0.5_dp * dx * ex / el
+    row(SEG_X2) = bs(low, BX) - 0.5_dp * dx * ez / el
+    row(SEG_Z2) = bs(low, BZ) + 0.5_dp * dx * ex / el
+    row(SEG_U1) = bs(top, BU)
+    row(SEG_W1) = bs(top, BW)
+    row(SEG_U2) = bs(low, BU)
+    row(SEG_W2) = bs(low, BW)
+  end subroutine paddle_face
 
 end module bodies

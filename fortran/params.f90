@@ -36,8 +36,8 @@ module params
     ! a paddle driven by a signal: rows (t [s], X [m] at the still-water level), followed
     ! piecewise-linearly instead of the modes (stepper.f90 paddle_motion)
     real(dp), allocatable :: paddle_signal(:, :)
-    ! the solid faces bodies touch (bodies.f90 contact_forces): one row (x1, z1, x2, z2 [m],
-    ! corner) per segment of the tank's outline and of each obstacle, the solid on its right
+    ! the solid faces bodies touch (bodies.f90 contact_forces): one row (columns SEG_*) per
+    ! segment of the tank's outline and of each obstacle, the solid on its right
     real(dp), allocatable :: walls(:, :)
   end type sim_params
 
@@ -48,7 +48,7 @@ contains
   !> first-order wave of the stroke and omega slots (one mode, S/2, omega, 0).
   !> Then come ip(I_SIGNAL_POINTS) paddle-signal rows of two (t, X), then
   !> ip(I_PATH_POINTS) body-path rows of four (body, t, x, z) and last
-  !> ip(I_CONTACT_SEGMENTS) wall segments of five (x1, z1, x2, z2, corner).
+  !> ip(I_CONTACT_SEGMENTS) wall segments of N_SEGMENT_COLS (layout's SEG_*).
   pure function params_from_arrays(rp, ip) result(prm)
     real(dp), intent(in) :: rp(:)
     integer, intent(in) :: ip(N_INT)
@@ -89,7 +89,7 @@ contains
     npath = max(0, ip(I_PATH_POINTS))
     nsig = max(0, ip(I_SIGNAL_POINTS))
     nseg = max(0, ip(I_CONTACT_SEGMENTS))
-    nmodes = (size(rp) - N_REAL - 2 * nsig - 4 * npath - 5 * nseg) / 3
+    nmodes = (size(rp) - N_REAL - 2 * nsig - 4 * npath - N_SEGMENT_COLS * nseg) / 3
     if (nmodes > 0) then
       allocate (prm%paddle_modes(nmodes, 3))
       do m = 1, nmodes
@@ -108,10 +108,10 @@ contains
     do m = 1, npath
       prm%path(m, :) = rp(base + 4 * m - 3:base + 4 * m)
     end do
-    allocate (prm%walls(nseg, 5))
+    allocate (prm%walls(nseg, N_SEGMENT_COLS))
     base = base + 4 * npath
     do m = 1, nseg
-      prm%walls(m, :) = rp(base + 5 * m - 4:base + 5 * m)
+      prm%walls(m, :) = rp(base + N_SEGMENT_COLS * (m - 1) + 1:base + N_SEGMENT_COLS * m)
     end do
     prm%damp_x0 = rp(R_DAMP_X0)
     prm%damp_x1 = rp(R_DAMP_X1)
@@ -146,7 +146,7 @@ contains
 
   !> A real-parameter array of n entries for the integer parameters ip: the N_REAL
   !> slots, whole mode triples, the ip(I_SIGNAL_POINTS) signal rows of two and the
-  !> ip(I_PATH_POINTS) path rows of four and the ip(I_CONTACT_SEGMENTS) segments of five.
+  !> ip(I_PATH_POINTS) path rows of four and the ip(I_CONTACT_SEGMENTS) segments of N_SEGMENT_COLS.
   pure logical function valid_real_count(n, ip)
     integer, intent(in) :: n
     integer, intent(in) :: ip(:)
@@ -154,7 +154,7 @@ contains
     valid_real_count = .false.
     if (size(ip) /= N_INT) return
     if (ip(I_PATH_POINTS) < 0 .or. ip(I_SIGNAL_POINTS) < 0 .or. ip(I_CONTACT_SEGMENTS) < 0) return
-    rest = n - N_REAL - 4 * ip(I_PATH_POINTS) - 2 * ip(I_SIGNAL_POINTS) - 5 * ip(I_CONTACT_SEGMENTS)
+    rest = n - N_REAL - 4 * ip(I_PATH_POINTS) - 2 * ip(I_SIGNAL_POINTS) - N_SEGMENT_COLS * ip(I_CONTACT_SEGMENTS)
     valid_real_count = rest >= 0 .and. mod(rest, 3) == 0
   end function valid_real_count
 

@@ -36,7 +36,7 @@ module stepper
   use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
   !$ use omp_lib, only: omp_get_max_threads
-  use bodies, only: rigid_particle, sum_body_forces, body_accelerations, contact_forces
+  use bodies, only: rigid_particle, sum_body_forces, body_accelerations, contact_forces, paddle_face
   implicit none
   private
   public :: advance, sort_boundary, evaluate_rates, filtered_density, place_paddle
@@ -95,6 +95,9 @@ contains
     real(dp), allocatable :: uprev(:), wprev(:), rhoprev(:), rhobprev(:), yuprev(:, :)
     real(dp) :: dt_prev, span, ubase, wbase, rbase
     real(dp) :: vpaddle
+    ! the faces bodies touch: the case's, then the paddle's (moved at every evaluation)
+    real(dp), allocatable :: contact_walls(:, :)
+    real(dp) :: paddle_front_x0
 
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
@@ -121,6 +124,12 @@ contains
     allocate (uprev(nf), wprev(nf), rhoprev(nf), rhobprev(nb), yuprev(max(nbody, 1), 3))
     uprev = 0; wprev = 0; rhoprev = 0; rhobprev = 0; yuprev = 0
     dt_prev = 0
+    if (floating) then
+      allocate (contact_walls(size(prm%walls, 1) + merge(1, 0, paddles), N_SEGMENT_COLS))
+      contact_walls(1:size(prm%walls, 1), :) = prm%walls
+      paddle_front_x0 = 0
+      if (paddles) paddle_front_x0 = maxval(bs(:, BX0), mask=abs(bs(:, BMOVE) - 1.0_dp) < 0.5_dp)
+    end if
     if (floating) then
       ! a degree of freedom that is fixed starts (and stays) at rest; a driven one keeps its velocity
       ys(:, YU) = merge(ys(:, YU), 0.0_dp, nint(ys(:, YSURGE)) /= DOF_FIXED)
@@ -523,7 +532,8 @@ contains
                                cstf, nf, nb, fbx(1:nbl), fbz(1:nbl))
       call sum_body_forces(nbody, ys, nbl, bowner(1:nbl), bs(blist(1:nbl), BX), bs(blist(1:nbl), BZ), &
                            fbx(1:nbl), fbz(1:nbl))
-      call contact_forces(nbody, ys, size(prm%walls, 1), prm%walls, prm%dx, hypot(prm%gx, prm%gz))
+      if (paddles) call paddle_face(nb, bs, paddle_front_x0, prm%dx, contact_walls(size(contact_walls, 1), :))
+      call contact_forces(nbody, ys, size(contact_walls, 1), contact_walls, prm%dx, hypot(prm%gx, prm%gz))
       call body_accelerations(nbody, ys, prm%gx, prm%gz, yacc(1:nbody, :))
     end subroutine body_forces
 

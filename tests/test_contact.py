@@ -21,7 +21,18 @@ G = 9.81
 DX = 0.01
 OVERLAP = 0.01 * DX      # bodies.f90 CONTACT_OVERLAP: a resting box's overlap under its weight
 SLIP = 0.01 * math.sqrt(G * DX)   # CONTACT_SLIP: friction's regularisation speed
-BED = np.array([[-1.0, 0.0, 1.0, 0.0, 0.0]])   # the bed z = 0 walked rightwards (solid below)
+
+
+def segments(*rows, velocity=(0.0, 0.0, 0.0, 0.0)):
+    """Contact segment rows (L.SEG_*) from (x1, z1, x2, z2, corner) and the end points' velocities."""
+    out = np.zeros((len(rows), L.N_SEGMENT_COLS))
+    for i, (x1, z1, x2, z2, corner) in enumerate(rows):
+        out[i, [L.SEG_X1, L.SEG_Z1, L.SEG_X2, L.SEG_Z2, L.SEG_CORNER]] = x1, z1, x2, z2, corner
+        out[i, [L.SEG_U1, L.SEG_W1, L.SEG_U2, L.SEG_W2]] = velocity
+    return out
+
+
+BED = segments((-1.0, 0.0, 1.0, 0.0, 0.0))   # the bed z = 0 walked rightwards (solid below)
 
 
 def body(x, z, theta=0.0, u=0.0, w=0.0, om=0.0, width=0.1, height=0.05, mass=1.0, radius=0.0, mu=0.0,
@@ -87,7 +98,7 @@ def test_two_bodies_push_each_other_equally_and_oppositely():
     # total moment about the origin (each body's moment plus r_com x F), to rounding
     a = body(0.0, 0.0, theta=0.3, u=0.2, om=1.0, mass=1.0, mu=0.3)
     b = body(0.095, 0.02, theta=-0.2, w=-0.1, mass=3.0, mu=0.1)
-    ys = forces([a, b], seg=np.zeros((0, 5)))
+    ys = forces([a, b], seg=np.zeros((0, L.N_SEGMENT_COLS)))
     f = ys[:, [L.YCFX, L.YCFZ]]
     assert np.abs(f).max() > 1.0   # they do overlap
     assert np.abs(f.sum(axis=0)).max() < 1e-9 * np.abs(f).max()
@@ -98,9 +109,47 @@ def test_two_bodies_push_each_other_equally_and_oppositely():
 def test_an_obstacle_corner_pushes_into_the_box_face():
     # a triangle's apex (0, 0) just inside a box's bottom face: a convex corner (clockwise
     # walk, corner flag 1) pushes the box up by k * depth (one contact)
-    tri = np.array([[-0.2, -0.1, 0.0, 0.0, 0.0], [0.0, 0.0, 0.2, -0.1, 1.0], [0.2, -0.1, -0.2, -0.1, 0.0]])
+    tri = segments((-0.2, -0.1, 0.0, 0.0, 0.0), (0.0, 0.0, 0.2, -0.1, 1.0), (0.2, -0.1, -0.2, -0.1, 0.0))
     ys = forces([body(0.0, 0.025 - OVERLAP, mass=1.0)], seg=tri)
     assert ys[0, L.YCFZ] == pytest.approx(0.5 * G, rel=1e-9)
+
+
+def test_a_moving_face_pushes_and_drags_by_the_relative_velocity():
+    # a face moving with the body damps nothing: the push is k p alone; a bed sliding under a
+    # box at rest drags it by Coulomb's mu F_n (0.5 m/s = 160 SLIP: the regularisation gives
+    # 1 - 2e-5 of it)
+    rest = body(0.0, 0.025 - OVERLAP, w=-0.3, mass=1.0, mu=0.4)
+    still = forces([rest])
+    moving = forces([rest], seg=segments((-1.0, 0.0, 1.0, 0.0, 0.0), velocity=(0.0, -0.3, 0.0, -0.3)))
+    assert moving[0, L.YCFZ] == pytest.approx(G, rel=1e-12)          # k p with k p = m g
+    assert still[0, L.YCFZ] > 2 * G                                    # there the approach is damped
+    belt = forces([body(0.0, 0.025 - OVERLAP, mass=1.0, mu=0.4)],
+                  seg=segments((-1.0, 0.0, 1.0, 0.0, 0.0), velocity=(0.5, 0.0, 0.5, 0.0)))
+    assert belt[0, L.YCFX] == pytest.approx(0.4 * G, rel=1e-4)
+
+
+@pytest.mark.parametrize("t", [0.0, 0.3])
+def test_the_paddle_face_is_dx_over_2_in_front_of_its_particles(t):
+    # the flap of the wave flume, turned at t = 0.3 s: the face the core builds
+    # (bodies.f90 paddle_face) runs from the front chain's top to its bottom, dx/2 in front
+    # of every front particle (to 1e-12 m), with the water on its left
+    from sphflume.scene import build_scene
+    case = load_case(ROOT / "cases" / "floating_breakwater.toml", ["resolution.dx=0.05"])
+    scene = build_scene(case)
+    bs = np.asfortranarray(scene.boundary.copy())
+    _core.sph_place_paddle(bs, scene.rp, scene.ip, t)
+    row = np.zeros(L.N_SEGMENT_COLS)
+    row = _core.sph_paddle_face(bs, case.resolution.dx, L.N_SEGMENT_COLS)
+    paddle = np.abs(bs[:, L.BMOVE] - 1.0) < 0.5
+    front = paddle & (bs[:, L.BX0] >= bs[paddle, L.BX0].max() - 1e-9)
+    p1, p2 = row[[L.SEG_X1, L.SEG_Z1]], row[[L.SEG_X2, L.SEG_Z2]]
+    e = (p2 - p1) / np.linalg.norm(p2 - p1)
+    pts = bs[front][:, [L.BX, L.BZ]]
+    signed = e[0] * (pts[:, 1] - p1[1]) - e[1] * (pts[:, 0] - p1[0])   # > 0: on the water's side
+    np.testing.assert_allclose(signed, -0.5 * case.resolution.dx, atol=1e-12)
+    assert -e[1] > 0.9      # the water (left of the walk) is in +x: the face walked downwards
+    if t > 0:
+        assert abs(row[L.SEG_U1]) > 0   # it moves with its particles
 
 
 # ---------------------------------------------------------------- motion under contact
@@ -110,7 +159,7 @@ def test_a_box_on_an_incline_slides_or_sticks_as_coulomb_says(mu):
     # resting on it. mu < tan(10 deg) = 0.176: it slides with a = g (sin - mu cos); mu above:
     # it sticks, creeping at the regularisation's speed SLIP tan / sqrt(mu^2 - tan^2)
     th = math.radians(10.0)
-    seg = np.array([[-math.cos(th), -math.sin(th), math.cos(th), math.sin(th), 0.0]])
+    seg = segments((-math.cos(th), -math.sin(th), math.cos(th), math.sin(th), 0.0))
     # centre 0.025 m (half height) along the normal, less the resting overlap
     n = 0.025 - OVERLAP * math.cos(th)
     start = body(-n * math.sin(th), n * math.cos(th), theta=th, mu=mu)
@@ -141,8 +190,8 @@ def test_a_dropped_box_comes_to_rest_on_the_bed():
 def test_contact_segments_have_the_water_on_their_left():
     case = load_case(ROOT / "cases" / "sphysics" / "case6.toml")
     seg = contact_segments(case)
-    mid = 0.5 * (seg[:, :2] + seg[:, 2:4])
-    e = seg[:, 2:4] - seg[:, :2]
+    p1, p2 = seg[:, [L.SEG_X1, L.SEG_Z1]], seg[:, [L.SEG_X2, L.SEG_Z2]]
+    mid, e = 0.5 * (p1 + p2), p2 - p1
     left = mid + 0.01 * np.c_[-e[:, 1], e[:, 0]] / np.hypot(e[:, 0], e[:, 1])[:, None]
     toe, slope = case.beach_toe, case.absorber.slope
     bed = np.where(left[:, 0] > toe, slope * (left[:, 0] - toe), 0.0)

@@ -46,6 +46,10 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     "body columns": ("Y", "N_BODY_COLS", (
         "X", "Z", "TH", "U", "W", "OM", "MASS", "INERTIA", "SURGE", "HEAVE", "PITCH", "FX", "FZ", "MOM",
         "HALF_W", "HALF_H", "RADIUS", "GCX", "GCZ", "FRICTION", "CFX", "CFZ", "CMOM")),
+    # a contact segment (fortran/bodies.f90 contact_forces; the tail of the real parameters):
+    # its end points, whether the first is a convex corner of the solid (1) or not (0), and
+    # the end points' velocities (the paddle's face moves; the tank's and obstacles' do not)
+    "contact segment columns": ("SEG_", "N_SEGMENT_COLS", ("X1", "Z1", "X2", "Z2", "CORNER", "U1", "W1", "U2", "W2")),
     # paddle state (advance() argument ps): correction displacement and velocity of an
     # absorbing paddle at the still-water level, the surface it last measured, the two
     # stages of that surface's running mean (less its design-frequency part), the complex

@@ -13,8 +13,8 @@ from .errors import CaseError
 # whenever a reader of an older file would misread a new one.
 # 2: /solver/ip gained the density-filter, DBC-update and time-scheme slots; the records are as in 1, so readers take
 # both (READABLE_LAYOUTS) and only the solver's input needs the current layout.
-LAYOUT_VERSION = 3   # 3: body contact (layout.py: the contact segments, the bodies' shape and friction)
-READABLE_LAYOUTS = (1, 2, 3)
+LAYOUT_VERSION = 4   # 3: body contact (the contact segments, the bodies' shape and friction); 4: segments move
+READABLE_LAYOUTS = (1, 2, 3, 4)
 
 # statuses a run file can carry ("prepared": written by 'sphflume prepare', not yet solved)
 STATUSES = ("running", "completed", "failed", "interrupted", "prepared")

@@ -644,12 +644,13 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
 
 
 def contact_segments(case: Case) -> np.ndarray:
-    """Rows (x1, z1, x2, z2, corner) of the solid faces a body can touch
+    """Rows (columns L.SEG_*) of the fixed solid faces a body can touch
     (fortran/bodies.f90 contact_forces): the tank's outline from the top of its left wall
-    (or from behind the paddle: the paddle itself is not a contact face) down, along the
-    bed and any beach, up the right wall; then each obstacle's outline. Each is walked
-    with the solid on its right; corner = 1 where the first point is a convex corner of
-    the solid (an obstacle's), which is then tested against the body's outline too."""
+    (or from behind the paddle, whose moving face the core adds) down, along the bed and
+    any beach, up the right wall; then each obstacle's outline. Each is walked with the
+    solid on its right; SEG_CORNER = 1 where the first point is a convex corner of the
+    solid (an obstacle's), which is then tested against the body's outline too. They do
+    not move (velocity columns zero)."""
     L_, H = case.tank.length, case.tank.height
     if case.wavemaker.type != "none":
         chain = [(-case.paddle_stroke - 2 * case.resolution.dx, 0.0)]
@@ -676,4 +677,7 @@ def contact_segments(case: Case) -> np.ndarray:
             # convex (clockwise walk): the turn from the edge into k to the edge out of k is to the right
             turn = (a[0] - prev[0]) * (b[1] - a[1]) - (a[1] - prev[1]) * (b[0] - a[0])
             rows.append((a[0], a[1], b[0], b[1], 1.0 if turn < 0 else 0.0))
-    return np.array(rows, dtype=float).reshape(-1, 5)
+    out = np.zeros((len(rows), L.N_SEGMENT_COLS))
+    for i, (x1, z1, x2, z2, corner) in enumerate(rows):
+        out[i, [L.SEG_X1, L.SEG_Z1, L.SEG_X2, L.SEG_Z2, L.SEG_CORNER]] = x1, z1, x2, z2, corner
+    return out
