@@ -87,7 +87,7 @@ contains
     r = ys(j, YRADIUS)
     gx = ys(j, YX) + c * ys(j, YGCX) - s * ys(j, YGCZ)
     gz = ys(j, YZ) + s * ys(j, YGCX) + c * ys(j, YGCZ)
-    ! into the body frame about the geometric centre; the corners' circle centres at (+-qx0, +-qz0)
+    ! into the body frame about the geometric centre; q > 0 beyond the corner circles' centres
     lx = c * (px - gx) + s * (pz - gz)
     lz = -s * (px - gx) + c * (pz - gz)
     qx = abs(lx) - (ys(j, YHALF_W) - r)
