@@ -138,7 +138,6 @@ def test_the_paddle_face_is_dx_over_2_in_front_of_its_particles(t):
     scene = build_scene(case)
     bs = np.asfortranarray(scene.boundary.copy())
     _core.sph_place_paddle(bs, scene.rp, scene.ip, t)
-    row = np.zeros(L.N_SEGMENT_COLS)
     row = _core.sph_paddle_face(bs, case.resolution.dx, L.N_SEGMENT_COLS)
     paddle = np.abs(bs[:, L.BMOVE] - 1.0) < 0.5
     front = paddle & (bs[:, L.BX0] >= bs[paddle, L.BX0].max() - 1e-9)

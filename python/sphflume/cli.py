@@ -150,9 +150,13 @@ def _plot(run_file: Path, field: str, count: int, incident: Path | None = None) 
 def _print_contact_summary(run_file: Path) -> None:
     """For each body that touched the walls or another body: when first, for how much of
     the run after that, and the largest contact force against its weight."""
+    import tomllib
+
     import h5py
     import numpy as np
+    from .case import Physics
     with h5py.File(run_file, "r") as f:
+        gravity = tomllib.loads(f.attrs.get("case_toml", "")).get("physics", {}).get("gravity", Physics().gravity)
         for name, g in (f["bodies"].items() if "bodies" in f else ()):
             if "contact_fx" not in g:
                 continue
@@ -162,7 +166,7 @@ def _print_contact_summary(run_file: Path) -> None:
             if not touching.any():
                 continue
             first = int(np.argmax(touching))
-            weight = float(g.attrs["mass"]) * 9.81
+            weight = float(g.attrs["mass"]) * gravity
             print(f"body '{name}' touched the bed, a wall or another body at t = {t[first]:.3f} s; in contact at "
                   f"{100 * touching[first:].mean():.0f}% of the samples after that, largest contact force "
                   f"{force.max():.3g} N/m ({force.max() / weight:.2f} x its weight in air)")
