@@ -10,7 +10,7 @@
         build source/SPHYSICS2D with the SPHYSICS.mak it wrote (the copy of the source
         used here also ships a fixed SPHYSICS_gfortran.mak, whose object list is case 1's
         only) and run SPHYSICS_2D in CASE_DIR.
-    python -m benchmarks.sphysics_cases compare [--case N] [--dx-factor 1 0.5]
+    python -m benchmarks.sphysics_cases compare [--case N] [--dx-factor 1 0.5] [--set F=V --tag NAME]
         Run cases/sphysics/caseN.toml (at its dx, and at dx times each factor), print our
         figures beside SPHysics's at each of its output times, the RMS differences and both
         wall times (a piston that starts displaced is shifted onto each spacing's lattice:
@@ -217,7 +217,9 @@ def extract(case_dir: Path, case: int, wall_seconds: float | None, cpu_seconds: 
     return out
 
 
-def compare(case: int, factors: list[float]) -> None:
+def compare(case: int, factors: list[float], overrides: list[str] | None = None, tag: str = "") -> None:
+    """overrides (FIELD=VALUE, as sphflume run --set) change the case file's numerics; their runs,
+    table and plot carry the tag (case7_riemann_dx0.02.h5, sphysics_case7_riemann.csv)."""
     from sphflume.case import load_case
     from sphflume.run import run_case
     import matplotlib
@@ -227,7 +229,9 @@ def compare(case: int, factors: list[float]) -> None:
     if not path.exists():
         raise SystemExit(f"--case {case}: {path.relative_to(ROOT)} is not written yet (its reference is: "
                          f"tests/reference/sphysics_case{case}.csv)")
-    base = load_case(path)
+    overrides = list(overrides or [])
+    stem = f"case{case}_{tag}" if tag else f"case{case}"
+    base = load_case(path, overrides)
     t_ref, ref, meta = read_reference(case)
     names = list(ref)
     OUT.mkdir(parents=True, exist_ok=True)
@@ -237,12 +241,12 @@ def compare(case: int, factors: list[float]) -> None:
     rows = []
     for factor in factors:
         dx = base.resolution.dx * factor
-        out = OUT / f"case{case}_dx{dx:.5g}.h5"
+        out = OUT / f"{stem}_dx{dx:.5g}.h5"
         if not out.exists():
             # a body two spacings wide (case 2's gate) stays two spacings wide on a coarser lattice
             widths = [f"body[{i}].width={b.width * factor}" for i, b in enumerate(base.bodies)
                       if factor > 1 and b.width <= 2 * base.resolution.dx * (1 + 1e-9)]
-            sets = [f"resolution.dx={dx}", "output.progress=false", *widths]
+            sets = [*overrides, f"resolution.dx={dx}", "output.progress=false", *widths]
             # a piston that starts displaced (case 7) has its face put on this spacing's lattice,
             # as the case file puts it on its own (the validator's shift)
             slot = load_case(path, sets).piston_start_slot()
@@ -261,9 +265,10 @@ def compare(case: int, factors: list[float]) -> None:
     for ax, name in zip(axes[0], names):
         ax.axvline(COMPARED_UNTIL[case], color="0.6", lw=0.8, ls=":")
         ax.set_xlabel("t [s]"); ax.set_ylabel(f"{name} [m]"); ax.grid(alpha=0.3); ax.legend(fontsize=7)
-    fig.suptitle(f"SPHysics 2D case {case} against sphflume (compared up to the dotted line)")
+    fig.suptitle(f"SPHysics 2D case {case} against sphflume" + (f" ({tag}: {', '.join(overrides)})" if tag else "")
+                 + " (compared up to the dotted line)")
     TABLES.mkdir(parents=True, exist_ok=True)
-    png = TABLES / f"sphysics_case{case}.png"
+    png = TABLES / f"sphysics_{stem}.png"
     fig.savefig(png, dpi=110)
     sph_time = (f"wall {meta['wall_seconds']:.0f} s" if meta["wall_seconds"] else
                 f"CPU {meta['cpu_seconds']:.0f} s" if meta["cpu_seconds"] else "time not recorded")
@@ -282,7 +287,7 @@ def compare(case: int, factors: list[float]) -> None:
     print("\n".join(offsets))
     # our own convergence: the RMS change of each figure between consecutive resolutions, at
     # SPHysics's output times (the discretisation error at the coarser one, first order)
-    runs = [OUT / f"case{case}_dx{dx:.5g}.h5" for dx, *_ in rows]
+    runs = [OUT / f"{stem}_dx{dx:.5g}.h5" for dx, *_ in rows]
     sel = t_ref <= COMPARED_UNTIL[case]
     changes = []
     for (dx_a, *_), (dx_b, *_), ra, rb in zip(rows, rows[1:], runs, runs[1:]):
@@ -293,10 +298,12 @@ def compare(case: int, factors: list[float]) -> None:
         line = f"our RMS change from dx = {dx_a:.4g} to {dx_b:.4g} m: " + ", ".join(f"{k} {v:.4f}" for k, v in change.items())
         changes.append(line)
         print(line)
-    table = TABLES / f"sphysics_case{case}.csv"
+    table = TABLES / f"sphysics_{stem}.csv"
     with open(table, "w") as fh:
         fh.write(f"# python -m benchmarks.sphysics_cases compare --case {case} --dx-factor "
-                 f"{' '.join(f'{x:g}' for x in factors)}: cases/sphysics/case{case}.toml against "
+                 f"{' '.join(f'{x:g}' for x in factors)}"
+                 + "".join(f" --set {o}" for o in overrides) + (f" --tag {tag}" if tag else "")
+                 + f": cases/sphysics/case{case}.toml against "
                  f"tests/reference/sphysics_case{case}.csv (SPHysics {sph_time}: its header says for what), "
                  f"RMS / max differences [m] at its outputs up to t = {COMPARED_UNTIL[case]} s\n")
         fh.write(",".join(["dx_m", "n_fluid", "outputs"] + [f"{k}_{w}_m" for k in names for w in ("rms", "max")]
@@ -394,6 +401,9 @@ def main() -> None:
     c = sub.add_parser("compare", help="our run beside SPHysics's figures")
     c.add_argument("--case", type=int, default=1, choices=sorted(FIGURES))
     c.add_argument("--dx-factor", type=float, nargs="+", default=[1.0])
+    c.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.FIELD=VALUE",
+                   help="change a field of the case file (repeatable); use with --tag")
+    c.add_argument("--tag", default="", help="name of the variant in its run files, table and plot")
     d = sub.add_parser("differences", help="any run file of a case (e.g. one with a field changed) against "
                        "SPHysics's figures")
     d.add_argument("run", type=Path)
@@ -424,7 +434,9 @@ def main() -> None:
     elif args.what == "extract":
         extract(args.case_dir, args.case, args.wall_seconds, args.cpu_seconds)
     else:
-        compare(args.case, args.dx_factor)
+        if args.overrides and not args.tag:
+            raise SystemExit("compare: --set needs --tag (the case file's own runs and table keep their names)")
+        compare(args.case, args.dx_factor, args.overrides, args.tag)
 
 
 if __name__ == "__main__":

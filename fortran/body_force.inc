@@ -2,7 +2,7 @@
 ! neighbours a, of m_a times the acceleration that particle k contributes to a in
 ! the fluid pair loop (same pair expression, same operand order), so that the
 ! fluid and the body exchange equal and opposite forces (action and reaction).
-! Instantiated with BFORCE_NAME, KF, KW, VISC_ART|VISC_LAM, BC_DBC|BC_REP, TENSILE.
+! Instantiated with BFORCE_NAME, KF, KW, VISC_ART|VISC_LAM|VISC_RIE, BC_DBC|BC_REP, TENSILE.
   subroutine BFORCE_NAME(g, prm, nlist, list, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, &
                          cellb, xf, zf, uf, wf, rhof, pof, csf, tnf, cstf, nf, nb, fbx, fbz)
     type(grid_t), intent(in) :: g
@@ -14,16 +14,17 @@
     real(dp), intent(out) :: fbx(nlist), fbz(nlist)
     integer :: i, k, a, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, sx, sz, h, hinv
-    real(dp) :: winv, scale, wscale, psi, xi, uperp, fm, pg, rinv2, rsinv, rsum, r2e, dinv
+    real(dp) :: winv, scale, wscale, psi, xi, uperp, fm, pg, rinv2, rsinv, rsum, r2e, dinv, pra, zra, zrb, rinv
     h = prm%h
     hinv = 1.0_dp / h
     winv = 1.0_dp / KW(prm%dx / h)
     scale = prm%mass * kernel_alpha(prm%kernel, h) / (h * h)
     wscale = prm%wall_visc * prm%dx * kernel_alpha(prm%kernel, h) / (h * h)
     visc = 0.0_dp; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp; fm = 0.0_dp; mu = 0.0_dp
+    pra = 0.0_dp; zra = 0.0_dp; zrb = 0.0_dp; rinv = 0.0_dp
     !$omp parallel do schedule(static) default(shared) &
     !$omp private(i, k, a, row, first, last, dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, &
-    !$omp         sx, sz, psi, xi, uperp, fm, pg, rinv2, rsinv, rsum, r2e, dinv)
+    !$omp         sx, sz, psi, xi, uperp, fm, pg, rinv2, rsinv, rsum, r2e, dinv, pra, zra, zrb, rinv)
     do i = 1, nlist
       k = list(i)
       sx = 0; sz = 0
@@ -48,8 +49,16 @@
             rinv2 = dinv * rsum
             rsinv = dinv * r2e
             mu = visc_mu(h, vdr, rinv2)
-#ifdef VISC_ART
+#if defined(VISC_ART)
             press = pof(a) + pob(k) + art_visc(prm%alpha, csf(a) + csb(k), mu, rsinv)
+#elif defined(VISC_RIE)
+            ! the Riemann pressure of pair_rates.inc, the fluid particle on the left
+            pra = pof(a) * rhof(a) * rhof(a)
+            zra = rhof(a) * csf(a)
+            zrb = rhob(k) * csb(k)
+            rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
+            press = 2.0_dp * riemann_pressure(pra, pob(k) * rhob(k) * rhob(k), zra, zrb, -vdr * rinv, &
+                                              csf(a) + csb(k), 1.0_dp / (zra + zrb)) * (1.0_dp / (rhof(a) * rhob(k)))
 #else
             press = pof(a) + pob(k)
             visc = laminar_coef(4.0_dp * prm%nu0, dxab * gx + dzab * gz, dinv)
@@ -73,8 +82,14 @@
                 fk = KF(sqrt(r2) * hinv)
                 vdr = (uf(a) - ub(k)) * dxab + (wf(a) - wb(k)) * dzab
                 mu = visc_mu(h, vdr, 1.0_dp / (r2 + prm%eta2))
-#ifdef VISC_ART
+#if defined(VISC_ART)
                 press = ghost_press(pof(a), pg, 1.0_dp / rhof(a), prm%alpha, csf(a), mu, .true.)
+#elif defined(VISC_RIE)
+                pra = pof(a) * rhof(a) * rhof(a)
+                zra = rhof(a) * csf(a)
+                rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
+                press = 2.0_dp * riemann_pressure(pra, pg, zra, zra, -vdr * rinv, 2.0_dp * csf(a), 0.5_dp / zra) &
+                        * (1.0_dp / rhof(a)) * (1.0_dp / rhof(a))
 #else
                 press = ghost_press(pof(a), pg, 1.0_dp / rhof(a), prm%alpha, csf(a), mu, .false.)
 #endif

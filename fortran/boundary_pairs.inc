@@ -46,14 +46,25 @@
               dwab = wa - wb(b)
               vdr = duab * dxab + dwab * dzab
               mu = visc_mu(h, vdr, 1.0_dp / (r2 + eta2))
-#ifdef VISC_ART
+#if defined(VISC_ART)
               press = ghost_press(poa, pg, rinva, alpha, ca, mu, .true.)
+#elif defined(VISC_RIE)
+              ! the Riemann problem with the ghost: a's density and sound speed, pressure p_g
+              rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
+              zinv = 0.5_dp / zra
+              du = -vdr * rinv
+              press = 2.0_dp * riemann_pressure(pra, pg, zra, zra, du, 2.0_dp * ca, zinv) * rinva * rinva
+              dd = riemann_flux(pra, pg, zra, zra, du, rgx * dxab + rgz * dzab, fk * r2, rinv, zinv)
 #else
               press = ghost_press(poa, pg, rinva, alpha, ca, mu, .false.)
 #endif
               sax = sax - press * fk * dxab
               saz = saz - press * fk * dzab
+#ifdef VISC_RIE
+              sdrho = sdrho + (fk * vdr + dd) * rinva
+#else
               sdrho = sdrho + fk * vdr
+#endif
               smu = max(smu, abs(mu))
             end if
             cycle

@@ -27,7 +27,8 @@ class Axis:
 KERNEL = Axis("prm%kernel", (("KERNEL_GAUSSIAN", "gaussian"), ("KERNEL_CUBIC", "cubic"),
                              ("KERNEL_WENDLAND", "wendland"), ("KERNEL_QUADRATIC", "quadratic")))
 TENSILE_KERNELS = ("cubic",)   # Monaghan's (2000) tensile correction compiled in
-VISCOSITY = Axis("prm%viscosity", (("1", "art"), ("2", "lam")), {"art": ("VISC_ART",), "lam": ("VISC_LAM",)})
+VISCOSITY = Axis("prm%viscosity", (("1", "art"), ("2", "lam"), ("3", "rie")),
+                 {"art": ("VISC_ART",), "lam": ("VISC_LAM",), "rie": ("VISC_RIE",)})
 BOUNDARY = Axis("prm%boundary", (("1", "dbc"), ("2", "rep")), {"dbc": ("BC_DBC",), "rep": ("BC_REP",)})
 XSPH = Axis("xsph_on", (("0", "plain"), ("1", "xsph")), {"xsph": ("XSPH",)})
 DELTA = Axis("delta_on", (("0", "nodiff"), ("1", "delta")), {"delta": ("DELTA",)})
@@ -39,7 +40,9 @@ RATE_AXES = (VISCOSITY, BOUNDARY, XSPH, DELTA, KGC)   # per kernel
 
 
 def rate_allowed(names: tuple[str, ...]) -> bool:
-    return not (names[-1] == "kgc" and "dbc" in names)
+    # kernel correction only with repulsive walls; the Riemann solver's density flux is its
+    # own diffusion, so it is not compiled with delta-SPH (the validator refuses the pair)
+    return not (names[-1] == "kgc" and "dbc" in names) and not ("rie" in names and "delta" in names)
 
 
 def variants(axes, allowed=lambda names: True):
@@ -107,6 +110,9 @@ module interactions
   !> the symmetric sweeps split the particles into at most MAX_BLOCKS blocks to balance the
   !> threads; a particle's fixed cost counts as PARTICLE_COST candidate pairs
   integer, parameter :: MAX_BLOCKS = 4096, PARTICLE_COST = 8
+  !> the Riemann solver's limiter beta = min(RIEMANN_ETA max(U_a - U_b, 0), c_ab) (Zhang, Hu &
+  !> Adams 2017, their value), and the floor of r below which the pair's direction is moot (v.r = 0)
+  real(dp), parameter :: RIEMANN_ETA = 3.0_dp, RIEMANN_RMIN = 1.0e-12_dp
   !> the MLS filter falls back to Shepard where det A / (A11 A22 A33) is below this
   !> (A close to singular: a particle with too few or collinear neighbours)
   real(dp), parameter :: MLS_MIN_RATIO = 1.0e-3_dp

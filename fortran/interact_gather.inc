@@ -6,7 +6,7 @@
 ! Rates of every active fluid particle: acceleration (pressure, viscosity,
 ! boundary force, gravity), density rate, the largest |h v.r/(r^2+eta^2)| over
 ! its neighbours (viscous time-step limit) and, with XSPH, the XSPH correction.
-! Instantiated in interactions.F90 with MAIN_NAME, KF, KW, VISC_ART|VISC_LAM,
+! Instantiated in interactions.F90 with MAIN_NAME, KF, KW, VISC_ART|VISC_LAM|VISC_RIE,
 ! BC_DBC|BC_REP and optionally TENSILE, XSPH and DELTA (density diffusion,
 ! Molteni & Colagrossi 2009 with the hydrostatic correction of Fourtakas et al. 2019)
 ! and KGC (kernel gradient correction, with the matrices in l11/l12/l22).
@@ -27,7 +27,7 @@
     integer :: a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, wk, l11a, l12a, l22a, pg, rinva
-    real(dp) :: rinv2, rsinv, rsum, r2e, dinv
+    real(dp) :: rinv2, rsinv, rsum, r2e, dinv, pra, zra, prb, zrb, rinv, rpinv, zinv, du, rgx, rgz, dd
     real(dp) :: sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz
     real(dp) :: h, hinv, eta2, alpha, nu4, winv, scale, xscale, dscale, hydro, wscale, psi, xi, uperp, fm
     h = prm%h
@@ -46,15 +46,21 @@
     wscale = prm%wall_visc * prm%dx * kernel_alpha(prm%kernel, h) / (h * h)
     ! unused in some instantiations; keeps them free of warnings
     visc = 0.0_dp; wk = 0.0_dp; gx = 0.0_dp; gz = 0.0_dp; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp; fm = 0.0_dp
+    rgx = prm%rho0 * prm%gx
+    rgz = prm%rho0 * prm%gz
+    pra = 0.0_dp; zra = 0.0_dp; prb = 0.0_dp; zrb = 0.0_dp; rinv = 0.0_dp; rpinv = 0.0_dp; zinv = 0.0_dp; du = 0.0_dp
+    dd = 0.0_dp
 
     !$omp parallel do schedule(dynamic, 256) default(shared) &
     !$omp private(a, b, row, nrows, first, last, xa, za, ua, wa, rhoa, poa, ca, tna, dxab, dzab, r2, q, fk, gx, gz, &
     !$omp         l11a, l12a, l22a, &
     !$omp         duab, dwab, vdr, mu, press, visc, wk, sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz, &
-    !$omp         psi, xi, uperp, fm, pg, rinva, rinv2, rsinv, rsum, r2e, dinv)
+    !$omp         psi, xi, uperp, fm, pg, rinva, rinv2, rsinv, rsum, r2e, dinv, pra, zra, prb, zrb, rinv, rpinv, zinv, &
+    !$omp         du, dd)
     do a = 1, nact
       xa = xf(a); za = zf(a); ua = uf(a); wa = wf(a)
       rhoa = rhof(a); poa = pof(a); ca = csf(a); tna = tnf(a); rinva = 1.0_dp / rhoa
+      pra = poa * rhoa * rhoa; zra = rhoa * ca
       l11a = l11(a); l12a = l12(a); l22a = l22(a)
       sax = 0; saz = 0; svx = 0; svz = 0; sdrho = 0; smu = 0; sfx = 0; sfz = 0; sxx = 0; sxz = 0; sdel = 0; swx = 0; swz = 0
       call clipped_ranges(g, cstf, cellf(a), a, xa, za, .false., nrows, first, last)
@@ -97,7 +103,11 @@
       ax(a) = scale * (sax + svx) + sfx + prm%gx + wscale * swx
       az(a) = scale * (saz + svz) + sfz + prm%gz + wscale * swz
 #endif
+#ifdef VISC_RIE
+      drho(a) = scale * rhoa * sdrho
+#else
       drho(a) = scale * sdrho + dscale * sdel
+#endif
       mumax(a) = smu
       xsx(a) = xscale * sxx
       xsz(a) = xscale * sxz

@@ -1,7 +1,7 @@
 ! Rates of every active fluid particle: acceleration (pressure, viscosity,
 ! boundary force, gravity), density rate, the largest |h v.r/(r^2+eta^2)| over
 ! its neighbours (viscous time-step limit) and, with XSPH, the XSPH correction.
-! Instantiated in interactions.F90 with MAIN_NAME, KF, KW, VISC_ART|VISC_LAM,
+! Instantiated in interactions.F90 with MAIN_NAME, KF, KW, VISC_ART|VISC_LAM|VISC_RIE,
 ! BC_DBC|BC_REP and optionally TENSILE, XSPH and DELTA (density diffusion,
 ! Molteni & Colagrossi 2009 with the hydrostatic correction of Fourtakas et al. 2019).
 !
@@ -130,7 +130,12 @@
       end do
       ax(a) = ax(a) + scale * sx
       az(a) = az(a) + scale * sz
+#ifdef VISC_RIE
+      ! the Riemann solver's continuity sums (v_a - v*).grad W / rho_b: times m rho_a
+      drho(a) = scale * rhof(a) * sd
+#else
       drho(a) = scale * sd + dscale * s3
+#endif
       mumax(a) = sm
       xsx(a) = xscale * s1
       xsz(a) = xscale * s2
@@ -156,7 +161,7 @@
     integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna, rinva
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, mq, press, visc, wk, cont, tx, tz, dd, pg
-    real(dp) :: rsum, r2e, dinv, rinv2, rsinv
+    real(dp) :: rsum, r2e, dinv, rinv2, rsinv, pra, zra, prb, zrb, rinv, rpinv, zinv, du, rgx, rgz
     real(dp) :: sax, saz, svx, svz, sdrho, smu, sfx, sfz, sxx, sxz, sdel, swx, swz
     real(dp) :: h, hinv, eta2, alpha, nu4, winv, hydro, wscale, psi, xi, uperp, fm
     h = prm%h
@@ -172,11 +177,17 @@
     ! unused in some instantiations; keeps them free of warnings
     visc = 0.0_dp; wk = 0.0_dp; gx = 0.0_dp; gz = 0.0_dp; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp
     fm = 0.0_dp; dd = 0.0_dp; rinva = 0.0_dp; svx = 0.0_dp; svz = 0.0_dp
+    ! the Riemann solver's hydrostatic part of a pressure difference, rho0 g.r_ab
+    rgx = prm%rho0 * prm%gx
+    rgz = prm%rho0 * prm%gz
+    pra = 0.0_dp; zra = 0.0_dp; prb = 0.0_dp; zrb = 0.0_dp; rinv = 0.0_dp; rpinv = 0.0_dp; zinv = 0.0_dp; du = 0.0_dp
 
     do a = alo, ahi
       xa = xf(a); za = zf(a); ua = uf(a); wa = wf(a)
       rhoa = rhof(a); poa = pof(a); ca = csf(a); tna = tnf(a)
       rinva = 1.0_dp / rhoa
+      pra = poa * rhoa * rhoa
+      zra = rhoa * ca
       sax = 0; saz = 0; svx = 0; svz = 0; sdrho = 0; smu = 0; sfx = 0; sfz = 0; sxx = 0; sxz = 0; sdel = 0
       swx = 0; swz = 0
       ! the half stencil (later particles of the own row, then the rows above), worked

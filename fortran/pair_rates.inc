@@ -1,8 +1,8 @@
 ! Body of one particle-pair evaluation of the momentum and continuity rates at
 ! the half step, for the neighbour arrays named by the PX..PTN macros.
 ! PAIR_XSPH adds the XSPH sum and PAIR_DELTA the density diffusion (fluid neighbours only);
-! PAIR_KGC uses the corrected kernel gradient. Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART or
-! VISC_LAM) and TENSILE are fixed at compile time.
+! PAIR_KGC uses the corrected kernel gradient. Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART,
+! VISC_LAM or VISC_RIE) and TENSILE are fixed at compile time.
         do b = first(row), last(row)
           dxab = xa - PX(b)
           dzab = za - PZ(b)
@@ -20,7 +20,9 @@
           duab = ua - PU(b)
           dwab = wa - PW(b)
           vdr = duab * dxab + dwab * dzab
+#ifndef VISC_RIE
           sdrho = sdrho + duab * gx + dwab * gz
+#endif
           ! one division for 1/(r^2 + eta^2) and 1/(rho_a + rho_b), as in pair_sym.inc
           rsum = rhoa + PRHO(b)
           r2e = r2 + eta2
@@ -28,8 +30,19 @@
           rinv2 = dinv * rsum
           rsinv = dinv * r2e
           mu = visc_mu(h, vdr, rinv2)
-#ifdef VISC_ART
+#if defined(VISC_ART)
           press = poa + PPO(b) + art_visc(alpha, ca + PCS(b), mu, rsinv)
+#elif defined(VISC_RIE)
+          ! the Riemann solver, as in pair_sym.inc (a's side)
+          rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
+          rpinv = 1.0_dp / (rhoa * PRHO(b))
+          prb = PPO(b) * PRHO(b) * PRHO(b)
+          zrb = PRHO(b) * PCS(b)
+          zinv = 1.0_dp / (zra + zrb)
+          du = -vdr * rinv
+          press = 2.0_dp * riemann_pressure(pra, prb, zra, zrb, du, ca + PCS(b), zinv) * rpinv
+          dd = riemann_flux(pra, prb, zra, zrb, du, rgx * dxab + rgz * dzab, dxab * gx + dzab * gz, rinv, zinv)
+          sdrho = sdrho + (duab * gx + dwab * gz + dd) * rhoa * rpinv
 #else
           press = poa + PPO(b)
           visc = laminar_coef(nu4, dxab * gx + dzab * gz, dinv)

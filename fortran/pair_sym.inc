@@ -2,8 +2,8 @@
 ! antisymmetric (or symmetric) in a and b with equal masses, so b's share is added
 ! to this thread's columns b* of work. b runs over a contiguous index range, so the
 ! updates of bax(b) etc. are plain vector loads and stores.
-! Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART or
-! VISC_LAM), TENSILE, XSPH and DELTA are fixed at compile time.
+! Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART,
+! VISC_LAM or VISC_RIE), TENSILE, XSPH and DELTA are fixed at compile time.
         do b = hfirst(row, a), hlast(row, a)
           dxab = xa - xf(b)
           dzab = za - zf(b)
@@ -17,8 +17,10 @@
           vdr = duab * dxab + dwab * dzab
           ! v_ab . grad_a W_ab is the same seen from b (both factors change sign)
           cont = duab * gx + dwab * gz
+#ifndef VISC_RIE
           sdrho = sdrho + cont
           bdrho(b) = bdrho(b) + cont
+#endif
           ! one division gives both 1/(r^2 + eta^2) and 1/(rho_a + rho_b): the divider,
           ! not the candidate count, bounds this loop
           rsum = rhoa + rhof(b)
@@ -27,15 +29,29 @@
           rinv2 = dinv * rsum
           rsinv = dinv * r2e
           mu = visc_mu(h, vdr, rinv2)
-#ifdef VISC_ART
+#if defined(VISC_ART)
           press = poa + pof(b) + art_visc(alpha, ca + csf(b), mu, rsinv)
+#elif defined(VISC_RIE)
+          ! the Riemann solver in place of a viscosity: 2 P* / (rho_a rho_b) in the momentum, and
+          ! 2 rho_a (m / rho_b) (v_a - v*).grad W in the continuity, b's share with a and b swapped
+          ! (v* is the pair's: b sees -du along -e, the same P* and the flux with its sign changed)
+          rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
+          rpinv = 1.0_dp / (rhoa * rhof(b))
+          prb = pof(b) * rhof(b) * rhof(b)
+          zrb = rhof(b) * csf(b)
+          zinv = 1.0_dp / (zra + zrb)
+          du = -vdr * rinv
+          press = 2.0_dp * riemann_pressure(pra, prb, zra, zrb, du, ca + csf(b), zinv) * rpinv
+          dd = riemann_flux(pra, prb, zra, zrb, du, rgx * dxab + rgz * dzab, dxab * gx + dzab * gz, rinv, zinv)
+          sdrho = sdrho + (cont + dd) * rhoa * rpinv
+          bdrho(b) = bdrho(b) + (cont - dd) * rhof(b) * rpinv
 #else
           press = poa + pof(b)
 #endif
 #ifdef TENSILE
           press = press + tensile(tna + tnf(b), KW(q) * winv)
 #endif
-#ifdef VISC_ART
+#if defined(VISC_ART) || defined(VISC_RIE)
           tx = press * gx
           tz = press * gz
 #else

@@ -37,6 +37,26 @@
     t = tnsum * f2 * f2
   end function tensile
 
+  !> The Riemann solver's star pressure between particle a (left) and b (right) along
+  !> e = (r_b - r_a)/r (docs/equations.md, "Riemann solver"): the linearised solver with the
+  !> low-dissipation limiter of Zhang, Hu & Adams (2017), P* = (z_a p_b + z_b p_a + z_a z_b beta du)
+  !> / (z_a + z_b), z = rho c, du = U_a - U_b = -v_ab.r_ab / r, beta = min(RIEMANN_ETA max(du, 0),
+  !> (c_a + c_b)/2): dissipation only where the particles approach, as the artificial viscosity's.
+  !> zinv = 1/(z_a + z_b), csum = c_a + c_b
+  elemental real(dp) function riemann_pressure(pa, pb, za, zb, du, csum, zinv) result(ps)
+    real(dp), intent(in) :: pa, pb, za, zb, du, csum, zinv
+    ps = (za * pb + zb * pa + za * zb * min(RIEMANN_ETA * max(du, 0.0_dp), 0.5_dp * csum) * du) * zinv
+  end function riemann_pressure
+
+  !> The Riemann solver's density flux beyond the pair's mean velocity, 2 (vbar - v*).grad_a W:
+  !> vbar - v* = (Ubar - U*) e, Ubar - U* = ((z_b - z_a) du/2 + p_b - p_a + rho0 g.r_ab) / (z_a + z_b)
+  !> (the pressure difference less its hydrostatic part, hydp = rho0 g.r_ab, as in the
+  !> density diffusion), e.grad_a W = -(r_ab.grad_a W) / r (rdotg = r_ab.grad_a W, rinv = 1/r)
+  elemental real(dp) function riemann_flux(pa, pb, za, zb, du, hydp, rdotg, rinv, zinv) result(d)
+    real(dp), intent(in) :: pa, pb, za, zb, du, hydp, rdotg, rinv, zinv
+    d = -2.0_dp * (0.5_dp * (zb - za) * du + pb - pa + hydp) * zinv * rdotg * rinv
+  end function riemann_flux
+
   !> delta-SPH density diffusion (rho_a - rho_b minus its hydrostatic part,
   !> -(rho0 |g| / c0^2) z_ab) times (r.grad W) / (r^2 + eta^2); the loops divide by the
   !> neighbour's density

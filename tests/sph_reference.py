@@ -77,6 +77,9 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
     vdr = du * dx + dw_ * dz
     Pa, Pb = (p / rho ** 2)[:, None], (P / R ** 2)[None, :]
     press = Pa + Pb
+    if viscosity == "riemann":
+        press, riemann_drho = riemann_pair(x, z, u, w, rho, p, c, X, Z, U, W, R, P, C, F, l11, l12, l22,
+                                           rp, m)
     if kernel_name == "cubic":  # Monaghan (2000)
         def tens(pp, rr):
             return np.where(pp < 0, 0.2 * np.abs(pp) / rr ** 2, 0.01 * pp / rr ** 2)
@@ -91,13 +94,13 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
         rab = 0.5 * (rho[:, None] + R[None, :])
         Pi = np.where(vdr < 0, -alpha * cab * mu / rab, 0.0)
         press = press + Pi
-    else:
+    elif viscosity == "laminar":
         visc = m * 4 * nu * (dx * gx + dz * gz) / ((rho[:, None] + R[None, :]) * (r2 + eta2))
         ax += np.sum(visc * du, axis=1)
         az += np.sum(visc * dw_, axis=1)
     ax += -np.sum(m * press * gx, axis=1) + rp[L.R_GX]
     az += -np.sum(m * press * gz, axis=1) + rp[L.R_GZ]
-    drho = np.sum(m * (du * gx + dw_ * gz), axis=1)
+    drho = riemann_drho if viscosity == "riemann" else np.sum(m * (du * gx + dw_ * gz), axis=1)
     delta = rp[L.R_DELTA]
     if delta > 0:  # Molteni-Colagrossi diffusion with Fourtakas' hydrostatic correction, fluid pairs
         g = np.hypot(rp[L.R_GX], rp[L.R_GZ])
@@ -134,6 +137,48 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
 KERNEL_NAMES = {v: k for k, v in L.KERNELS.items()}
 
 
+def riemann_star(ul, ur, pl, pr, zl, zr, cl, cr):
+    """The linearised Riemann solver between a left and a right state along the pair's
+    direction (docs/equations.md, "Riemann solver"): (P*, U*), P* with Zhang, Hu & Adams's
+    (2017) low-dissipation limiter beta = min(3 max(U_L - U_R, 0), (c_L + c_R)/2), U* with
+    the pressure difference as given (the caller removes its hydrostatic part)."""
+    beta = np.minimum(3.0 * np.maximum(ul - ur, 0.0), 0.5 * (cl + cr))
+    pstar = (zl * pr + zr * pl + zl * zr * beta * (ul - ur)) / (zl + zr)
+    ustar = (zl * ul + zr * ur + pl - pr) / (zl + zr)
+    return pstar, ustar
+
+
+def riemann_pair(x, z, u, w, rho, p, c, X, Z, U, W, R, P, C, F, l11, l12, l22, rp, m):
+    """Momentum factor 2 P* / (rho_a rho_b) and density rate 2 rho_a sum_b (m / rho_b)
+    (v_a - v*).grad_a W of the Riemann-solver option, written out with vectors: e points
+    from a to b, v* = U* e + (vbar - Ubar e), and U* sees the pressure difference less its
+    hydrostatic part p^H_b - p^H_a = rho0 g.(r_b - r_a)."""
+    rho0 = rp[L.R_RHO0]
+    ex = X[None, :] - x[:, None]
+    ez = Z[None, :] - z[:, None]
+    r = np.hypot(ex, ez)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ex, ez = np.where(r > 0, ex / r, 0.0), np.where(r > 0, ez / r, 0.0)
+    ul = u[:, None] * ex + w[:, None] * ez
+    ur = U[None, :] * ex + W[None, :] * ez
+    hyd = rho0 * (rp[L.R_GX] * (X[None, :] - x[:, None]) + rp[L.R_GZ] * (Z[None, :] - z[:, None]))
+    pl = p[:, None] + 0.0 * ex
+    pr = P[None, :] - hyd
+    zl, zr = (rho * c)[:, None], (R * C)[None, :]
+    pstar, ustar = riemann_star(ul, ur, pl, pr, zl, zr, c[:, None], C[None, :])
+    # P* from the pressures themselves (the hydrostatic part is removed in U* only)
+    pstar, _ = riemann_star(ul, ur, pl, P[None, :] + 0.0 * ex, zl, zr, c[:, None], C[None, :])
+    ubar = 0.5 * (ul + ur)
+    vsx = 0.5 * (u[:, None] + U[None, :]) + (ustar - ubar) * ex
+    vsz = 0.5 * (w[:, None] + W[None, :]) + (ustar - ubar) * ez
+    dx = x[:, None] - X[None, :]
+    dz = z[:, None] - Z[None, :]
+    gx = (l11 * dx + l12 * dz) * F
+    gz = (l12 * dx + l22 * dz) * F
+    drho = 2 * rho * np.sum(m / R[None, :] * ((u[:, None] - vsx) * gx + (w[:, None] - vsz) * gz), axis=1)
+    return 2 * pstar / (rho[:, None] * R[None, :]), drho
+
+
 def pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity, interpolated=False):
     """The pressure ghosts' terms (docs/equations.md, "Pressure ghosts"): boundary
     particles with db = 0 stand for fluid at the neighbour's hydrostatically
@@ -166,10 +211,36 @@ def pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity, interpola
     if viscosity == "artificial":
         mu = h * vdr / (r2 + eta2)
         press = press + np.where(vdr < 0, -alpha * c[:, None] * mu / rho[:, None], 0.0)
+    if viscosity == "riemann":
+        # the ghost has a's density and sound speed, the wall's velocity and pressure p_g
+        press, drho_pairs = _riemann_ghost(x, z, u, w, rho, p, c, gx_, gz_, gu, gw, pg, F, rp, m)
+        drho = np.sum(np.where(on, drho_pairs, 0.0), axis=1)
+    else:
+        drho = np.sum(np.where(on, m * F * vdr, 0.0), axis=1)
     ax = -np.sum(np.where(on, m * press * F * dx, 0.0), axis=1)
     az = -np.sum(np.where(on, m * press * F * dz, 0.0), axis=1)
-    drho = np.sum(np.where(on, m * F * vdr, 0.0), axis=1)
     return ax, az, drho
+
+
+def _riemann_ghost(x, z, u, w, rho, p, c, gx_, gz_, gu, gw, pg, F, rp, m):
+    """riemann_pair's terms between each fluid particle and each pressure ghost (per pair)."""
+    ex = gx_[None, :] - x[:, None]
+    ez = gz_[None, :] - z[:, None]
+    r = np.hypot(ex, ez)
+    ex, ez = ex / r, ez / r
+    ul = u[:, None] * ex + w[:, None] * ez
+    ur = gu[None, :] * ex + gw[None, :] * ez
+    hyd = rp[L.R_RHO0] * (rp[L.R_GX] * (gx_[None, :] - x[:, None]) + rp[L.R_GZ] * (gz_[None, :] - z[:, None]))
+    zl = (rho * c)[:, None] + 0.0 * ex
+    cl = c[:, None] + 0.0 * ex
+    pstar, _ = riemann_star(ul, ur, p[:, None] + 0.0 * ex, pg, zl, zl, cl, cl)
+    _, ustar = riemann_star(ul, ur, p[:, None] + 0.0 * ex, pg - hyd, zl, zl, cl, cl)
+    ubar = 0.5 * (ul + ur)
+    vsx = 0.5 * (u[:, None] + gu[None, :]) + (ustar - ubar) * ex
+    vsz = 0.5 * (w[:, None] + gw[None, :]) + (ustar - ubar) * ez
+    dx, dz = -ex * r, -ez * r
+    drho = 2 * m * ((u[:, None] - vsx) * F * dx + (w[:, None] - vsz) * F * dz)   # 2 rho_a m / rho_g, rho_g = rho_a
+    return 2 * pstar / rho[:, None] ** 2, drho
 
 
 def repulsive(fluid, boundary, rp, c_fluid, ip_kernel, ghosts=False):

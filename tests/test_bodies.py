@@ -132,7 +132,7 @@ def test_tilted_start_pose():
 
 # ---------------------------------------------------------------- action and reaction
 @pytest.mark.parametrize("model", ["dbc", "repulsive", "repulsive_extrapolated"])
-@pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
+@pytest.mark.parametrize("viscosity", ["artificial", "laminar", "riemann"])
 @pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
 def test_action_equals_reaction(kernel, viscosity, model):
     # The force the fluid applies to the body (summed over body particles in the

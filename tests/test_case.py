@@ -28,6 +28,17 @@ def test_bad_field_names_field_and_value(section, field, value, fragment):
     assert repr(value) in str(err.value) or "unknown" in str(err.value)
 
 
+def test_riemann_solver_refuses_density_diffusion():
+    # the Riemann solver's density flux is its own diffusion: delta-SPH beside it is refused
+    # (its loops are not compiled), naming the field and its value
+    raw = base_case_dict()
+    raw.setdefault("physics", {}).update(viscosity="riemann", density_diffusion=0.1)
+    with pytest.raises(CaseError, match=r"physics\.density_diffusion: 0\.1 with physics\.viscosity = \"riemann\""):
+        case_from_dict(raw)
+    raw["physics"]["density_diffusion"] = 0.0
+    assert case_from_dict(raw).physics.viscosity == "riemann"
+
+
 def test_missing_section_and_unknown_section():
     raw = base_case_dict()
     del raw["time"]

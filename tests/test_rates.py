@@ -45,6 +45,25 @@ def test_rates_equal_brute_force(kernel, viscosity, bc, delta, xsph):
 
 
 @pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland", "quadratic"])
+@pytest.mark.parametrize("bc", ["dbc", "repulsive"])
+@pytest.mark.parametrize("xsph", [True, False], ids=["xsph", "no_xsph"])
+def test_riemann_rates_equal_brute_force(kernel, bc, xsph):
+    # the Riemann solver's loops (no delta-SPH: the validator refuses it with them) against
+    # sph_reference.riemann_pair, which builds v* and P* from vectors along e, not from the
+    # loops' scalar shortcut; the extrapolated pressure ghosts with repulsive walls
+    sim = disordered_simulation(kernel, "riemann", bc)
+    _compare(sim, kernel, "riemann", bc, xsph)
+
+
+@pytest.mark.parametrize("kernel", ["cubic", "wendland"])
+@pytest.mark.parametrize("ghosts", ["interpolated", "kgc"])
+def test_riemann_ghost_and_corrected_rates_equal_brute_force(kernel, ghosts):
+    sim = disordered_simulation(kernel, "riemann", "repulsive", kgc=ghosts == "kgc",
+                                ghost_pressure="interpolated" if ghosts == "interpolated" else "extrapolated")
+    _compare(sim, kernel, "riemann", "repulsive", True)
+
+
+@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland", "quadratic"])
 @pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
 @pytest.mark.parametrize("xsph", [True, False], ids=["xsph", "no_xsph"])
 def test_interpolated_ghost_pressure_rates_equal_brute_force(kernel, viscosity, xsph):
@@ -77,7 +96,7 @@ def _compare(sim, kernel, viscosity, bc, xsph=True):
 
 
 @pytest.mark.parametrize("kernel", ["cubic", "wendland"])
-@pytest.mark.parametrize("viscosity", ["artificial", "laminar"])
+@pytest.mark.parametrize("viscosity", ["artificial", "laminar", "riemann"])
 def test_fluid_pair_forces_cancel(kernel, viscosity):
     # A disordered drop in mid-air, out of every wall's reach: the pair loop evaluates each
     # pair once and gives b the opposite share, so the internal forces (pressure, viscosity)

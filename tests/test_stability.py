@@ -49,6 +49,17 @@ def test_dam_break_extremes_are_stable(override):
     assert r.energy_rise < 0.005, r.energy_rise
 
 
+@pytest.mark.parametrize("model", ["dbc", "repulsive"])
+def test_dam_break_riemann_solver_is_stable_and_dissipative(model):
+    # physics.viscosity = "riemann": no viscosity, the solver's limiter dissipates only where
+    # pairs approach, so the total energy may only fall (the same 0.5% bound; measured: never
+    # above its start at a/25 with either wall model), and the collapse runs as with the grid's
+    r = stress_run(dam(['physics.viscosity="riemann"', f'boundary.model="{model}"', "time.t_end=0.45"], DX),
+                   "riemann")
+    assert r.stable, r.reason
+    assert r.energy_rise < 0.005, r.energy_rise
+
+
 @pytest.mark.slow
 def test_box_dropped_onto_the_surface_settles():
     # a box falling 0.1 m onto still water: the run survives the impact, no fluid goes

@@ -137,7 +137,10 @@ class Resolution:
 class Physics:
     kernel: str = _spec("wendland", str, "smoothing kernel (quadratic: SPHysics's kernel 2)",
                         choices=("gaussian", "cubic", "wendland", "quadratic"))
-    viscosity: str = _spec("artificial", str, "viscosity model", choices=("artificial", "laminar"))
+    viscosity: str = _spec("artificial", str, "viscosity model; riemann: no viscosity, the dissipation of a "
+                           "linearised Riemann solver with a low-dissipation limiter (Zhang, Hu & Adams 2017) "
+                           "in the pressure and density terms (docs/equations.md)",
+                           choices=("artificial", "laminar", "riemann"))
     alpha: float = _spec(0.01, float, "artificial viscosity coefficient", ge=0.0, le=1.0)
     nu: float = _spec(1.0e-6, float, "kinematic viscosity for the laminar model [m^2/s]", ge=0.0, le=1.0)
     xsph: float = _spec(0.5, float, "XSPH coefficient epsilon (0 turns XSPH off)", ge=0.0, le=1.0)
@@ -515,6 +518,9 @@ class Case:
         if n_est > 20_000_000:
             raise CaseError(f"resolution.dx: {dx:g} m gives about {n_est:,} fluid particles, "
                             "more than the 20 million this 2D code accepts")
+        if self.physics.viscosity == "riemann" and self.physics.density_diffusion > 0.0:
+            raise CaseError(f"physics.density_diffusion: {self.physics.density_diffusion:g} with physics.viscosity = "
+                            "\"riemann\"; the Riemann solver's density flux is its own diffusion (set it to 0)")
         if self.physics.kernel_correction and self.boundary.model != "repulsive":
             raise CaseError("physics.kernel_correction: true needs boundary.model = \"repulsive\" "
                             f"(DBC walls fill the kernel already), got boundary.model = {self.boundary.model!r}")

@@ -40,7 +40,7 @@ def _add_case_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("case", help="case file (TOML); see cases/ and the README's field reference")
     p.add_argument("--dx", type=float, help="particle spacing [m] (resolution.dx)")
     p.add_argument("--kernel", help="gaussian | cubic | wendland | quadratic (physics.kernel)")
-    p.add_argument("--viscosity", help="artificial | laminar (physics.viscosity)")
+    p.add_argument("--viscosity", help="artificial | laminar | riemann (physics.viscosity)")
     p.add_argument("--boundary", help="dbc | repulsive (boundary.model)")
     p.add_argument("--t-end", dest="t_end", type=float, help="simulated time [s] (time.t_end)")
     p.add_argument("--cfl", type=float, help="CFL number (time.cfl)")

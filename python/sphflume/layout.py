@@ -72,7 +72,7 @@ CODE_GROUPS: dict[str, dict[str, int]] = {
     "KIND_": {"FLUID": 0, "WALL": 1, "PADDLE": 2, "BODY": 3, "GHOST": 4},
     # option codes in ip(:)
     "KERNEL_": {"GAUSSIAN": 1, "CUBIC": 2, "WENDLAND": 3, "QUADRATIC": 4},  # ip(I_KERNEL)
-    "VISC_": {"ARTIFICIAL": 1, "LAMINAR": 2},                              # ip(I_VISC)
+    "VISC_": {"ARTIFICIAL": 1, "LAMINAR": 2, "RIEMANN": 3},                # ip(I_VISC)
     "BC_": {"DBC": 1, "REPULSIVE": 2},                                     # ip(I_BC)
     "FILTER_": {"SHEPARD": 1, "MLS": 2, "SHEPARD_HYDRO": 3},               # ip(I_FILTER); period ip(I_SHEPARD), 0 = off
     "SCHEME_": {"SYMPLECTIC": 1, "PC": 2, "VERLET": 3},                    # ip(I_SCHEME)
@@ -104,7 +104,7 @@ globals().update(_define())
 # case-file words -> codes
 KERNELS = {"gaussian": KERNEL_GAUSSIAN, "cubic": KERNEL_CUBIC, "wendland": KERNEL_WENDLAND,  # noqa: F821
            "quadratic": KERNEL_QUADRATIC}  # noqa: F821
-VISCOSITIES = {"artificial": VISC_ARTIFICIAL, "laminar": VISC_LAMINAR}  # noqa: F821
+VISCOSITIES = {"artificial": VISC_ARTIFICIAL, "laminar": VISC_LAMINAR, "riemann": VISC_RIEMANN}  # noqa: F821
 BOUNDARIES = {"dbc": BC_DBC, "repulsive": BC_REPULSIVE}  # noqa: F821
 DENSITY_FILTERS = {"shepard": FILTER_SHEPARD, "mls": FILTER_MLS,  # noqa: F821  ("none": period 0)
                    "shepard_hydrostatic": FILTER_SHEPARD_HYDRO}  # noqa: F821
