@@ -88,8 +88,10 @@ def still_runs():
     cache = {}
 
     def get(model):
+        # ("riemann", wall model): the wall model with physics.viscosity = "riemann"
         if model not in cache:
-            cache[model] = run_still_water(model)
+            cache[model] = (run_still_water(model[1], ('physics.viscosity="riemann"',)) if isinstance(model, tuple)
+                            else run_still_water(model))
         return cache[model]
     return get
 
@@ -112,6 +114,31 @@ def test_peak_speed_small(still_runs, model):
     r = still_runs(model)
     bound = 0.02 * np.sqrt(G * H)
     assert r["peak"] < bound, f"{model}: peak speed {r['peak']:.3f} m/s (bound {bound:.3f})"
+
+
+# The Riemann solver (physics.viscosity = "riemann": no viscosity; its limiter dissipates in
+# proportion to the approach speed squared, so the column's acoustic ringing from the start is
+# hardly damped) on still_water.toml otherwise; a validation run (about 50 s each on one core).
+RIEMANN_DBC_LAYER = pytest.mark.xfail(strict=True, reason="Riemann solver, DBC: the layer four rows below "
+                                      "the surface reads 3.6% of rho0 g d off hydrostatic (measured; bound 3%; "
+                                      "alpha = 0.1: 2.2%; Monaghan-Kos walls with the solver: 2.3%)")
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("model", [pytest.param("dbc", marks=RIEMANN_DBC_LAYER), "repulsive"])
+def test_riemann_solver_hydrostatic_pressure(still_runs, model):
+    r = still_runs(("riemann", model))
+    worst = float(np.max(np.abs(r["errs"])))
+    assert worst < 0.03, f"riemann, {model}: worst layer pressure error {worst:.4f} of rho0 g d (bound 0.03)"
+
+
+@pytest.mark.validation
+@pytest.mark.parametrize("model", ["dbc", "repulsive"])
+def test_riemann_solver_peak_speed_small(still_runs, model):
+    # measured 0.023 m/s (dbc), 0.011 m/s (repulsive): 0.7% / 0.4% of sqrt(gH)
+    r = still_runs(("riemann", model))
+    bound = 0.02 * np.sqrt(G * H)
+    assert r["peak"] < bound, f"riemann, {model}: peak speed {r['peak']:.3f} m/s (bound {bound:.3f})"
 
 
 @pytest.mark.slow
