@@ -1,7 +1,7 @@
 """The dam break's convergence with resolution at numerics not tuned to the experiment
 (issue 12, item 4), and the a/200 front history the suite compares its a/100 run with:
 
-    python -m benchmarks.dam_break_convergence [--dx 0.02 0.01 0.005] [--write-reference]
+    python -m benchmarks.dam_break_convergence [--dx 0.02 0.01 0.005] [--write-reference] [--set F=V --tag NAME]
 
 (threads: OMP_NUM_THREADS)
 
@@ -38,9 +38,9 @@ SETTINGS = ["physics.alpha=0.01", 'time.scheme="verlet"', f"time.t_end={T_END:.4
 HISTORY_T = np.linspace(0.0, T_MAX, 200)
 
 
-def case_at(dx: float):
+def case_at(dx: float, overrides: list[str] | None = None):
     from sphflume.case import load_case
-    return load_case(ROOT / "cases" / "dam_break.toml", SETTINGS + [f"resolution.dx={dx}"])
+    return load_case(ROOT / "cases" / "dam_break.toml", SETTINGS + list(overrides or []) + [f"resolution.dx={dx}"])
 
 
 def front_history(run_file: Path) -> np.ndarray:
@@ -71,16 +71,22 @@ def main() -> None:
     ap.add_argument("--dx", type=float, nargs="+", default=[0.02, 0.01, 0.005])
     ap.add_argument("--write-reference", action="store_true",
                     help=f"write the finest run's front history to {REFERENCE.relative_to(ROOT)}")
+    ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.FIELD=VALUE",
+                    help="change a field of the settings (repeatable; needs --tag, not with --write-reference)")
+    ap.add_argument("--tag", default="", help="name of the variant in its run files")
     args = ap.parse_args()
+    if bool(args.overrides) != bool(args.tag) or (args.overrides and args.write_reference):
+        raise SystemExit("dam_break_convergence: --set and --tag go together, and not with --write-reference")
     OUT.mkdir(parents=True, exist_ok=True)
     dxs = sorted(args.dx, reverse=True)
-    print("Settings: cases/dam_break.toml with " + ", ".join(s for s in SETTINGS if "output" not in s) + "\n")
+    print("Settings: cases/dam_break.toml with " + ", ".join(s for s in SETTINGS + args.overrides
+                                                          if "output" not in s) + "\n")
     print("| dx | fluid N | front RMS(Z) vs experiment, T <= 3.3 | energy dissipated / potential released | wall [s] |")
     print("|---|---|---|---|---|")
     runs = {}
     for dx in dxs:
-        case = case_at(dx)
-        out = OUT / f"dam_break_{dx:g}.h5"
+        case = case_at(dx, args.overrides)
+        out = OUT / (f"dam_break_{args.tag}_{dx:g}.h5" if args.tag else f"dam_break_{dx:g}.h5")
         wall, lost = run_or_read(case, out)
         rms = front_rms_error(out, EXPERIMENT, 1.0, T_MAX)
         print(f"| a/{1 / dx:.0f} | {case_fluid(case)} | {rms:.3f} | {lost:.3f} | {wall:.0f} |", flush=True)

@@ -58,7 +58,7 @@
             zrb = rhob(k) * csb(k)
             rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
             press = 2.0_dp * riemann_pressure(pra, pob(k) * rhob(k) * rhob(k), zra, zrb, -vdr * rinv, &
-                                              csf(a) + csb(k), 1.0_dp / (zra + zrb)) * (1.0_dp / (rhof(a) * rhob(k)))
+                                              0.0_dp, 1.0_dp / (zra + zrb)) * (1.0_dp / (rhof(a) * rhob(k)))
 #else
             press = pof(a) + pob(k)
             visc = laminar_coef(4.0_dp * prm%nu0, dxab * gx + dzab * gz, dinv)
@@ -88,7 +88,7 @@
                 pra = pof(a) * rhof(a) * rhof(a)
                 zra = rhof(a) * csf(a)
                 rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
-                press = 2.0_dp * riemann_pressure(pra, pg, zra, zra, -vdr * rinv, 2.0_dp * csf(a), 0.5_dp / zra) &
+                press = 2.0_dp * riemann_pressure(pra, pg, zra, zra, -vdr * rinv, 0.0_dp, 0.5_dp / zra) &
                         * (1.0_dp / rhof(a)) * (1.0_dp / rhof(a))
 #else
                 press = ghost_press(pof(a), pg, 1.0_dp / rhof(a), prm%alpha, csf(a), mu, .false.)

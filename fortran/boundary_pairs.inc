@@ -49,11 +49,12 @@
 #if defined(VISC_ART)
               press = ghost_press(poa, pg, rinva, alpha, ca, mu, .true.)
 #elif defined(VISC_RIE)
-              ! the Riemann problem with the ghost: a's density and sound speed, pressure p_g
+              ! the Riemann problem with the ghost: a's density and sound speed, pressure p_g; no
+              ! limiter dissipation with a wall (csum = 0), as with a DBC particle (pair_rates.inc)
               rinv = 1.0_dp / max(sqrt(r2), RIEMANN_RMIN * h)
               zinv = 0.5_dp / zra
               du = -vdr * rinv
-              press = 2.0_dp * riemann_pressure(pra, pg, zra, zra, du, 2.0_dp * ca, zinv) * rinva * rinva
+              press = 2.0_dp * riemann_pressure(pra, pg, zra, zra, du, 0.0_dp, zinv) * rinva * rinva
               dd = riemann_flux(pra, pg, zra, zra, du, rgx * dxab + rgz * dzab, fk * r2, rinv, zinv)
 #else
               press = ghost_press(poa, pg, rinva, alpha, ca, mu, .false.)

@@ -82,7 +82,9 @@
 #ifdef KGC
 #define PAIR_KGC
 #endif
+#define PAIR_FLUID
 #include "pair_rates.inc"
+#undef PAIR_FLUID
 #undef PAIR_XSPH
 #undef PAIR_DELTA
 #undef PAIR_KGC

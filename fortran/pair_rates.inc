@@ -1,7 +1,7 @@
 ! Body of one particle-pair evaluation of the momentum and continuity rates at
 ! the half step, for the neighbour arrays named by the PX..PTN macros.
 ! PAIR_XSPH adds the XSPH sum and PAIR_DELTA the density diffusion (fluid neighbours only);
-! PAIR_KGC uses the corrected kernel gradient. Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART,
+! PAIR_KGC uses the corrected kernel gradient; PAIR_FLUID says the neighbours are fluid. Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART,
 ! VISC_LAM or VISC_RIE) and TENSILE are fixed at compile time.
         do b = first(row), last(row)
           dxab = xa - PX(b)
@@ -40,9 +40,18 @@
           zrb = PRHO(b) * PCS(b)
           zinv = 1.0_dp / (zra + zrb)
           du = -vdr * rinv
+#ifdef PAIR_FLUID
           press = 2.0_dp * riemann_pressure(pra, prb, zra, zrb, du, ca + PCS(b), zinv) * rpinv
           dd = riemann_flux(pra, prb, zra, zrb, du, rgx * dxab + rgz * dzab, dxab * gx + dzab * gz, rinv, zinv)
           sdrho = sdrho + (duab * gx + dwab * gz + dd) * rhoa * rpinv
+#else
+          ! a DBC wall particle: its pressure in P*, without the limiter's dissipation (csum = 0
+          ! gives beta = 0: fluid sliding along a wall approaches the wall particles ahead of it,
+          ! and would be braked as by a friction) and without a density flux (its density is its
+          ! own continuity's, not the fluid's state; as delta-SPH, fluid pairs only)
+          press = 2.0_dp * riemann_pressure(pra, prb, zra, zrb, du, 0.0_dp, zinv) * rpinv
+          sdrho = sdrho + (duab * gx + dwab * gz) * rinva
+#endif
 #else
           press = poa + PPO(b)
           visc = laminar_coef(nu4, dxab * gx + dzab * gz, dinv)

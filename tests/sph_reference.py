@@ -152,7 +152,9 @@ def riemann_pair(x, z, u, w, rho, p, c, X, Z, U, W, R, P, C, F, l11, l12, l22, r
     """Momentum factor 2 P* / (rho_a rho_b) and density rate 2 rho_a sum_b (m / rho_b)
     (v_a - v*).grad_a W of the Riemann-solver option, written out with vectors: e points
     from a to b, v* = U* e + (vbar - Ubar e), and U* sees the pressure difference less its
-    hydrostatic part p^H_b - p^H_a = rho0 g.(r_b - r_a)."""
+    hydrostatic part p^H_b - p^H_a = rho0 g.(r_b - r_a). DBC wall particles (the columns after
+    the fluid's) take part in P* without the limiter's dissipation, and the density rate with
+    them is the classical m v_ab.grad W (no flux, as delta-SPH: fluid pairs only)."""
     rho0 = rp[L.R_RHO0]
     ex = X[None, :] - x[:, None]
     ez = Z[None, :] - z[:, None]
@@ -165,9 +167,16 @@ def riemann_pair(x, z, u, w, rho, p, c, X, Z, U, W, R, P, C, F, l11, l12, l22, r
     pl = p[:, None] + 0.0 * ex
     pr = P[None, :] - hyd
     zl, zr = (rho * c)[:, None], (R * C)[None, :]
-    pstar, ustar = riemann_star(ul, ur, pl, pr, zl, zr, c[:, None], C[None, :])
+    n = len(x)
+    # the limiter's sound speed: none with a DBC wall particle (the columns after the fluid's),
+    # whose pairs get no dissipation
+    cl = np.broadcast_to(c[:, None], ex.shape).copy()
+    cr = np.broadcast_to(C[None, :], ex.shape).copy()
+    cl[:, n:] = 0.0
+    cr[:, n:] = 0.0
+    pstar, ustar = riemann_star(ul, ur, pl, pr, zl, zr, cl, cr)
     # P* from the pressures themselves (the hydrostatic part is removed in U* only)
-    pstar, _ = riemann_star(ul, ur, pl, P[None, :] + 0.0 * ex, zl, zr, c[:, None], C[None, :])
+    pstar, _ = riemann_star(ul, ur, pl, P[None, :] + 0.0 * ex, zl, zr, cl, cr)
     ubar = 0.5 * (ul + ur)
     vsx = 0.5 * (u[:, None] + U[None, :]) + (ustar - ubar) * ex
     vsz = 0.5 * (w[:, None] + W[None, :]) + (ustar - ubar) * ez
@@ -175,7 +184,11 @@ def riemann_pair(x, z, u, w, rho, p, c, X, Z, U, W, R, P, C, F, l11, l12, l22, r
     dz = z[:, None] - Z[None, :]
     gx = (l11 * dx + l12 * dz) * F
     gz = (l12 * dx + l22 * dz) * F
-    drho = 2 * rho * np.sum(m / R[None, :] * ((u[:, None] - vsx) * gx + (w[:, None] - vsz) * gz), axis=1)
+    fluid_pairs = 2 * rho[:, None] * m / R[None, :n] * ((u[:, None] - vsx[:, :n]) * gx[:, :n]
+                                                      + (w[:, None] - vsz[:, :n]) * gz[:, :n])
+    # DBC wall particles: the classical m v_ab.grad W, no density flux
+    wall_pairs = m * ((u[:, None] - U[None, n:]) * gx[:, n:] + (w[:, None] - W[None, n:]) * gz[:, n:])
+    drho = fluid_pairs.sum(axis=1) + wall_pairs.sum(axis=1)
     return 2 * pstar / (rho[:, None] * R[None, :]), drho
 
 
@@ -233,7 +246,8 @@ def _riemann_ghost(x, z, u, w, rho, p, c, gx_, gz_, gu, gw, pg, F, rp, m):
     hyd = rp[L.R_RHO0] * (rp[L.R_GX] * (gx_[None, :] - x[:, None]) + rp[L.R_GZ] * (gz_[None, :] - z[:, None]))
     zl = (rho * c)[:, None] + 0.0 * ex
     cl = c[:, None] + 0.0 * ex
-    pstar, _ = riemann_star(ul, ur, p[:, None] + 0.0 * ex, pg, zl, zl, cl, cl)
+    # no limiter dissipation with a wall: its sound speed is given as 0
+    pstar, _ = riemann_star(ul, ur, p[:, None] + 0.0 * ex, pg, zl, zl, 0 * cl, 0 * cl)
     _, ustar = riemann_star(ul, ur, p[:, None] + 0.0 * ex, pg - hyd, zl, zl, cl, cl)
     ubar = 0.5 * (ul + ur)
     vsx = 0.5 * (u[:, None] + gu[None, :]) + (ustar - ubar) * ex

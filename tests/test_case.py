@@ -37,6 +37,11 @@ def test_riemann_solver_refuses_density_diffusion():
         case_from_dict(raw)
     raw["physics"]["density_diffusion"] = 0.0
     assert case_from_dict(raw).physics.viscosity == "riemann"
+    # and not with Verlet's leapfrog, which amplifies the solver's density diffusion (measured:
+    # the dam break at a/50 blows up by 0.008 s; tests/test_stability.py runs it symplectic)
+    raw.setdefault("time", {})["scheme"] = "verlet"
+    with pytest.raises(CaseError, match=r"time\.scheme: \"verlet\" with physics\.viscosity = \"riemann\""):
+        case_from_dict(raw)
 
 
 def test_missing_section_and_unknown_section():

@@ -521,6 +521,10 @@ class Case:
         if self.physics.viscosity == "riemann" and self.physics.density_diffusion > 0.0:
             raise CaseError(f"physics.density_diffusion: {self.physics.density_diffusion:g} with physics.viscosity = "
                             "\"riemann\"; the Riemann solver's density flux is its own diffusion (set it to 0)")
+        if self.physics.viscosity == "riemann" and self.time.scheme == "verlet":
+            raise CaseError("time.scheme: \"verlet\" with physics.viscosity = \"riemann\" is unstable (measured: "
+                            "the dam break at a/50 blows up by t = 0.008 s; a leapfrog step amplifies diffusion terms "
+                            "such as the solver's density flux); use \"symplectic\" or \"predictor_corrector\"")
         if self.physics.kernel_correction and self.boundary.model != "repulsive":
             raise CaseError("physics.kernel_correction: true needs boundary.model = \"repulsive\" "
                             f"(DBC walls fill the kernel already), got boundary.model = {self.boundary.model!r}")
