@@ -11,6 +11,8 @@ Variants (each the case file with these fields changed):
     d  the case file: c with artificial viscosity alpha = 0.01 in place of laminar
     e  d with the paddle back at SPHysics's start, off the lattice (X(0) = 0.1368 m, 0.16 dx off:
        the water starts 0.0032 m further than dx/2 from its face)
+    f  d with our Riemann solver (physics.viscosity = "riemann") in place of delta-SPH and the
+       artificial viscosity: no viscosity, no delta-SPH (SPHysics's input asks for its own solver)
 
 For each, the 99th percentile and the largest fluid speed [m/s] at snapshots through the run
 in six regions (by SPHysics's frame: the paddle's 0.5 m, the flat bed, the toe at 1.48 m, the
@@ -35,6 +37,7 @@ VARIANTS = {
     "c": LAMINAR,
     "d": [],
     "e": ["wavemaker.signal_offset=-0.003178"],
+    "f": ["physics.viscosity=riemann", "physics.density_diffusion=0"],
 }
 TOE, SLOPE, TRAPEZOID = 1.48, 0.05, 9.5
 

@@ -135,7 +135,7 @@ def test_riemann_solver_hydrostatic_pressure(still_runs, model):
 @pytest.mark.validation
 @pytest.mark.parametrize("model", ["dbc", "repulsive"])
 def test_riemann_solver_peak_speed_small(still_runs, model):
-    # measured 0.023 m/s (dbc), 0.011 m/s (repulsive): 0.7% / 0.4% of sqrt(gH)
+    # measured 0.019 m/s (dbc), 0.011 m/s (repulsive): 0.6% / 0.4% of sqrt(gH)
     r = still_runs(("riemann", model))
     bound = 0.02 * np.sqrt(G * H)
     assert r["peak"] < bound, f"riemann, {model}: peak speed {r['peak']:.3f} m/s (bound {bound:.3f})"
