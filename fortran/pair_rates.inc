@@ -1,8 +1,10 @@
 ! Body of one particle-pair evaluation of the momentum and continuity rates at
 ! the half step, for the neighbour arrays named by the PX..PTN macros.
 ! PAIR_XSPH adds the XSPH sum and PAIR_DELTA the density diffusion (fluid neighbours only);
-! PAIR_KGC uses the corrected kernel gradient; PAIR_FLUID says the neighbours are fluid. Included by interact_main.inc; the kernel (KF/KW), the viscosity (VISC_ART,
-! VISC_LAM or VISC_RIE) and TENSILE are fixed at compile time.
+! PAIR_KGC uses the corrected kernel gradient; PAIR_FLUID says the neighbours are fluid
+! (the Riemann solver treats wall particles apart). Included by interact_main.inc and
+! boundary_pairs.inc; the kernel (KF/KW), the viscosity (VISC_ART, VISC_LAM or VISC_RIE)
+! and TENSILE are fixed at compile time.
         do b = first(row), last(row)
           dxab = xa - PX(b)
           dzab = za - PZ(b)

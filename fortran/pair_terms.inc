@@ -42,7 +42,7 @@
   !> low-dissipation limiter of Zhang, Hu & Adams (2017), P* = (z_a p_b + z_b p_a + z_a z_b beta du)
   !> / (z_a + z_b), z = rho c, du = U_a - U_b = -v_ab.r_ab / r, beta = min(RIEMANN_ETA max(du, 0),
   !> (c_a + c_b)/2): dissipation only where the particles approach, as the artificial viscosity's.
-  !> zinv = 1/(z_a + z_b), csum = c_a + c_b
+  !> zinv = 1/(z_a + z_b), csum = c_a + c_b (0 with a wall: no dissipation there)
   elemental real(dp) function riemann_pressure(pa, pb, za, zb, du, csum, zinv) result(ps)
     real(dp), intent(in) :: pa, pb, za, zb, du, csum, zinv
     ps = (za * pb + zb * pa + za * zb * min(RIEMANN_ETA * max(du, 0.0_dp), 0.5_dp * csum) * du) * zinv
