@@ -610,7 +610,10 @@ class Case:
                                  "against 0.3-1.1% and 2.5-2.9% with Wendland); \"wendland\" or \"cubic\" are "
                                  "the validated kernels")
         coef_h = self.resolution.coef_h
-        weakly_damped = ph.viscosity == "laminar" or ph.alpha < 0.05
+        # the Riemann solver's limiter holds the start lattice with both (still water 1 m deep,
+        # dx = 0.02, DBC, 2 s: peak 1.4% of sqrt(gH) with the cubic spline, 1.5% with Wendland at
+        # coef_h = 1.2, against the 2% criterion; session 22)
+        weakly_damped = ph.viscosity == "laminar" or (ph.viscosity == "artificial" and ph.alpha < 0.05)
         if ph.kernel == "wendland" and (coef_h < 1.0 or (weakly_damped and 1.02 < coef_h < 1.38)):
             self.warnings.append(f"resolution.coef_h: {coef_h:g} (h = {coef_h * math.sqrt(2):.2f} dx) lets the "
                                  "square start lattice rearrange with the Wendland kernel"
