@@ -44,6 +44,21 @@ def test_riemann_solver_refuses_density_diffusion():
         case_from_dict(raw)
 
 
+def test_riemann_solver_lattice_warnings_follow_the_measurements():
+    # the validator's start-lattice warnings with the Riemann solver follow what was measured
+    # (benchmarks.smoothing_length --set physics.viscosity="riemann", RESULTS session 22: peak
+    # speed over sqrt(gH) against the 2% criterion): the cubic spline 2.9% at coef_h 1.2 (warned),
+    # 1.4% at 1.4; Wendland 1.5% at 1.2 (not warned, unlike alpha = 0.01 there)
+    def lattice_warnings(kernel, coef_h):
+        raw = base_case_dict()
+        raw.setdefault("physics", {}).update(viscosity="riemann", kernel=kernel)
+        raw.setdefault("resolution", {})["coef_h"] = coef_h
+        return [w for w in case_from_dict(raw).warnings if "start lattice" in w]
+    assert lattice_warnings("cubic", 1.2) and "Riemann" in lattice_warnings("cubic", 1.2)[0]
+    assert not lattice_warnings("cubic", 1.4)
+    assert not lattice_warnings("wendland", 1.2)
+
+
 def test_missing_section_and_unknown_section():
     raw = base_case_dict()
     del raw["time"]

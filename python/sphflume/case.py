@@ -610,9 +610,9 @@ class Case:
                                  "against 0.3-1.1% and 2.5-2.9% with Wendland); \"wendland\" or \"cubic\" are "
                                  "the validated kernels")
         coef_h = self.resolution.coef_h
-        # the Riemann solver's limiter holds the start lattice with both (still water 1 m deep,
-        # dx = 0.02, DBC, 2 s: peak 1.4% of sqrt(gH) with the cubic spline, 1.5% with Wendland at
-        # coef_h = 1.2, against the 2% criterion; session 22)
+        # the Riemann solver's limiter holds the start lattice better than alpha = 0.01 (still water
+        # 1 m deep, dx = 0.02, DBC, 2 s: Wendland at coef_h = 1.2 peaks at 1.5% of sqrt(gH), the cubic
+        # spline at 1.4% at coef_h = 1.4 but 2.9% at 1.2, against the 2% criterion; session 22)
         weakly_damped = ph.viscosity == "laminar" or (ph.viscosity == "artificial" and ph.alpha < 0.05)
         if ph.kernel == "wendland" and (coef_h < 1.0 or (weakly_damped and 1.02 < coef_h < 1.38)):
             self.warnings.append(f"resolution.coef_h: {coef_h:g} (h = {coef_h * math.sqrt(2):.2f} dx) lets the "
@@ -620,6 +620,10 @@ class Case:
                                  + (" at this little viscosity" if coef_h >= 1.0 else "")
                                  + " (still water 1 m deep, 2 s: peak speed 2-5% of sqrt(gH) at coef_h 0.92 and "
                                  "1.1-1.35); 1.4 (the default) holds it with artificial and laminar viscosity")
+        if ph.kernel == "cubic" and ph.viscosity == "riemann" and coef_h < 1.4 - 1e-9:
+            self.warnings.append(f"resolution.coef_h: {coef_h:g} (h = {coef_h * math.sqrt(2):.2f} dx) lets the "
+                                 "cubic spline's square start lattice rearrange with the Riemann solver (still "
+                                 "water 1 m deep, 2 s: peak speed 2.9% of sqrt(gH) at h = 1.70 dx, 1.4% at 1.98 dx)")
         if ph.kernel == "cubic" and weakly_damped:
             self.warnings.append("physics.kernel: with the cubic spline and this little viscosity the square start "
                                  "lattice rearranges in still water (1 m deep, 2 s, alpha = 0.01: peak speed 7.8% / "
