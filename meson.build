@@ -36,7 +36,7 @@ interactions_src = custom_target('interactions',
   command : [py, '@INPUT@', '@OUTPUT@'],
   depend_files : files('fortran/interact_main.inc', 'fortran/interact_gather.inc', 'fortran/pair_sym.inc',
                        'fortran/boundary_pairs.inc', 'fortran/pair_rates.inc', 'fortran/kernel_shapes.inc',
-                       'fortran/pair_terms.inc',
+                       'fortran/pair_terms.inc', 'fortran/rates_dummies.inc',
                        'fortran/shepard.inc', 'fortran/mls.inc', 'fortran/kgc.inc', 'fortran/boundary_continuity.inc',
                        'fortran/body_force.inc'))
 
@@ -46,6 +46,7 @@ core_sources = files(
   'fortran/eos.f90',
   'fortran/params.f90',
   'fortran/cells.f90',
+  'fortran/views.f90',
   'fortran/walls.f90',
   'fortran/paddle.f90',
   'fortran/bodies.f90',

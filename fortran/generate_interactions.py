@@ -90,6 +90,7 @@ module interactions
   use kinds, only: dp
   use kernels, only: kernel_alpha, KERNEL_GAUSSIAN, KERNEL_CUBIC, KERNEL_WENDLAND, KERNEL_QUADRATIC
   use params, only: sim_params
+  use views, only: fluid_view, boundary_view, neighbours, rates_view
   use layout, only: FILTER_SHEPARD, FILTER_MLS, FILTER_SHEPARD_HYDRO
   use cells, only: grid_t, cell_ranges, clipped_ranges, STENCIL_ROWS, HALF_ROWS
   use walls, only: repulsive_magnitude, GHOSTS_INTERPOLATED
@@ -98,11 +99,14 @@ module interactions
   private
   public :: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, compute_body_forces
 
-#define MAIN_ARGS g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz
-#define KGC_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, l11, l12, l22
-#define SHEPARD_ARGS g, prm, nact, xf, zf, rhof, cellf, cstf, xb, zb, rhob, cstb, nf, nb, rho_new
-#define BCONT_ARGS g, prm, nb, xb, zb, ub, wb, cellb, xf, zf, uf, wf, cstf, nf, drhob
-#define BFORCE_ARGS g, prm, nlist, list, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cellb, xf, zf, uf, wf, rhof, pof, csf, tnf, cstf, nf, nb, fbx, fbz
+! the rate loops' dummies (declared in rates_dummies.inc) and, below them in the same order,
+! the views unpacked into them by the dispatch
+#define MAIN_DUMMIES g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz
+#define MAIN_CALL g, prm, nv%nact, f%x, f%z, f%u, f%w, f%rho, f%po, f%cs, f%tn, nv%cellf, nv%cstf, b%x, b%z, b%u, b%w, b%rho, b%po, b%cs, b%tn, b%nx, b%nz, b%tx, b%tz, b%db, nv%cstb, nv%hrows, nv%hfirst, nv%hlast, size(f%x), size(b%x), r%l11, r%l12, r%l22, size(r%work, 3), r%work, r%ax, r%az, r%drho, r%mumax, r%xsx, r%xsz
+#define KGC_CALL g, prm, nv%nact, f%x, f%z, f%rho, nv%cellf, nv%cstf, b%x, b%z, b%rho, nv%cstb, size(f%x), size(b%x), r%l11, r%l12, r%l22
+#define SHEPARD_CALL g, prm, nv%nact, f%x, f%z, f%rho, nv%cellf, nv%cstf, b%x, b%z, b%rho, nv%cstb, size(f%x), size(b%x), rho_new
+#define BCONT_CALL g, prm, size(b%x), b%x, b%z, b%u, b%w, nv%cellb, f%x, f%z, f%u, f%w, nv%cstf, size(f%x), drhob
+#define BFORCE_CALL g, prm, nlist, list, b%x, b%z, b%u, b%w, b%rho, b%po, b%cs, b%tn, b%nx, b%nz, b%tx, b%tz, b%db, nv%cellb, f%x, f%z, f%u, f%w, f%rho, f%po, f%cs, f%tn, nv%cstf, size(f%x), size(b%x), fbx, fbz
 
   !> Columns of the symmetric pair loops' per-thread work array work(nf, NACC, threads):
   !> the unscaled sums of acceleration, density rate, viscous dt term, XSPH and density diffusion.
@@ -124,22 +128,18 @@ contains
   ! the pair terms, each written once, for every loop below
 #include "pair_terms.inc"
 
-  !> Rates for the kernel, viscosity and boundary model in prm; with_xsph asks
-  !> for the XSPH correction too (start of step), else xsx/xsz are set to 0.
-  !> work is scratch with one slab per OpenMP thread (nwork >= the team size).
-  subroutine compute_rates(with_xsph, MAIN_ARGS)
+  !> Rates for the kernel, viscosity and boundary model in prm at the fluid state f and
+  !> boundary state b, over the cells and half stencils of nv, into r; with_xsph asks for
+  !> the XSPH correction too (start of step), else r%xsx/r%xsz are set to 0. r%work has one
+  !> slab per OpenMP thread (at least the team size).
+  subroutine compute_rates(with_xsph, g, prm, f, b, nv, r)
     logical, intent(in) :: with_xsph
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nact, nf, nb
-    real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
-    integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
-    integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
-    real(dp), intent(in), dimension(nf) :: l11, l12, l22
-    integer, intent(in) :: nwork
-    real(dp), intent(inout) :: work(nf, NACC, nwork)
-    real(dp), intent(out), dimension(nf) :: ax, az, drho, mumax, xsx, xsz
+    type(fluid_view), intent(in) :: f
+    type(boundary_view), intent(in) :: b
+    type(neighbours), intent(in) :: nv
+    type(rates_view), intent(in) :: r
     integer :: xsph_on, delta_on, kgc_on
     xsph_on = merge(1, 0, with_xsph .and. prm%xsph /= 0)
     delta_on = merge(1, 0, prm%delta > 0.0_dp)
@@ -147,76 +147,95 @@ contains
 """
 
 
+def check_call_matches_dummies() -> None:
+    """The dispatch's MAIN_CALL must fill MAIN_DUMMIES one for one: the same count, and
+    each view component where its dummy says (xf <- f%x, xb <- b%x, ...)."""
+    lines = {ln.split()[1]: ln.split(None, 2)[2] for ln in HEAD.splitlines() if ln.startswith("#define ")}
+    dummies = [a.strip() for a in lines["MAIN_DUMMIES"].split(",")]
+    sizes = {"size(r%work, 3)": "nwork", "size(f%x)": "nf", "size(b%x)": "nb"}
+    call = lines["MAIN_CALL"]
+    for expr, name in sizes.items():
+        call = call.replace(expr, name)
+    calls = [a.strip() for a in call.split(",")]
+    assert len(dummies) == len(calls), (len(dummies), len(calls))
+    for d, c in zip(dummies, calls):
+        if "%" in c:
+            view, comp = c.split("%")
+            expected = {"f": comp + "f", "b": comp + "b"}.get(view, comp)
+            assert d == expected, (d, c)
+        else:
+            assert d == c, (d, c)
+
+
 def main() -> None:
+    check_call_matches_dummies()
     out = [HEAD.rstrip("\n")]
-    dispatch(out, (KERNEL,) + RATE_AXES, variants((KERNEL,) + RATE_AXES, rate_allowed), "rates", "MAIN_ARGS")
+    dispatch(out, (KERNEL,) + RATE_AXES, variants((KERNEL,) + RATE_AXES, rate_allowed), "rates", "MAIN_CALL")
     out.append("""    case default
       error stop 'interactions: unknown kernel/viscosity/boundary combination'
     end select
   end subroutine compute_rates
 
-  !> Kernel gradient correction matrices for the kernel and boundary model in prm.
-  subroutine compute_kgc(KGC_ARGS)
+  !> Kernel gradient correction matrices r%l11, r%l12, r%l22 for the kernel and boundary model in prm.
+  subroutine compute_kgc(g, prm, f, b, nv, r)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nact, nf, nb
-    real(dp), intent(in), dimension(nf) :: xf, zf, rhof
-    integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, rhob
-    real(dp), intent(out), dimension(nf) :: l11, l12, l22
+    type(fluid_view), intent(in) :: f
+    type(boundary_view), intent(in) :: b
+    type(neighbours), intent(in) :: nv
+    type(rates_view), intent(in) :: r
 """)
-    dispatch(out, (KERNEL, BOUNDARY), variants((KERNEL, BOUNDARY)), "kgc", "KGC_ARGS")
+    dispatch(out, (KERNEL, BOUNDARY), variants((KERNEL, BOUNDARY)), "kgc", "KGC_CALL")
     out.append("""    case default
       error stop 'interactions: unknown kernel/boundary combination'
     end select
   end subroutine compute_kgc
 
-  !> Density re-initialisation by the filter in prm (Shepard, MLS or hydrostatic Shepard) into rho_new(1:nact).
-  subroutine compute_density_filter(SHEPARD_ARGS)
+  !> Density re-initialisation by the filter in prm (Shepard, MLS or hydrostatic Shepard) into rho_new(1:nv%nact).
+  subroutine compute_density_filter(g, prm, f, b, nv, rho_new)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nact, nf, nb
-    real(dp), intent(in), dimension(nf) :: xf, zf, rhof
-    integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, rhob
-    real(dp), intent(out) :: rho_new(nf)
+    type(fluid_view), intent(in) :: f
+    type(boundary_view), intent(in) :: b
+    type(neighbours), intent(in) :: nv
+    real(dp), intent(out), contiguous :: rho_new(:)
 """)
     out[-1] = out[-1].rstrip("\n")
     out.append(select_line((FILTER, KERNEL, BOUNDARY)))
     for combo in variants((FILTER, KERNEL, BOUNDARY)):   # the filter's name is the routine's
         out.append(case_line(combo))
-        out.append(f"      call {'_'.join(n for _, n in combo)}(SHEPARD_ARGS)")
+        out.append(f"      call {'_'.join(n for _, n in combo)}(SHEPARD_CALL)")
     out.append("""    case default
       error stop 'interactions: unknown density filter/kernel/boundary combination'
     end select
   end subroutine compute_density_filter
 
-  subroutine compute_boundary_continuity(BCONT_ARGS)
+  !> DBC wall density rates drhob from the fluid state f (Dalrymple & Knio 2001).
+  subroutine compute_boundary_continuity(g, prm, f, b, nv, drhob)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nb, nf
-    real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb
-    integer, intent(in) :: cellb(nb), cstf(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf
-    real(dp), intent(out) :: drhob(nb)
+    type(fluid_view), intent(in) :: f
+    type(boundary_view), intent(in) :: b
+    type(neighbours), intent(in) :: nv
+    real(dp), intent(out), contiguous :: drhob(:)
 """)
-    dispatch(out, (KERNEL,), variants((KERNEL,)), "boundary_continuity", "BCONT_ARGS")
+    dispatch(out, (KERNEL,), variants((KERNEL,)), "boundary_continuity", "BCONT_CALL")
     out.append("""    case default
       error stop 'interactions: unknown kernel'
     end select
   end subroutine compute_boundary_continuity
 
   !> Fluid force on the boundary particles list(:) (floating-body particles).
-  subroutine compute_body_forces(BFORCE_ARGS)
+  subroutine compute_body_forces(g, prm, nlist, list, f, b, nv, fbx, fbz)
     type(grid_t), intent(in) :: g
     type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nlist, nf, nb
-    integer, intent(in) :: list(nlist), cellb(nb), cstf(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
-    real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
+    integer, intent(in) :: nlist, list(nlist)
+    type(fluid_view), intent(in) :: f
+    type(boundary_view), intent(in) :: b
+    type(neighbours), intent(in) :: nv
     real(dp), intent(out) :: fbx(nlist), fbz(nlist)
 """)
-    dispatch(out, (KERNEL, VISCOSITY, BOUNDARY), variants((KERNEL, VISCOSITY, BOUNDARY)), "body_force", "BFORCE_ARGS")
+    dispatch(out, (KERNEL, VISCOSITY, BOUNDARY), variants((KERNEL, VISCOSITY, BOUNDARY)), "body_force", "BFORCE_CALL")
     out.append("""    case default
       error stop 'interactions: unknown kernel/viscosity/boundary combination'
     end select

@@ -10,20 +10,8 @@
 ! BC_DBC|BC_REP and optionally TENSILE, XSPH and DELTA (density diffusion,
 ! Molteni & Colagrossi 2009 with the hydrostatic correction of Fourtakas et al. 2019)
 ! and KGC (kernel gradient correction, with the matrices in l11/l12/l22).
-  subroutine MAIN_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
-                       xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
-                       hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
-    type(grid_t), intent(in) :: g
-    type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nact, nf, nb
-    real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
-    integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
-    integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
-    real(dp), intent(in), dimension(nf) :: l11, l12, l22
-    integer, intent(in) :: nwork
-    real(dp), intent(inout) :: work(nf, NACC, nwork)  ! unused here (the symmetric loops' scratch)
-    real(dp), intent(out), dimension(nf) :: ax, az, drho, mumax, xsx, xsz
+  subroutine MAIN_NAME(MAIN_DUMMIES)
+#include "rates_dummies.inc"
     integer :: a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: xa, za, ua, wa, rhoa, poa, ca, tna
     real(dp) :: dxab, dzab, r2, q, fk, gx, gz, duab, dwab, vdr, mu, press, visc, wk, l11a, l12a, l22a, pg, rinva

@@ -17,20 +17,8 @@
 ! The sweep is its own routine so that its arrays are dummy arguments the compiler
 ! knows do not alias: inside the outlined parallel region the b-loop with its stores
 ! to work does not vectorise.
-  subroutine MAIN_NAME(g, prm, nact, xf, zf, uf, wf, rhof, pof, csf, tnf, cellf, cstf, &
-                       xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb, cstb, &
-                       hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
-    type(grid_t), intent(in) :: g
-    type(sim_params), intent(in) :: prm
-    integer, intent(in) :: nact, nf, nb
-    real(dp), intent(in), dimension(nf) :: xf, zf, uf, wf, rhof, pof, csf, tnf
-    integer, intent(in) :: cellf(nf), cstf(0:g%ncell + 1), cstb(0:g%ncell + 1)
-    real(dp), intent(in), dimension(nb) :: xb, zb, ub, wb, rhob, pob, csb, tnb, nxb, nzb, txb, tzb, dbb
-    integer, intent(in) :: hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf)
-    real(dp), intent(in), dimension(nf) :: l11, l12, l22  ! unused (no kernel correction here)
-    integer, intent(in) :: nwork
-    real(dp), intent(inout) :: work(nf, NACC, nwork)
-    real(dp), intent(out), dimension(nf) :: ax, az, drho, mumax, xsx, xsz
+  subroutine MAIN_NAME(MAIN_DUMMIES)
+#include "rates_dummies.inc"
     integer :: a, me, nteam, k, t, row, a0, a1, cost, tp, bsz, nblk
     integer :: alo(nwork), ahi(nwork), atop(nwork), bfirst(STENCIL_ROWS), blast(STENCIL_ROWS)
     integer, allocatable :: bcost(:), btop(:)

@@ -28,13 +28,14 @@ module stepper
   use params, only: sim_params, params_from_arrays, VERLET_EULER_EVERY
   ! slots, columns and codes: the one table, python/sphflume/layout.py
   use layout
-  use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils, HALF_ROWS
+  use cells, only: grid_t, make_grid, sort_by_cell, permute_real, permute_int, half_stencils
   use eos, only: tait_pressure, tait_sound_speed
   use walls, only: dbc_clamp_density, interpolate_ghost_pressures
   use paddle, only: paddle_state, paddle_displacement, signal_displacement
   use records, only: line_surface
   use interactions, only: NACC, compute_rates, compute_density_filter, compute_boundary_continuity, compute_kgc, &
                           compute_body_forces
+  use views, only: fluid_view, boundary_view, neighbours, rates_view, view_fluid, view_boundary, allocate_neighbours
   !$ use omp_lib, only: omp_get_max_threads
   use bodies, only: rigid_particle, sum_body_forces, body_accelerations, contact_forces, paddle_face
   implicit none
@@ -69,7 +70,8 @@ contains
   subroutine advance(nf, fs, fid, nb, bs, bid, nbody, ys, ps, rp, ip, t, dt, step, t_end, max_steps, &
                      dtlog, nsteps, status, info)
     integer, intent(in) :: nf, nb, nbody, max_steps
-    real(dp), intent(inout) :: fs(nf, N_FLUID_COLS), bs(nb, N_BOUNDARY_COLS), ys(nbody, N_BODY_COLS), ps(N_PADDLE_STATE)
+    real(dp), intent(inout), target :: fs(nf, N_FLUID_COLS), bs(nb, N_BOUNDARY_COLS)
+    real(dp), intent(inout) :: ys(nbody, N_BODY_COLS), ps(N_PADDLE_STATE)
     integer, intent(inout) :: fid(nf), bid(nb)
     real(dp), intent(in) :: rp(:)
     integer, intent(in) :: ip(N_INT)
@@ -81,12 +83,20 @@ contains
 
     type(sim_params) :: prm
     type(grid_t) :: g
-    real(dp), allocatable, dimension(:) :: xh, zh, uh, wh, rhoh, drho, xsx, xsz, ax, az, mumax, pof, csf, tnf
-    real(dp), allocatable, dimension(:) :: scratch, rhobh, drhob, pob, csb, tnb, l11, l12, l22
-    integer, allocatable :: cellf(:), cellb(:), cstf(:), cstb(:), order(:), blist(:), bowner(:)
-    real(dp), allocatable :: fbx(:), fbz(:), yn(:, :), yacc(:, :), work(:, :, :)
-    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :), sfill(:), ucell(:)
+    real(dp), allocatable, target, dimension(:) :: xh, zh, uh, wh, rhoh, drho, xsx, xsz, ax, az, mumax, pof, csf, tnf
+    real(dp), allocatable, target, dimension(:) :: rhobh, pob, csb, tnb, l11, l12, l22
+    real(dp), allocatable, target :: work(:, :, :)
+    real(dp), allocatable :: scratch(:), drhob(:)
+    integer, allocatable :: order(:), blist(:), bowner(:)
+    real(dp), allocatable :: fbx(:), fbz(:), yn(:, :), yacc(:, :)
+    integer, allocatable :: sfill(:), ucell(:)
     integer :: nwork
+    ! the two fluid states a step evaluates (at n and n+1/2), the walls with the densities
+    ! of each, the neighbour lists of r^n that serve both, and the rates
+    type(fluid_view) :: fn, fh
+    type(boundary_view) :: bn, bh
+    type(neighbours) :: nv
+    type(rates_view) :: r
     integer :: a, k, nact, nout, nbl
     real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
     logical :: dbc, clipped, moving, paddles, floating, absorbing, wall_update
@@ -103,12 +113,20 @@ contains
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
     dbc = prm%boundary == BC_DBC
     allocate (xh(nf), zh(nf), uh(nf), wh(nf), rhoh(nf), drho(nf), xsx(nf), xsz(nf), ax(nf), az(nf), mumax(nf), &
-              pof(nf), csf(nf), tnf(nf), scratch(nf), cellf(nf), order(nf), l11(nf), l12(nf), l22(nf))
-    allocate (rhobh(nb), drhob(nb), pob(nb), csb(nb), tnb(nb), cellb(nb))
-    allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1), sfill(0:g%ncell + 1), ucell(nf))
+              pof(nf), csf(nf), tnf(nf), scratch(nf), order(nf), l11(nf), l12(nf), l22(nf))
+    allocate (rhobh(nb), drhob(nb), pob(nb), csb(nb), tnb(nb))
+    allocate (sfill(0:g%ncell + 1), ucell(nf))
+    call allocate_neighbours(nv, g%ncell, nf, nb)
     nwork = 1
     !$ nwork = omp_get_max_threads()
-    allocate (work(nf, NACC, nwork), hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf))
+    allocate (work(nf, NACC, nwork))
+    fn = view_fluid(fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), fs(:, FRHO), pof, csf, tnf)
+    fh = view_fluid(xh, zh, uh, wh, rhoh, pof, csf, tnf)
+    bn = view_boundary(bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), bs(:, BRHO), pob, csb, tnb, &
+                       bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB))
+    bh = bn
+    bh%rho => rhobh
+    r = rates_view(ax, az, drho, mumax, xsx, xsz, l11, l12, l22, work)
 
     info = 0
     dtlog = 0
@@ -138,7 +156,7 @@ contains
     end if
     if (floating) call follow_paths(t)
     if (moving) call place_moving(t)
-    call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill)
+    call sort_boundary(g, nb, bs, bid, nv%cellb, nv%cstb, sfill)
     if (floating) call list_body_particles
     drhob = 0
     l11 = 1; l12 = 0; l22 = 1
@@ -155,21 +173,16 @@ contains
       if (absorbing) call absorb_update(t)
       if (moving) then
         call place_moving(t)
-        call sort_boundary(g, nb, bs, bid, cellb, cstb, sfill, rhobprev)
+        call sort_boundary(g, nb, bs, bid, nv%cellb, nv%cstb, sfill, rhobprev)
         if (floating) call list_body_particles
       end if
-      call sort_by_cell(g, nf, fs(:, FX), fs(:, FZ), cellf, cstf, order, sfill, ucell)
-      do k = 1, N_FLUID_COLS
-        call permute_real(nf, order, fs(:, k), scratch)
-      end do
+      call sort_fluid(g, nf, fs, fid, nv, order, scratch, sfill, ucell)
       if (verlet .and. nsteps > 0) then
         call permute_real(nf, order, uprev, scratch)
         call permute_real(nf, order, wprev, scratch)
         call permute_real(nf, order, rhoprev, scratch)
       end if
-      call permute_int(nf, order, fid)
-      nact = cstf(g%ncell) - 1
-      call half_stencils(g, cstf, nact, cellf, fs(:, FX), fs(:, FZ), hrows, hfirst, hlast)
+      nact = nv%nact
       nout = nf - nact
       info(INFO_NOUT) = nout
       info(INFO_NACT) = nact
@@ -181,8 +194,7 @@ contains
 
       filtered = prm%shepard_every > 0 .and. step > 0 .and. mod(step, max(prm%shepard_every, 1)) == 0
       if (filtered) then
-        call compute_density_filter(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
-                             bs(:, BX), bs(:, BZ), bs(:, BRHO), cstb, nf, nb, rhoh)
+        call compute_density_filter(g, prm, fn, bn, nv, rhoh)
         fs(1:nact, FRHO) = rhoh(1:nact)
         info(INFO_SHEPARD) = info(INFO_SHEPARD) + 1
       end if
@@ -190,25 +202,12 @@ contains
       ! 2. rates at n; DBC wall densities advance on every dbc_every-th step only (Hughes &
       ! Graham 2010, SPHysics's ndt_DBCPerform), else they stay as they are
       wall_update = dbc .and. mod(step, prm%dbc_every) == 0
-      call particle_terms(prm, nact, fs(:, FRHO), pof, csf, tnf)
-      call particle_terms(prm, nb, bs(:, BRHO), pob, csb, tnb)
-      if (prm%wall_ghosts == GHOSTS_INTERPOLATED) &
-        call interpolate_ghost_pressures(g, prm%kernel, prm%h, prm%gx, prm%gz, nb, bs(:, BX), bs(:, BZ), bs(:, BDB), &
-                                         cellb, nf, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), pof, cstf, pob)
-      if (prm%kgc /= 0) call compute_kgc(g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FRHO), cellf, cstf, &
-                                         bs(:, BX), bs(:, BZ), bs(:, BRHO), cstb, nf, nb, l11, l12, l22)
-      call compute_rates(.true., g, prm, nact, fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), fs(:, FRHO), &
-                         pof, csf, tnf, cellf, cstf, bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), bs(:, BRHO), &
-                         pob, csb, tnb, bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, &
-                         hrows, hfirst, hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
-      if (wall_update) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), &
-                                                        bs(:, BW), cellb, fs(:, FX), fs(:, FZ), fs(:, FU), &
-                                                        fs(:, FW), cstf, nf, drhob)
+      call state_rates(g, prm, .true., wall_update, fn, bn, nv, r, drhob)
       if (first_nonfinite(nact, ax, az, drho) > 0) then
         call report_nonfinite(first_nonfinite(nact, ax, az, drho))
         exit
       end if
-      if (floating) call body_forces(fs(:, FX), fs(:, FZ), fs(:, FU), fs(:, FW), fs(:, FRHO), bs(:, BRHO))
+      if (floating) call body_forces(fn, bn)
 
       ! dt from the rates at n, the skin limit, the cap, and the end of this call
       dt_f = huge(1.0_dp)
@@ -289,7 +288,6 @@ contains
         wh(a) = fs(a, FW) + half * az(a)
         rhoh(a) = fs(a, FRHO) + half * drho(a)
       end do
-      call particle_terms(prm, nact, rhoh, pof, csf, tnf)
       ! the boundary cells of step 1 stay valid: the skin limit covers the paddle and body speeds
       if (floating) then
         yn = ys(:, YX:YOM)
@@ -302,29 +300,18 @@ contains
         do k = 1, nb
           rhobh(k) = dbc_clamp_density(bs(k, BRHO) + half * drhob(k), prm%rho0)
         end do
-        call particle_terms(prm, nb, rhobh, pob, csb, tnb)
       else
         rhobh = bs(:, BRHO)
       end if
 
       ! 4. rates at n+1/2 (the predictor-corrector moves particles with the XSPH velocity of n+1/2)
-      if (prm%wall_ghosts == GHOSTS_INTERPOLATED) &
-        call interpolate_ghost_pressures(g, prm%kernel, prm%h, prm%gx, prm%gz, nb, bs(:, BX), bs(:, BZ), bs(:, BDB), &
-                                         cellb, nf, nact, xh, zh, rhoh, pof, cstf, pob)
-      if (prm%kgc /= 0) call compute_kgc(g, prm, nact, xh, zh, rhoh, cellf, cstf, bs(:, BX), bs(:, BZ), &
-                                         rhobh, cstb, nf, nb, l11, l12, l22)
-      call compute_rates(prm%scheme == SCHEME_PC, g, prm, nact, xh, zh, uh, wh, rhoh, pof, csf, tnf, cellf, cstf, &
-                         bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), rhobh, pob, csb, tnb, &
-                         bs(:, BNX), bs(:, BNZ), bs(:, BTX), bs(:, BTZ), bs(:, BDB), cstb, hrows, hfirst, &
-                         hlast, nf, nb, l11, l12, l22, nwork, work, ax, az, drho, mumax, xsx, xsz)
-      if (wall_update) call compute_boundary_continuity(g, prm, nb, bs(:, BX), bs(:, BZ), bs(:, BU), &
-                                                        bs(:, BW), cellb, xh, zh, uh, wh, cstf, nf, drhob)
+      call state_rates(g, prm, prm%scheme == SCHEME_PC, wall_update, fh, bh, nv, r, drhob)
       if (first_nonfinite(nact, ax, az, drho) > 0) then
         if (floating) ys(:, YX:YOM) = yn
         call report_nonfinite(first_nonfinite(nact, ax, az, drho))
         exit
       end if
-      if (floating) call body_forces(xh, zh, uh, wh, rhoh, rhobh)
+      if (floating) call body_forces(fh, bh)
 
       ! 5. complete the step
       if (prm%scheme == SCHEME_PC) then
@@ -522,14 +509,12 @@ contains
       end do
     end subroutine list_body_particles
 
-    !> Fluid force on every body at the fluid state given (boundary state as
-    !> placed), the contact forces at the body state, then the body accelerations into yacc.
-    subroutine body_forces(xq, zq, uq, wq, rhoq, rhobq)
-      real(dp), intent(in) :: xq(nf), zq(nf), uq(nf), wq(nf), rhoq(nf), rhobq(nb)
-      call compute_body_forces(g, prm, nbl, blist(1:nbl), bs(:, BX), bs(:, BZ), bs(:, BU), bs(:, BW), &
-                               rhobq, pob, csb, tnb, bs(:, BNX), bs(:, BNZ), &
-                               bs(:, BTX), bs(:, BTZ), bs(:, BDB), cellb, xq, zq, uq, wq, rhoq, pof, csf, tnf, &
-                               cstf, nf, nb, fbx(1:nbl), fbz(1:nbl))
+    !> Fluid force on every body at the fluid state fq (boundary state bq as placed), the
+    !> contact forces at the body state, then the body accelerations into yacc.
+    subroutine body_forces(fq, bq)
+      type(fluid_view), intent(in) :: fq
+      type(boundary_view), intent(in) :: bq
+      call compute_body_forces(g, prm, nbl, blist(1:nbl), fq, bq, nv, fbx(1:nbl), fbz(1:nbl))
       call sum_body_forces(nbody, ys, nbl, bowner(1:nbl), bs(blist(1:nbl), BX), bs(blist(1:nbl), BZ), &
                            fbx(1:nbl), fbz(1:nbl))
       if (paddles) call paddle_face(nb, bs, paddle_front_x0, prm%dx, contact_walls(size(contact_walls, 1), :))
@@ -548,6 +533,54 @@ contains
 
   end subroutine advance
 
+  !> Sorts the fluid state fs and its ids fid by cell at its positions and builds the
+  !> fluid's cells, active count and half stencils in nv (the boundary's are sort_boundary's).
+  !> order returns the permutation, for the caller's own per-particle arrays; scratch(nf)
+  !> is the caller's, fill and ucell the sort's optional scratch.
+  subroutine sort_fluid(g, nf, fs, fid, nv, order, scratch, fill, ucell)
+    type(grid_t), intent(in) :: g
+    integer, intent(in) :: nf
+    real(dp), intent(inout) :: fs(nf, N_FLUID_COLS)
+    integer, intent(inout) :: fid(nf)
+    type(neighbours), intent(inout) :: nv
+    integer, intent(out) :: order(nf)
+    real(dp), intent(inout) :: scratch(nf)
+    integer, intent(inout), optional :: fill(0:g%ncell + 1), ucell(nf)
+    integer :: k
+    call sort_by_cell(g, nf, fs(:, FX), fs(:, FZ), nv%cellf, nv%cstf, order, fill, ucell)
+    do k = 1, N_FLUID_COLS
+      call permute_real(nf, order, fs(:, k), scratch)
+    end do
+    call permute_int(nf, order, fid)
+    nv%nact = nv%cstf(g%ncell) - 1
+    call half_stencils(g, nv%cstf, nv%nact, nv%cellf, fs(:, FX), fs(:, FZ), nv%hrows, nv%hfirst, nv%hlast)
+  end subroutine sort_fluid
+
+  !> Every rate at one state: the equation-of-state terms of the active fluid f and the
+  !> walls b (into their po, cs, tn), the walls' interpolated pressures, the kernel
+  !> correction, the pair sums into r and, with wall_update, the DBC wall density rates.
+  !> advance calls it at n (and n+1/2), evaluate_rates once.
+  subroutine state_rates(g, prm, with_xsph, wall_update, f, b, nv, r, drhob)
+    type(grid_t), intent(in) :: g
+    type(sim_params), intent(in) :: prm
+    logical, intent(in) :: with_xsph, wall_update
+    type(fluid_view), intent(in) :: f
+    type(boundary_view), intent(in) :: b
+    type(neighbours), intent(in) :: nv
+    type(rates_view), intent(in) :: r
+    real(dp), intent(inout), contiguous :: drhob(:)
+    integer :: nb
+    nb = size(b%x)
+    call particle_terms(prm, nv%nact, f%rho, f%po, f%cs, f%tn)
+    call particle_terms(prm, nb, b%rho, b%po, b%cs, b%tn)
+    if (prm%wall_ghosts == GHOSTS_INTERPOLATED) &
+      call interpolate_ghost_pressures(g, prm%kernel, prm%h, prm%gx, prm%gz, nb, b%x, b%z, b%db, nv%cellb, &
+                                       size(f%x), nv%nact, f%x, f%z, f%rho, f%po, nv%cstf, b%po)
+    if (prm%kgc /= 0) call compute_kgc(g, prm, f, b, nv, r)
+    call compute_rates(with_xsph, g, prm, f, b, nv, r)
+    if (wall_update) call compute_boundary_continuity(g, prm, f, b, nv, drhob)
+  end subroutine state_rates
+
   !> One evaluation of every rate at the given state, without stepping, returned
   !> in the callers' particle order: acceleration, density rate, XSPH correction,
   !> and the boundary density rate (DBC). For tests and diagnostics.
@@ -560,39 +593,31 @@ contains
     real(dp), intent(out) :: drhob(nb), yforce(nbody, 3)
     type(sim_params) :: prm
     type(grid_t) :: g
-    real(dp), allocatable :: f(:, :), b(:, :), w(:, :), pof(:), csf(:), tnf(:), pob(:), &
-                             csb(:), tnb(:), mumax(:), dummy(:), l11(:), l12(:), l22(:)
-    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:), blist(:), bowner(:)
-    real(dp), allocatable :: y(:, :), fbx(:), fbz(:), work(:, :, :)
-    integer, allocatable :: hrows(:), hfirst(:, :), hlast(:, :)
+    type(neighbours) :: nv
+    real(dp), allocatable, target :: f(:, :), b(:, :), w(:, :), pof(:), csf(:), tnf(:), pob(:), csb(:), tnb(:), &
+                                     mumax(:), l11(:), l12(:), l22(:), work(:, :, :)
+    real(dp), allocatable :: dummy(:), y(:, :), fbx(:), fbz(:)
+    integer, allocatable :: fid(:), bid(:), blist(:), bowner(:)
+    type(fluid_view) :: fv
+    type(boundary_view) :: bv
     integer :: k, nact, nbl, nwork
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
-    call sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
+    call sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, nv)
+    nact = nv%nact
     allocate (w(nf, 6), pof(nf), csf(nf), tnf(nf), pob(nb), csb(nb), tnb(nb), mumax(nf), dummy(nb))
-    allocate (hrows(nf), hfirst(HALF_ROWS, nf), hlast(HALF_ROWS, nf))
-    call half_stencils(g, cstf, nact, cellf, f(:, FX), f(:, FZ), hrows, hfirst, hlast)
-    w = 0
-    call particle_terms(prm, nf, f(:, FRHO), pof, csf, tnf)
-    call particle_terms(prm, nb, b(:, BRHO), pob, csb, tnb)
-    if (prm%wall_ghosts == GHOSTS_INTERPOLATED) &
-      call interpolate_ghost_pressures(g, prm%kernel, prm%h, prm%gx, prm%gz, nb, b(:, BX), b(:, BZ), b(:, BDB), &
-                                       cellb, nf, nact, f(:, FX), f(:, FZ), f(:, FRHO), pof, cstf, pob)
     allocate (l11(nf), l12(nf), l22(nf))
+    w = 0
     l11 = 1; l12 = 0; l22 = 1
     nwork = 1
     !$ nwork = omp_get_max_threads()
     allocate (work(nf, NACC, nwork))
-    if (prm%kgc /= 0) call compute_kgc(g, prm, nact, f(:, FX), f(:, FZ), f(:, FRHO), cellf, cstf, b(:, BX), &
-                                       b(:, BZ), b(:, BRHO), cstb, nf, nb, l11, l12, l22)
-    call compute_rates(with_xsph, g, prm, nact, f(:, FX), f(:, FZ), f(:, FU), f(:, FW), f(:, FRHO), pof, csf, &
-                       tnf, cellf, cstf, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), pob, csb, tnb, &
-                       b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB), cstb, hrows, hfirst, hlast, &
-                       nf, nb, l11, l12, l22, nwork, work, w(:, 1), w(:, 2), w(:, 3), mumax, w(:, 5), w(:, 6))
+    fv = view_fluid(f(:, FX), f(:, FZ), f(:, FU), f(:, FW), f(:, FRHO), pof, csf, tnf)
+    bv = view_boundary(b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), pob, csb, tnb, &
+                       b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB))
+    call state_rates(g, prm, with_xsph, prm%boundary == BC_DBC, fv, bv, nv, &
+                     rates_view(w(:, 1), w(:, 2), w(:, 3), mumax, w(:, 5), w(:, 6), l11, l12, l22, work), dummy)
     drhob = 0
-    if (prm%boundary == BC_DBC) &
-      call compute_boundary_continuity(g, prm, nb, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), cellb, &
-                                       f(:, FX), f(:, FZ), f(:, FU), f(:, FW), cstf, nf, dummy)
     if (prm%boundary == BC_DBC) drhob(bid) = dummy
     ! fluid force on each body (fx, fz, moment about its centre of mass)
     allocate (y, source=ys)
@@ -600,9 +625,7 @@ contains
     nbl = size(blist)
     allocate (fbx(nbl), fbz(nbl))
     bowner = nint(b(blist, BMOVE)) - 1
-    call compute_body_forces(g, prm, nbl, blist, b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), pob, csb, &
-                             tnb, b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB), cellb, f(:, FX), f(:, FZ), &
-                             f(:, FU), f(:, FW), f(:, FRHO), pof, csf, tnf, cstf, nf, nb, fbx, fbz)
+    call compute_body_forces(g, prm, nbl, blist, fv, bv, nv, fbx, fbz)
     if (nbody > 0) call sum_body_forces(nbody, y, nbl, bowner, b(blist, BX), b(blist, BZ), fbx, fbz)
     yforce(:, 1) = y(:, YFX)
     yforce(:, 2) = y(:, YFX + 1)
@@ -615,32 +638,27 @@ contains
     xsz(fid(1:nact)) = w(1:nact, 6)
   end subroutine evaluate_rates
 
-  !> Copies f, b of the caller's fluid and boundary states sorted by cell, as the stepper
-  !> keeps them: fid, bid map each sorted row to the caller's (1-based) index, nact
-  !> counts the fluid inside the domain. For the one-off evaluations below.
-  subroutine sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
+  !> Copies f, b of the caller's fluid and boundary states sorted by cell as the stepper
+  !> keeps them (sort_boundary, sort_fluid), with their neighbours nv: fid, bid map each
+  !> sorted row to the caller's (1-based) index. For the one-off evaluations here.
+  subroutine sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, nv)
     type(grid_t), intent(in) :: g
     integer, intent(in) :: nf, nb
     real(dp), intent(in) :: fs(nf, N_FLUID_COLS), bs(nb, N_BOUNDARY_COLS)
     real(dp), allocatable, intent(out) :: f(:, :), b(:, :)
-    integer, allocatable, intent(out) :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:)
-    integer, intent(out) :: nact
+    integer, allocatable, intent(out) :: fid(:), bid(:)
+    type(neighbours), intent(out) :: nv
     real(dp), allocatable :: scratch(:)
     integer, allocatable :: order(:), sfill(:)
-    integer :: k, i
+    integer :: i
     allocate (f, source=fs)
     allocate (b, source=bs)
-    allocate (fid(nf), bid(nb), cellf(nf), cellb(nb), order(nf), scratch(max(nf, 1)))
-    allocate (cstf(0:g%ncell + 1), cstb(0:g%ncell + 1), sfill(0:g%ncell + 1))
+    allocate (fid(nf), bid(nb), order(nf), scratch(nf), sfill(0:g%ncell + 1))
+    call allocate_neighbours(nv, g%ncell, nf, nb)
     fid = [(i, i = 1, nf)]
     bid = [(i, i = 1, nb)]
-    call sort_boundary(g, nb, b, bid, cellb, cstb, sfill)
-    call sort_by_cell(g, nf, f(:, FX), f(:, FZ), cellf, cstf, order)
-    do k = 1, N_FLUID_COLS
-      call permute_real(nf, order, f(:, k), scratch)
-    end do
-    call permute_int(nf, order, fid)
-    nact = cstf(g%ncell) - 1
+    call sort_boundary(g, nb, b, bid, nv%cellb, nv%cstb, sfill)
+    call sort_fluid(g, nf, f, fid, nv, order, scratch)
   end subroutine sorted_copy
 
   !> The density the case's filter (Shepard or MLS, whatever its period) would give
@@ -653,15 +671,20 @@ contains
     real(dp), intent(out) :: rho_new(nf)
     type(sim_params) :: prm
     type(grid_t) :: g
-    real(dp), allocatable :: f(:, :), b(:, :), rho_sorted(:)
-    integer, allocatable :: fid(:), bid(:), cellf(:), cellb(:), cstf(:), cstb(:)
-    integer :: nact
+    type(neighbours) :: nv
+    real(dp), allocatable, target :: f(:, :), b(:, :), none_f(:), none_b(:)
+    real(dp), allocatable :: rho_sorted(:)
+    integer, allocatable :: fid(:), bid(:)
     prm = params_from_arrays(rp, ip)
     g = make_grid(prm%xmin, prm%xmax, prm%zmin, prm%zmax, 2.0_dp * prm%h + prm%skin)
-    call sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, cellf, cellb, cstf, cstb, nact)
+    call sorted_copy(g, nf, fs, nb, bs, f, b, fid, bid, nv)
     allocate (rho_sorted, source=f(:, FRHO))
-    call compute_density_filter(g, prm, nact, f(:, FX), f(:, FZ), f(:, FRHO), cellf, cstf, b(:, BX), b(:, BZ), &
-                                b(:, BRHO), cstb, nf, nb, rho_sorted)
+    ! the filters read positions and densities only: the views' EOS columns are left empty
+    allocate (none_f(nf), none_b(nb))
+    call compute_density_filter(g, prm, &
+      view_fluid(f(:, FX), f(:, FZ), f(:, FU), f(:, FW), f(:, FRHO), none_f, none_f, none_f), &
+      view_boundary(b(:, BX), b(:, BZ), b(:, BU), b(:, BW), b(:, BRHO), none_b, none_b, none_b, &
+                    b(:, BNX), b(:, BNZ), b(:, BTX), b(:, BTZ), b(:, BDB)), nv, rho_sorted)
     rho_new(fid) = rho_sorted
   end subroutine filtered_density
 
