@@ -28,7 +28,7 @@ module params
     real(dp), allocatable :: paddle_modes(:, :)
     ! active absorption at the paddle (python/sphflume/waves.py absorption_coefficients)
     real(dp) :: absorb_gain, absorb_cu, absorb_cx, absorb_two_cos, absorb_gap, absorb_tau, absorb_near
-    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, tensile, kgc, paddle, absorb, filter, dbc_every, scheme, wall_ghosts
+    integer :: kernel, viscosity, boundary, xsph, shepard_every, max_out, kgc, paddle, absorb, filter, dbc_every, scheme, wall_ghosts
     ! prescribed body paths, one row (body index, t [s], x, z of the centre of mass [m]) per
     ! point, each body's rows in time order; a body with rows is placed on the piecewise-
     ! linear path and moves at its slope (stepper.f90 follow_paths)
@@ -129,7 +129,6 @@ contains
     prm%xsph = ip(I_XSPH)
     prm%shepard_every = ip(I_SHEPARD)
     prm%max_out = ip(I_MAX_OUT)
-    prm%tensile = ip(I_TENSILE)
     prm%paddle = ip(I_PADDLE)
     prm%absorb = ip(I_ABSORB)
     prm%filter = ip(I_FILTER)

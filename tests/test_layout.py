@@ -51,3 +51,24 @@ def test_gravity_slot_round_trips_through_the_solver(gz):
     sim.rp[L.R_GZ] = 0.0
     r0 = sim.rates()
     assert r["az"][mid] - r0["az"][mid] == pytest.approx(gz, rel=1e-12, abs=1e-12)
+
+
+def test_every_parameter_slot_is_read_by_the_solver_and_used():
+    # a slot that Python sets and the solver never reads, or reads into a field nothing
+    # uses, is a setting that does nothing (the tensile slot was one: the correction is
+    # compiled into the cubic kernel's loops). Read from the Fortran sources: params.f90
+    # fills sim_params from the slots, every other file (and the loop generator, whose
+    # dispatch selects on prm%...) must use each field
+    import re
+    fortran = ROOT / "fortran"
+    params = (fortran / "params.f90").read_text()
+    rest = "".join(p.read_text() for p in sorted(fortran.iterdir())
+                   if p.suffix in (".f90", ".F90", ".inc", ".py") and p.name != "params.f90")
+    for group in ("real parameters", "integer parameters"):
+        prefix, _, slots = L.INDEX_GROUPS[group]
+        for slot in slots:
+            assert re.search(rf"\b{prefix}{slot}\b", params + rest), f"{prefix}{slot} is never read by the solver"
+    filled = re.findall(r"prm%(\w+)\s*=[^\n]*\b([RI]_\w+)", params)
+    assert len(filled) > 40
+    for field, slot in filled:
+        assert re.search(rf"%{field}\b", rest), f"prm%{field} (from {slot}) is filled but never used"

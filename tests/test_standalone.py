@@ -338,3 +338,37 @@ def test_solver_refuses_bodies_of_another_layout(tmp_path):
     _, err = p.communicate()
     assert p.returncode == 2 and "/solver/bodies" in err and "prepare it again" in err, err
     assert len(err.strip().splitlines()) == 1
+
+
+@needs_solver
+def test_layout_4_solver_input_is_brought_up_to_date_and_solved_alike(tmp_path):
+    # layout 5 only removed the tensile slot (index 6) from /solver/ip: `sphflume solve`
+    # rewrites a layout-4 file's ip in place and solves it, and the records are those of
+    # the same case prepared at this layout, bit for bit (any slot misread moves them)
+    import contextlib
+    import io
+    from sphflume import layout as L
+    from sphflume.cli import main
+    from sphflume.runfile import LAYOUT_VERSION, UPGRADABLE_SOLVER_INPUT
+    case = small_case(0.1)
+    current = prepare_case(case, tmp_path / "current.h5")
+    old = prepare_case(case, tmp_path / "old.h5")
+    drop = UPGRADABLE_SOLVER_INPUT[4]
+    with h5py.File(old, "r+") as f:
+        ip = f["solver/ip"][:]
+        del f["solver/ip"]
+        f["solver"].create_dataset("ip", data=np.insert(ip, drop, 1).astype(ip.dtype))  # the cubic's 1
+        f.attrs["layout_version"] = 4
+    assert h5py.File(old, "r")["solver/ip"].shape == (L.N_INT + 1,)
+    for path in (current, old):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+            assert main(["solve", str(path)]) == 0, err.getvalue()
+        assert ("brought to layout" in err.getvalue()) == (path == old), err.getvalue()
+    with h5py.File(old, "r") as f, h5py.File(current, "r") as g:
+        assert int(f.attrs["layout_version"]) == LAYOUT_VERSION
+        assert np.array_equal(f["solver/ip"][:], g["solver/ip"][:])
+    a, b = records(current), records(old)
+    assert a.keys() == b.keys() and len(a) > 10
+    for name in a:
+        assert np.array_equal(a[name], b[name]), name

@@ -301,7 +301,7 @@ def main(argv: list[str] | None = None) -> int:
     from .errors import CaseError, RunInterrupted, SimulationError
 
     try:
-        from .runfile import check_run_file, status_note
+        from .runfile import check_run_file, status_note, upgrade_solver_input
         if args.command == "plot":
             run_file = Path(args.run_file)
             attrs = check_run_file(run_file)
@@ -347,9 +347,12 @@ def main(argv: list[str] | None = None) -> int:
             run_file = Path(args.run_file)
             if not run_file.exists():
                 raise CaseError(f"run_file: {str(run_file)!r} does not exist (write it with 'sphflume prepare')")
-            attrs = check_run_file(run_file, need_solver_input=True)
             if args.checkpoint_every is not None and args.checkpoint_every < 0:
                 raise CaseError(f"--checkpoint-every: must be >= 0 seconds, got {args.checkpoint_every:g}")
+            upgraded = upgrade_solver_input(run_file)
+            if upgraded:
+                print(f"note: {upgraded}", file=sys.stderr)
+            attrs = check_run_file(run_file, need_solver_input=True)
             if str(attrs["status"]) == "completed":
                 raise CaseError(f"run_file: {str(run_file)!r} has already completed; nothing to "
                                 f"{'resume' if args.resume else 'run'} (prepare it again to rerun)")

@@ -26,7 +26,7 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
         "ABSORB_NEAR")),
     # integer parameters ip(:)
     "integer parameters": ("I_", "N_INT", (
-        "KERNEL", "VISC", "BC", "XSPH", "SHEPARD", "MAX_OUT", "TENSILE", "KGC", "PADDLE", "ABSORB",
+        "KERNEL", "VISC", "BC", "XSPH", "SHEPARD", "MAX_OUT", "KGC", "PADDLE", "ABSORB",
         "FILTER", "DBC_EVERY", "SCHEME", "WALL_GHOSTS", "PATH_POINTS", "SIGNAL_POINTS", "CONTACT_SEGMENTS")),
     # fluid state columns
     "fluid columns": ("F", "N_FLUID_COLS", ("X", "Z", "U", "W", "RHO")),

@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import h5py
+import numpy as np
 
 from .errors import CaseError
 
@@ -13,8 +14,14 @@ from .errors import CaseError
 # whenever a reader of an older file would misread a new one.
 # 2: /solver/ip gained the density-filter, DBC-update and time-scheme slots; the records are as in 1, so readers take
 # both (READABLE_LAYOUTS) and only the solver's input needs the current layout.
-LAYOUT_VERSION = 4   # 3: body contact (the contact segments, the bodies' shape and friction); 4: segments move
-READABLE_LAYOUTS = (1, 2, 3, 4)
+# 3: body contact (the contact segments, the bodies' shape and friction); 4: segments move;
+# 5: /solver/ip lost its tensile slot (the tensile correction is compiled into the cubic
+# kernel's loops; the slot was set and never read), records as in 4
+LAYOUT_VERSION = 5
+READABLE_LAYOUTS = (1, 2, 3, 4, 5)
+# the old solver inputs 'sphflume solve' brings up to date in place: from layout 4, the
+# integer parameters without the tensile slot (its index then, 0-based)
+UPGRADABLE_SOLVER_INPUT = {4: 6}
 
 # statuses a run file can carry ("prepared": written by 'sphflume prepare', not yet solved)
 STATUSES = ("running", "completed", "failed", "interrupted", "prepared")
@@ -65,6 +72,44 @@ def check_run_file(path: str | Path, field: str = "run_file", need_solver_input:
         raise CaseError(f"{label} holds no snapshot (the run stopped before its first record)")
     attrs["n_snapshots"] = n_snap
     return attrs
+
+
+def upgrade_solver_input(path: str | Path) -> str | None:
+    """Bring an older run file's solver input up to this layout in place, where only
+    /solver/ip changed (UPGRADABLE_SOLVER_INPUT), so that a prepared or interrupted run
+    is solved or resumed, not prepared again. Returns a note saying what changed, or None
+    when nothing did (already current, not upgradable, or not a readable run file: the
+    check that follows names the problem)."""
+    from . import layout as L
+    path = Path(path)
+    try:
+        with h5py.File(path, "r") as f:
+            version = f.attrs.get("layout_version")
+            status = f.attrs.get("status", b"")
+            status = status.decode(errors="replace") if isinstance(status, bytes) else str(status)
+            if (version is None or int(version) not in UPGRADABLE_SOLVER_INPUT or "solver/ip" not in f
+                    or status == "completed"):
+                return None
+            old = f["solver/ip"][:]
+    except (OSError, ValueError):
+        return None
+    version = int(version)
+    drop = UPGRADABLE_SOLVER_INPUT[version]
+    if old.shape != (L.N_INT + 1,):
+        return None   # not what that layout wrote: leave it to the check
+    try:
+        f = h5py.File(path, "r+")
+    except OSError as exc:
+        raise CaseError(f"run_file: {str(path)!r} has layout {version}, which this sphflume brings up to date in "
+                        f"place, but it cannot be opened for writing ({exc})") from None
+    with f:
+        attrs = dict(f["solver/ip"].attrs)
+        del f["solver/ip"]
+        new = f["solver"].create_dataset("ip", data=np.delete(old, drop).astype(old.dtype))
+        new.attrs.update(attrs)
+        f.attrs["layout_version"] = LAYOUT_VERSION
+    return (f"{path}: solver input of layout {version} brought to layout {LAYOUT_VERSION} in place "
+            "(the unused tensile slot removed from /solver/ip)")
 
 
 def status_note(attrs: dict, path: str | Path) -> str | None:

@@ -603,7 +603,6 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
                            else L.GHOSTS_INTERPOLATED if case.boundary.ghost_pressure == "interpolated"
                            else L.GHOSTS_EXTRAPOLATED)
     ip[L.I_MAX_OUT] = int(case.time.max_out_fraction * fluid.shape[0])
-    ip[L.I_TENSILE] = 1 if ph.kernel == "cubic" else 0
     ip[L.I_KGC] = 1 if ph.kernel_correction else 0
     wm = case.wavemaker
     if wm.type != "none":
