@@ -21,6 +21,12 @@
         Case 2's bore front speed (SPHysics's and each run's) over three windows against
         Stoker's (1957) ideal-fluid dam break over a wet bed, an analytic reference.
 
+    python -m benchmarks.sphysics_cases experiment [RUN.h5 ...]
+        Case 1 (Koshizuka & Oka's 1996 column at a = 1 m) against their measured front:
+        RMS of Z = x / a over their points up to the front's arrival at the right wall, for
+        SPHysics's reference and each of our run files; writes
+        benchmarks/tables/sphysics_case1_experiment.csv.
+
     python -m benchmarks.sphysics_cases paddle-signal FocusWavePaddle.dat -o OUT.csv
         SPHysics's prescribed piston motion (case 7) -> a wavemaker.signal file (t, X).
         Its file holds two records, rows every 0.05 s to 20 s and then rows every 0.001 s
@@ -57,7 +63,7 @@ TABLES = ROOT / "benchmarks" / "tables"
 sys.path.insert(0, str(ROOT / "tests"))
 # the figures and their comparison: one copy, shared with tests/test_sphysics_cases.py
 from sphysics_reference import (COMPARED_UNTIL, FIGURES, FRAME_SHIFT, REFERENCE, differences,  # noqa: E402
-                                our_figures, read_reference, stoker_bore)
+                                front_against_experiment, our_figures, read_reference, stoker_bore)
 
 # how each reference was made: SPHysics's input and what the figures are
 PROVENANCE = {
@@ -423,6 +429,36 @@ def bore(runs: list[Path]) -> None:
         print(f"| {name} | " + " | ".join(cells) + " |")
 
 
+def experiment(runs: list[Path]) -> None:
+    """Case 1's front against Koshizuka & Oka's experiment (the same column and tank at
+    a = 1 m): SPHysics's reference and each run, over the times both codes are compared."""
+    import h5py
+    t_max = COMPARED_UNTIL[1]
+    t_ref, ref, _ = read_reference(1)
+    rows = [("SPHysics 2D v2.2 (tests/reference/sphysics_case1.csv)", "",
+             *front_against_experiment(t_ref, ref["front_x"], t_max))]
+    for run in runs:
+        t, ours = our_figures(1, run)
+        with h5py.File(run, "r") as f:
+            dx, commit = float(f.attrs["dx"]), str(f.attrs.get("source_commit", ""))
+        rows.append((run.name, f"{dx:.6g}", *front_against_experiment(t, ours["front_x"], t_max), commit))
+    print(f"Case 1 against Koshizuka & Oka (1996), Z = x / a (a = 1 m) at their times up to t = {t_max} s "
+          f"(T = t sqrt(2 g / a) = {t_max * np.sqrt(2 * 9.81):.2f}):")
+    print("| run | dx [m] | RMS of Z (ours - experiment) | their points | commit |")
+    print("|---|---|---|---|---|")
+    lines = ["# python -m benchmarks.sphysics_cases experiment " + " ".join(str(r) for r in runs),
+             "# RMS of the front Z = x / a (a = 1 m) minus Koshizuka & Oka's (1996) at their times up to "
+             f"t = {t_max} s; x from SPHysics's inner wall row",
+             "run,dx_m,rms_Z,points,source_commit"]
+    for name, dx, rms, n, *commit in rows:
+        c = commit[0] if commit else ""
+        print(f"| {name} | {dx or '0.03 BCC'} | {rms:.4f} | {n} | {c} |")
+        lines.append(f"{name},{dx},{rms:.5f},{n},{c}")
+    out = TABLES / "sphysics_case1_experiment.csv"
+    out.write_text("\n".join(lines) + "\n")
+    print(f"wrote {out}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="what", required=True)
@@ -449,6 +485,8 @@ def main() -> None:
     w.add_argument("--from", dest="t_from", type=float, default=2.0, help="average from this time [s]")
     b = sub.add_parser("bore", help="case 2's bore speed against Stoker's ideal-fluid bore, SPHysics's and our runs")
     b.add_argument("runs", type=Path, nargs="*", help="our run files of case 2")
+    x = sub.add_parser("experiment", help="case 1's front against Koshizuka & Oka's experiment, SPHysics's and our runs")
+    x.add_argument("runs", type=Path, nargs="*", help="our run files of case 1")
     g = sub.add_parser("paddle-signal", help="SPHysics's prescribed paddle motion -> a wavemaker.signal CSV")
     g.add_argument("source", type=Path)
     g.add_argument("-o", "--output", type=Path, required=True)
@@ -459,6 +497,8 @@ def main() -> None:
     args = ap.parse_args()
     if args.what == "bore":
         bore(args.runs)
+    elif args.what == "experiment":
+        experiment(args.runs)
     elif args.what == "paddle-signal":
         paddle_signal(args.source, args.output, args.t_max, args.second_only, args.x_shift)
     elif args.what == "water-budget":

@@ -178,6 +178,28 @@ def differences(case: int, run_file: str | Path, t_max: float | None = None) -> 
     return out
 
 
+# Case 1 is Koshizuka & Oka's (1996) experiment at a = 1 m: a column a wide and 2a high against
+# the left wall of a tank 4a long. Their front, Z = x / a against T = t sqrt(2 g / a), is the
+# dam break's reference (tests/reference/dambreak_front_koshizuka_oka_1996.csv).
+CASE1_COLUMN = 1.0   # m, a
+KO_T_MAX = 3.3       # their last point (Z = 4.13) lies beyond the 4a wall
+
+
+def front_against_experiment(t: np.ndarray, front_x: np.ndarray, t_max: float | None = None,
+                             a: float = CASE1_COLUMN, g: float = 9.81) -> tuple[float, int]:
+    """RMS of our (or SPHysics's) front Z = front_x / a minus Koshizuka & Oka's at their
+    times T <= min(KO_T_MAX, t_max sqrt(2 g / a)) (front_x from the inner face of the left
+    wall, no time shift), and the number of their points used."""
+    from sphflume.diagnostics import load_reference_csv
+    ko = load_reference_csv(REFERENCE / "dambreak_front_koshizuka_oka_1996.csv")
+    scale = math.sqrt(2.0 * g / a)
+    limit = KO_T_MAX if t_max is None else min(KO_T_MAX, t_max * scale)
+    sel = ko["T"] <= limit + 1e-12
+    ok = np.isfinite(front_x)
+    z = np.interp(ko["T"][sel] / scale, t[ok], front_x[ok]) / a
+    return float(np.sqrt(np.mean((z - ko["Z"][sel]) ** 2))), int(sel.sum())
+
+
 def stoker_bore(h_reservoir: float, h_tail: float, g: float = 9.81) -> tuple[float, float, float]:
     """Stoker's (1957) ideal-fluid dam break over a wet bed (instantaneous release, shallow
     water, no friction): (bore speed S [m/s], depth behind the bore h2 [m], velocity there u2

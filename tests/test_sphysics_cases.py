@@ -20,6 +20,8 @@ front moves 0.061 m RMS (height 0.020 m) when dx is halved, so the front agrees 
 SPHysics to within our discretisation error and the height sits at the bound (ours
 stands up to 0.10 m higher at 0.3-0.5 s, a difference that halving dx does not remove:
 0.045 m at dx/2; benchmarks/RESULTS.md, session 17).
+Case 1 is also Koshizuka & Oka's (1996) experiment at a = 1 m: its front is compared with
+theirs too (test_case1_front_as_close_to_the_experiment_as_sphysics).
 """
 import numpy as np
 import pytest
@@ -28,7 +30,7 @@ from sphflume.case import load_case
 from sphflume.run import run_case
 
 from conftest import ROOT
-from sphysics_reference import COMPARED_UNTIL, differences, stoker_bore
+from sphysics_reference import COMPARED_UNTIL, differences, front_against_experiment, stoker_bore
 
 BOUND = 0.05      # m, RMS, see the module docstring
 
@@ -74,6 +76,33 @@ def case1_run(tmp_path_factory):
 @pytest.mark.parametrize("figure", ["front_x", "wall_height"])
 def test_case1_against_sphysics(case1_run, figure):
     assert_within(1, case1_run, figure, BOUND, 30)
+
+
+# Case 1 against the experiment it reproduces: Koshizuka & Oka's (1996) column, a = 1 m wide and
+# 2a high in a tank 4a long. The front Z = x / a at their times up to its arrival at the right
+# wall (t <= 0.66 s, 12 of their points), no time shift. We have no measure of the experiment's
+# own spread; the independent yardstick is SPHysics's error against it at the same particle
+# volume. Both codes solve the same model (the column released at once, no bed friction, no
+# air), whose departure from the experiment is the bulk of either error, so ours may exceed
+# SPHysics's by the discretisation error we carry at this dx: our front's RMS change when dx is
+# halved (CASE1_DX_CHANGE; python -m benchmarks.sphysics_cases compare --case 1 --dx-factor 1 0.5).
+# Measured (python -m benchmarks.sphysics_cases experiment RUN.h5 ..., benchmarks/RESULTS.md session
+# 24): SPHysics 0.065, ours 0.077 at this dx and 0.127 at dx / 2: the front leads the experiment
+# more as dx shrinks, as our own dam break does (tests/test_dam_break.py), so this is not a
+# convergence to the experiment but a check that we are as close to it as SPHysics.
+CASE1_DX_CHANGE = 0.061   # m (a = 1 m)
+
+
+@pytest.mark.slow
+def test_case1_front_as_close_to_the_experiment_as_sphysics(case1_run):
+    from sphysics_reference import our_figures, read_reference
+    t_ref, ref, _ = read_reference(1)
+    theirs, n_theirs = front_against_experiment(t_ref, ref["front_x"], COMPARED_UNTIL[1])
+    t, ours_fig = our_figures(1, case1_run)
+    ours, n_ours = front_against_experiment(t, ours_fig["front_x"], COMPARED_UNTIL[1])
+    assert n_theirs == n_ours >= 10
+    assert ours <= theirs + CASE1_DX_CHANGE, (f"case 1 front against Koshizuka & Oka: RMS of Z {ours:.4f} (SPHysics "
+                                             f"{theirs:.4f}; bound {theirs + CASE1_DX_CHANGE:.4f})")
 
 
 # Case 2, dam break over a wet bed released by a gate lifted at 1.5 m/s (7,206 fluid particles
