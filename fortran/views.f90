@@ -53,6 +53,10 @@ contains
     real(dp), intent(in), target :: x(:), z(:), u(:), w(:), rho(:)
     real(dp), intent(inout), target :: po(:), cs(:), tn(:)
     type(fluid_view) :: v
+    ! a column of a section with a stride would be pointed at as if it were contiguous
+    if (.not. (is_contiguous(x) .and. is_contiguous(z) .and. is_contiguous(u) .and. is_contiguous(w) &
+               .and. is_contiguous(rho) .and. is_contiguous(po) .and. is_contiguous(cs) .and. is_contiguous(tn))) &
+      error stop 'views: a fluid view needs contiguous arrays'
     v%x => x; v%z => z; v%u => u; v%w => w; v%rho => rho
     v%po => po; v%cs => cs; v%tn => tn
   end function view_fluid
@@ -62,6 +66,11 @@ contains
     real(dp), intent(in), target :: x(:), z(:), u(:), w(:), rho(:), nx(:), nz(:), tx(:), tz(:), db(:)
     real(dp), intent(inout), target :: po(:), cs(:), tn(:)
     type(boundary_view) :: v
+    if (.not. (is_contiguous(x) .and. is_contiguous(z) .and. is_contiguous(u) .and. is_contiguous(w) &
+               .and. is_contiguous(rho) .and. is_contiguous(po) .and. is_contiguous(cs) .and. is_contiguous(tn) &
+               .and. is_contiguous(nx) .and. is_contiguous(nz) .and. is_contiguous(tx) .and. is_contiguous(tz) &
+               .and. is_contiguous(db))) &
+      error stop 'views: a boundary view needs contiguous arrays'
     v%x => x; v%z => z; v%u => u; v%w => w; v%rho => rho
     v%po => po; v%cs => cs; v%tn => tn
     v%nx => nx; v%nz => nz; v%tx => tx; v%tz => tz; v%db => db
