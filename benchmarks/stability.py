@@ -1,6 +1,7 @@
 """Stability stress suite: each combination -> stable or not, and its worst figures.
 
     python -m benchmarks.stability [--only dam,cfl,sound,still,breakwater,drop] [--dx-dam 0.02]
+                                   [--models dbc repulsive]
 
 dam         dam break, each kernel x boundary model x density filter on/off
 cfl         dam break and still water, CFL 0.1 ... 0.5
@@ -87,11 +88,16 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--only", default="dam,cfl,sound,drop,still,breakwater")
     ap.add_argument("--dx-dam", type=float, default=0.02, help="dam-break spacing (a = 1 m)")
+    ap.add_argument("--models", nargs="+", choices=("dbc", "repulsive"),
+                    help="only the rows of these wall models (rows that name none always run)")
     args = ap.parse_args()
     parts = {p.strip() for p in args.only.split(",")}
     head, sep = HEADER.split("\n")
     print(head + " wall |\n" + sep + "---|")
     for label, make, kw in configurations(parts, args.dx_dam):
+        named = [m for m in ("dbc", "repulsive") if m in label]
+        if args.models and named and not set(named) & set(args.models):
+            continue
         t0 = time.perf_counter()
         r = stress_run(make(), label, **kw)
         print(r.row() + f" {time.perf_counter() - t0:.0f} s |", flush=True)

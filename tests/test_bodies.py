@@ -178,15 +178,13 @@ def settle(density: float, start_draft: float, model: str = "dbc", dx: float = 0
                                   f"body[0].draft={start_draft}", f'boundary.model="{model}"'))
 
 
-# Monaghan-Kos walls at dx = 0.01: with the default interpolated ghost pressure, at the
-# default h = 1.98 dx, the box's draft is -4.6% / -2.7% (density 500 / 300) off Archimedes'
-# at dx = 0.02 (2.5 dx of draft) and -1.7% / -2.8% at dx = 0.01 in the benchmark's 1 m tank,
-# but -3.2% at density 500 in the 0.6 m tank used here (DBC there: -1.3%, against -0.2% in
-# 1 m): the narrow tank lowers every wall model's draft by 1-1.5 points (at h = 1.7 dx
-# -1.4% here against -0.5% in 1 m; benchmarks/RESULTS.md, sessions 9 and 13). A strict
-# xfail at the measured figure, not a wider tank chosen after the fact.
-MK_NARROW = pytest.mark.xfail(strict=True, reason="Monaghan-Kos walls, dx = 0.01, h = 1.98 dx, 0.6 m tank: "
-                                                  "draft measured -3.2% off Archimedes (bound 3%)")
+# Monaghan-Kos walls at dx = 0.01 (0.6 m tank, h = 1.98 dx). Their particles are not in the
+# density filter's sums, so the plain Shepard average is one-sided next to every wall and
+# under the body, and lifts it: held at Archimedes' draft, the box's fluid force rose from
+# 0.97 to 1.037 Mg in 6 s with the plain filter, against 0.998 Mg, steady, with none and with
+# the hydrostatic one (benchmarks/RESULTS.md, session 25), and the free box settled -3.4%
+# off. The filter is therefore shepard_hydrostatic for these walls ("auto"); with the plain
+# filter this row was a strict xfail at -3.2%.
 
 
 SETTLE_RUNS = {"rho500": (500.0, 0.04, "dbc", 0.02), "rho300": (300.0, 0.02, "dbc", 0.02),
@@ -204,7 +202,7 @@ def settled_run(name: str):
 
 # the dx = 0.01 run (about a minute on a 2-core machine) is a long validation run, outside the
 # timed suite: python -m benchmarks.validation
-AT_DX_001 = [MK_NARROW, pytest.mark.validation]
+AT_DX_001 = [pytest.mark.validation]
 
 
 @pytest.mark.slow
@@ -213,10 +211,30 @@ def test_buoyancy_draft_matches_archimedes(name):
     # the issue's criterion: the settled draft within 3% of Archimedes', for both wall models
     # (python -m benchmarks.buoyancy, 1 m tank, h = 1.98 dx, at dx = 0.02 / 0.01: DBC -1.2 /
     # -0.2% at density 500, -2.2 / -0.5% at 300; Monaghan-Kos walls (interpolated ghost
-    # pressure) -4.6 / -1.7% at 500, -2.7 / -2.8% at 300; the paper's walls without ghosts
-    # float the box at 0.043 m instead of 0.050 m, -14%)
+    # pressure, hydrostatic Shepard filter) -0.8 / +0.3% at 500, +0.2 / +1.0% at 300, and
+    # -1.1% at 500 in this test's 0.6 m tank at dx = 0.01 (session 25); the paper's walls
+    # without ghosts float the box at 0.043 m instead of 0.050 m, -14%)
     density, r = settled_run(name)
     assert r["draft"] == pytest.approx(r["archimedes"], rel=0.03), (density, r["draft"], r["archimedes"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("density_filter", ["auto", pytest.param("shepard", marks=pytest.mark.xfail(
+    strict=True, reason="Monaghan-Kos walls, plain Shepard filter: its one-sided sums under the body "
+    "raise the held box's force from 0.96 to 1.04 M g in 3 s (dx = 0.02; 0.97 to 1.04 M g in 6 s at "
+    "dx = 0.01): the reason the walls' default filter is the hydrostatic one"))])
+def test_held_box_carries_its_weight_steadily(density_filter):
+    # Archimedes: a box held at the draft where its weight is the displaced water's carries
+    # exactly M g, and nothing changes in still water. Monaghan-Kos walls with the default
+    # filter, dx = 0.02, density 400 (draft 0.04 m = 2 dx, on a lattice line), 3 s. Bounds:
+    # 3% on the force (a force error dF shifts a free box's draft by dF / M g of itself:
+    # the buoyancy test's 3% on the draft), and at most 1% change from the 0.5-1 s window
+    # to the last (measured 0.17% with "auto"; 1% leaves the acoustic settling room).
+    from benchmarks.held_box import force_history, held_box_case
+    t, fz = force_history(held_box_case("repulsive", 0.02, 3.0, density_filter, density=400.0))
+    windows = [fz[(t > a) & (t <= a + 0.5)].mean() for a in np.arange(0.5, 3.0, 0.5)]
+    assert all(abs(w - 1) <= 0.03 for w in windows), windows
+    assert abs(windows[-1] - windows[0]) <= 0.01, windows
 
 
 @pytest.mark.slow

@@ -97,6 +97,24 @@ def test_defaults():
     assert case.c0 == pytest.approx(10 * (9.81 * 1.0) ** 0.5)
 
 
+def test_default_density_filter_follows_the_wall_model():
+    # "auto": the plain Shepard filter with DBC (its sums include the wall particles), the
+    # hydrostatic one with repulsive walls (their particles are not in the sums, which are
+    # then one-sided at every wall and body: tests/test_bodies.py, the held box); a filter
+    # the case names is kept, and it is what the solver is given
+    from sphflume import layout as L
+    from sphflume.scene import build_scene
+    expect = {("dbc", "auto"): ("shepard", L.FILTER_SHEPARD),
+              ("repulsive", "auto"): ("shepard_hydrostatic", L.FILTER_SHEPARD_HYDRO),
+              ("repulsive", "shepard"): ("shepard", L.FILTER_SHEPARD),
+              ("dbc", "mls"): ("mls", L.FILTER_MLS)}
+    for (model, given), (name, code) in expect.items():
+        case = case_from_dict(base_case_dict(boundary={"model": model}, physics={"density_filter": given}))
+        assert case.density_filter == name, (model, given, case.density_filter)
+        assert build_scene(case).ip[L.I_FILTER] == code, (model, given)
+    assert case_from_dict(base_case_dict()).physics.density_filter == "auto"
+
+
 def test_overrides_and_round_trip():
     raw = apply_overrides(base_case_dict(), ["physics.alpha=0.2", 'physics.kernel="cubic"', "water[0].height=0.5"])
     case = case_from_dict(raw)

@@ -152,10 +152,12 @@ class Physics:
         )
     shepard_every: int = _spec(30, int, "the density filter's period in steps (0 = off)", ge=0, le=100000)
     density_filter: str = _spec(
-        "shepard", str, "density re-initialisation every shepard_every steps: zeroth-order Shepard, "
+        "auto", str, "density re-initialisation every shepard_every steps: zeroth-order Shepard, "
         "first-order MLS (Colagrossi & Landrini 2003), Shepard of the densities carried hydrostatically "
-        "to each particle's height (shepard_hydrostatic: no free-surface rise in long runs), or none",
-        choices=("shepard", "mls", "shepard_hydrostatic", "none"))
+        "to each particle's height (shepard_hydrostatic: no free-surface rise in long runs), or none; "
+        "auto: shepard with DBC, shepard_hydrostatic with repulsive walls (their particles are not in "
+        "the sum, so it is one-sided at every wall and body; docs/equations.md)",
+        choices=("auto", "shepard", "mls", "shepard_hydrostatic", "none"))
     rho0: float = _spec(1000.0, float, "reference density [kg/m^3]", gt=0.0)
     coef_sound: float = _spec(10.0, float, "c0 = coef_sound * sqrt(g * still-water depth)", gt=0.0, le=1000.0)
     gamma: float = _spec(7.0, float, "Tait exponent", gt=1.0, le=20.0)
@@ -478,6 +480,16 @@ class Case:
         if self.physics.still_water_level is not None:
             return self.physics.still_water_level
         return max(b.filled_top(self.resolution.dx) for b in self.water)
+
+    @property
+    def density_filter(self) -> str:
+        """physics.density_filter with "auto" resolved: the plain Shepard filter with DBC
+        (the wall particles take part in its sums), the hydrostatic one with repulsive
+        walls, whose sums leave the wall out: there the plain average is one-sided at every
+        wall and body and lifts a body held in still water (docs/equations.md)."""
+        if self.physics.density_filter != "auto":
+            return self.physics.density_filter
+        return "shepard_hydrostatic" if self.boundary.model == "repulsive" else "shepard"
 
     @functools.cached_property
     def h(self) -> float:

@@ -594,8 +594,8 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
     ip[L.I_VISC] = L.VISCOSITIES[ph.viscosity]
     ip[L.I_BC] = L.BOUNDARIES[case.boundary.model]
     ip[L.I_XSPH] = 1 if ph.xsph > 0 else 0
-    ip[L.I_SHEPARD] = 0 if ph.density_filter == "none" else ph.shepard_every
-    ip[L.I_FILTER] = L.DENSITY_FILTERS.get(ph.density_filter, L.DENSITY_FILTERS["shepard"])
+    ip[L.I_SHEPARD] = 0 if case.density_filter == "none" else ph.shepard_every
+    ip[L.I_FILTER] = L.DENSITY_FILTERS.get(case.density_filter, L.DENSITY_FILTERS["shepard"])
     ip[L.I_DBC_EVERY] = case.boundary.dbc_update_every
     ip[L.I_SCHEME] = L.SCHEMES[case.time.scheme]
     # none, extrapolated from each fluid neighbour, or interpolated per ghost (fortran/walls.f90)
