@@ -121,7 +121,7 @@ def test_peak_speed_small(still_runs, model):
 # hardly damped) on still_water.toml otherwise; a validation run (about 50 s each on one core).
 RIEMANN_DBC_LAYER = pytest.mark.xfail(strict=True, reason="Riemann solver, DBC: the layer four rows below "
                                       "the surface reads 3.6% of rho0 g d off hydrostatic (measured; bound 3%; "
-                                      "alpha = 0.1: 2.2%; Monaghan-Kos walls with the solver: 2.3%)")
+                                      "alpha = 0.1: 2.2%; Monaghan-Kos walls with the solver and their hydrostatic filter: 2.97%)")
 
 
 @pytest.mark.validation
@@ -135,7 +135,7 @@ def test_riemann_solver_hydrostatic_pressure(still_runs, model):
 @pytest.mark.validation
 @pytest.mark.parametrize("model", ["dbc", "repulsive"])
 def test_riemann_solver_peak_speed_small(still_runs, model):
-    # measured 0.019 m/s (dbc), 0.011 m/s (repulsive): 0.6% / 0.4% of sqrt(gH)
+    # measured 0.019 m/s (dbc), 0.016 m/s (repulsive, session 25): 0.6% / 0.5% of sqrt(gH)
     r = still_runs(("riemann", model))
     bound = 0.02 * np.sqrt(G * H)
     assert r["peak"] < bound, f"riemann, {model}: peak speed {r['peak']:.3f} m/s (bound {bound:.3f})"
