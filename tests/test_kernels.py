@@ -66,6 +66,28 @@ def test_lattice_first_moment(kernel, coef_h):
     assert abs(m + 1.0) < tol, f"{kernel}, h = {h / DX:.2f} dx: first moment {m:.4f}"
 
 
+# Issue 12 item 3 asks for 2% at every h >= 1.2 dx. Below 1.41 dx (coef_h 1.0, where the test
+# above starts) the lattice sums, measured (python -m benchmarks.smoothing_length --moments,
+# RESULTS session 25): Wendland -0.964 / -0.967 / -0.974 / -0.983 at h = 1.20 / 1.25 / 1.30 /
+# 1.35 dx, the Gaussian -1.004 / -1.019 / -1.023 / -1.018, the cubic spline -0.991 / -1.001 /
+# -1.011 / -1.016. Strict xfails where it is not met (the validator warns for the Wendland
+# kernel below coef_h 1.0, i.e. h < 1.41 dx).
+LOW_H_MISSES = {("wendland", 1.2): -0.964, ("wendland", 1.25): -0.967, ("wendland", 1.3): -0.974,
+                ("gaussian", 1.3): -1.023}
+
+
+@pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
+@pytest.mark.parametrize("h_over_dx", [1.2, 1.25, 1.3, 1.35])
+def test_lattice_first_moment_from_1_2_dx(kernel, h_over_dx, request):
+    if (kernel, h_over_dx) in LOW_H_MISSES:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=f"{kernel}, h = {h_over_dx} dx: lattice first "
+                                              f"moment {LOW_H_MISSES[(kernel, h_over_dx)]} (bound 2% of -1)"))
+    x, z = lattice_offsets(8)
+    _, f = _core.sph_kernel(KERNELS[kernel], h_over_dx * DX, np.hypot(x, z))
+    m = DX * DX * np.sum(f * x * x)
+    assert abs(m + 1.0) < 0.02, f"{kernel}, h = {h_over_dx:.2f} dx: first moment {m:.4f}"
+
+
 def test_gaussian_vanishes_smoothly_at_the_edge():
     # the compact Gaussian: W and dW/dr both -> 0 as q -> 2 (no jump for a neighbour
     # crossing the support), and it stays within 5 e^-4 of exp(-q^2) times alpha_D
