@@ -46,17 +46,21 @@ def _text(value) -> str:
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def completed(path: Path) -> bool:
+def completed(path: Path, until: float | None = None) -> bool:
     """A finished run made with the numerics cases/floating_breakwater.toml has now; a run
-    from before a change of the case's numerics is stale and is made again."""
+    from before a change of the case's numerics is stale and is made again. With `until`,
+    also a run stopped on the way (its checkpoint kept) whose gauge record reaches that time:
+    an analysis window that ends there reads nothing later."""
     if not path.exists():
         return False
     try:
         with h5py.File(path, "r", locking=False) as f:
             status, toml = _text(f.attrs.get("status")), _text(f.attrs.get("case_toml", ""))
+            reached = max((float(g["time"][-1]) for g in f["gauges"].values() if len(g["time"])),
+                          default=0.0) if "gauges" in f else 0.0
     except OSError:
         return False
-    if status != "completed":
+    if status != "completed" and (until is None or reached < until):
         return False
     import tomllib
     from sphflume.case import load_case
@@ -182,8 +186,8 @@ def _kept_row(row: dict, dx: float, scheme: str) -> dict:
     from sphflume.case import load_case
     row = dict(row)
     inc = run_path(dx, scheme, True)
-    if completed(inc):
-        window = tuple(float(v) for v in row["heave_window"].split("-"))
+    window = tuple(float(v) for v in row["heave_window"].split("-"))
+    if completed(inc, until=window[1]):
         x_body = load_case(CASE).bodies[0].x
         w = companion_incident(inc, x_body, window)
         row["incident_companion_cm"] = round(100 * w.height, 3)
@@ -191,6 +195,8 @@ def _kept_row(row: dict, dx: float, scheme: str) -> dict:
         row["rao_companion"] = round(float(row["heave_height_cm"]) / (100 * w.height), 4)
         with h5py.File(inc, "r", locking=False) as f:
             row["companion_source_commit"] = _text(f.attrs.get("source_commit", ""))
+            if _text(f.attrs.get("status")) != "completed":
+                row["companion_source_commit"] += " (stopped after the window)"
     return row
 
 

@@ -20,9 +20,9 @@ T, DEPTH, H_TARGET = 0.87, 1.16, 0.05
 A_INC, K_R, A_HEAVE, X_BODY, WIDTH = 0.025, 0.4, 0.02, 2.0, 0.24
 
 
-def write_run(path, gauges, body=True):
+def write_run(path, gauges, body=True, t_end=10.0):
     L = 2 * math.pi / wavenumber(T, DEPTH)
-    t = np.arange(0.0, 10.0 + 1e-9, 0.01)
+    t = np.arange(0.0, t_end + 1e-9, 0.01)
     w = 2 * math.pi / T
     with h5py.File(path, "w") as f:
         f.attrs.update(dict(wave_period=T, wavelength=L, still_water_level=DEPTH, ramp_time=2 * T, h=0.034,
@@ -65,6 +65,17 @@ def test_rao_against_target_companion_and_split(tmp_path):
         a = f["analysis/box"].attrs
         assert a["rao_incident_companion"] == pytest.approx(A_HEAVE / A_INC, rel=1e-3)
         assert a["rao_incident_split"] == pytest.approx(A_HEAVE / A_INC, rel=1e-3)
+
+
+def test_companion_that_stops_inside_the_window_is_refused(tmp_path):
+    # a companion interrupted at 7 s, inside the heave window (5.56-8.84 s): its height over
+    # the part it has would be reported under the whole window's name; refused, naming both
+    run = write_run(tmp_path / "run.h5", {"a": (1.45, standing), "b": (1.70, standing)})
+    k = wavenumber(T, DEPTH)
+    comp = write_run(tmp_path / "comp.h5", {"at_box": (X_BODY, lambda t, x: A_INC * np.cos(2 * math.pi / T * t - k * x))},
+                     body=False, t_end=7.0)
+    with pytest.raises(ValueError, match=r"does not cover the window 5\.5.-8\.8. s \(its record: 0\.00-7\.00 s\)"):
+        analyse_body(run, comp)
 
 
 def test_companion_case_is_the_flume_without_bodies():

@@ -101,8 +101,13 @@ def companion_incident(companion: str | Path, x_body: float, window: tuple[float
                              f"(nearest: {name!r} at {g.attrs['x']:g} m)")
         t, eta, T = g["time"][:], g["eta"][:], float(f.attrs["wave_period"])
     sel = (t >= window[0]) & (t <= window[1])
-    if sel.sum() < 4:
-        raise ValueError(f"companion run {str(companion)!r} does not cover the window {window[0]:.2f}-{window[1]:.2f} s")
+    # a record that stops inside the window (a run interrupted there) would give the height
+    # over a shorter window under the window's name: refused
+    step = float(np.median(np.diff(t))) if t.size > 1 else 0.0
+    if sel.sum() < 4 or t[0] > window[0] + step or t[-1] < window[1] - step:
+        raise ValueError(f"companion run {str(companion)!r} does not cover the window {window[0]:.2f}-{window[1]:.2f} s "
+                         f"(its record: {t[0]:.2f}-{t[-1]:.2f} s)" if t.size else
+                         f"companion run {str(companion)!r} has an empty gauge record")
     amp = harmonic_fit(t[sel], eta[sel], T)
     return IncidentWave("companion", 2.0 * abs(amp), window, f"{Path(companion).name}:{name}", amplitude=amp)
 
