@@ -7,8 +7,8 @@ the body) shows up as a force that drifts away from M g while nothing moves.
                                   [--filters shepard shepard_hydrostatic none] [--density 500]
 
 The box (cases/floating_box.toml, 0.2 x 0.1 m, density 500 unless --density, `dof = "none"`)
-is placed at its Archimedes draft (0.05 m at density 500) in 0.3 m of water in a 0.6 m tank (the suite's Monaghan-Kos
-buoyancy tank). Prints, per run, F_z / M g averaged over half-second windows, and the
+is placed at its Archimedes draft (0.05 m at density 500) in 0.3 m of water in a 0.6 m
+tank (the suite's Monaghan-Kos buoyancy tank). Prints, per run, F_z / M g averaged over half-second windows, and the
 wall time."""
 from __future__ import annotations
 
@@ -69,8 +69,7 @@ def main() -> None:
     for model in args.models:
         for flt in args.filters:
             t0 = time.perf_counter()
-            t, fz = force_history(held_box_case(model, args.dx, args.t_end, flt,
-                                                         density=args.density))
+            t, fz = force_history(held_box_case(model, args.dx, args.t_end, flt, density=args.density))
             cells = [f"{fz[(t > a) & (t <= b)].mean():.4f}" for a, b in zip(edges, edges[1:])]
             print(f"| {model} | {flt} | " + " | ".join(cells) + f" | {time.perf_counter() - t0:.0f} |", flush=True)
 
