@@ -64,7 +64,10 @@ def completed(path: Path, until: float | None = None) -> bool:
         return False
     import tomllib
     from sphflume.case import load_case
-    ran, now = tomllib.loads(toml), tomllib.loads(load_case(CASE).to_toml())
+    case = load_case(CASE)
+    ran, now = tomllib.loads(toml), tomllib.loads(case.to_toml())
+    # the filter "auto" names the one it resolves to (runs before it was the default wrote that)
+    now["physics"]["density_filter"] = case.density_filter
     keys = ("physics", "boundary")
     if any(ran.get(k) != now.get(k) for k in keys) or \
             ran["resolution"].get("coef_h") != now["resolution"].get("coef_h"):
