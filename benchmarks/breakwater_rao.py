@@ -66,8 +66,11 @@ def completed(path: Path, until: float | None = None) -> bool:
     from sphflume.case import load_case
     case = load_case(CASE)
     ran, now = tomllib.loads(toml), tomllib.loads(case.to_toml())
-    # the filter "auto" names the one it resolves to (runs before it was the default wrote that)
-    now["physics"]["density_filter"] = case.density_filter
+    # compare the filters as resolved: runs from before "auto" was the default name the plain
+    # one, later runs "auto" (the boundary models are compared as well, so it resolves alike)
+    for numerics in (ran, now):
+        if numerics.get("physics", {}).get("density_filter", "auto") == "auto":
+            numerics.setdefault("physics", {})["density_filter"] = case.density_filter
     keys = ("physics", "boundary")
     if any(ran.get(k) != now.get(k) for k in keys) or \
             ran["resolution"].get("coef_h") != now["resolution"].get("coef_h"):
