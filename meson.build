@@ -118,5 +118,6 @@ py.install_sources(
     'python/sphflume/stress.py',
     'python/sphflume/geometry.py',
     'python/sphflume/irregular.py',
+    'python/sphflume/kernels.py',
   ),
   subdir : 'sphflume')

@@ -103,9 +103,12 @@ def lattice_moments(coef_hs: list[float]) -> None:
         cells = []
         for c in coef_hs:
             w, f = _core.sph_kernel(KERNELS[name], c * np.sqrt(2) * dx, np.hypot(x, z))
-            cells.append(f"{dx * dx * w.sum():.4f} / {dx * dx * np.sum(f * x * x):.4f}")
+            m1 = dx * dx * np.sum(f * x * x)
+            cells.append(f"{dx * dx * w.sum():.4f} / {m1:.4f} / x{-1.0 / m1:.4f}")
         print(f"| {name} | " + " | ".join(cells) + " |")
-    print("(each cell: sum V W / sum V x dW/dx on the square lattice)")
+    print("(each cell: sum V W / sum V x dW/dx on the square lattice with the analytic normalisation / the\n"
+          " factor physics.kernel_gradient = \"lattice\" (the default) puts on every gradient, which makes that\n"
+          " first moment -1)")
 
 
 def main() -> None:

@@ -18,8 +18,8 @@
     h = prm%h
     hinv = 1.0_dp / h
     winv = 1.0_dp / KW(prm%dx / h)
-    scale = prm%mass * kernel_alpha(prm%kernel, h) / (h * h)
-    wscale = prm%wall_visc * prm%dx * kernel_alpha(prm%kernel, h) / (h * h)
+    scale = prm%mass * kernel_alpha(prm%kernel, h) * prm%grad_scale / (h * h)
+    wscale = prm%wall_visc * prm%dx * kernel_alpha(prm%kernel, h) * prm%grad_scale / (h * h)
     visc = 0.0_dp; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp; fm = 0.0_dp; mu = 0.0_dp
     pra = 0.0_dp; zra = 0.0_dp; zrb = 0.0_dp; rinv = 0.0_dp
     !$omp parallel do schedule(static) default(shared) &

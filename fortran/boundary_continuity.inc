@@ -12,7 +12,7 @@
     integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: dxab, dzab, r2, q, s, hinv, scale
     hinv = 1.0_dp / prm%h
-    scale = prm%mass * kernel_alpha(prm%kernel, prm%h) / (prm%h * prm%h)
+    scale = prm%mass * kernel_alpha(prm%kernel, prm%h) * prm%grad_scale / (prm%h * prm%h)
     !$omp parallel do schedule(static) default(shared) private(a, b, row, first, last, dxab, dzab, r2, q, s)
     do a = 1, nb
       s = 0

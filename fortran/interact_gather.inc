@@ -24,14 +24,14 @@
     alpha = prm%alpha
     nu4 = 4.0_dp * prm%nu0
     winv = 1.0_dp / KW(prm%dx / h)
-    scale = prm%mass * kernel_alpha(prm%kernel, h) / (h * h)
+    scale = prm%mass * kernel_alpha(prm%kernel, h) * prm%grad_scale / (h * h)
     ! eps * m * alpha_D * 2 (the 2 turns 1/rho_ab into 2/(rho_a+rho_b))
     xscale = 2.0_dp * prm%xsph_eps * prm%mass * kernel_alpha(prm%kernel, h)
     ! 2 delta h c0 * m * alpha_D/h^2; hydro = rho0 |g| / c0^2
     dscale = 2.0_dp * prm%delta * h * prm%c0 * scale
     hydro = prm%rho0 * hypot(prm%gx, prm%gz) / (prm%c0 * prm%c0)
     ! repulsive walls: nu_w * dx * alpha_D/h^2 (db is applied per wall particle)
-    wscale = prm%wall_visc * prm%dx * kernel_alpha(prm%kernel, h) / (h * h)
+    wscale = prm%wall_visc * prm%dx * kernel_alpha(prm%kernel, h) * prm%grad_scale / (h * h)
     ! unused in some instantiations; keeps them free of warnings
     visc = 0.0_dp; wk = 0.0_dp; gx = 0.0_dp; gz = 0.0_dp; psi = 0.0_dp; xi = 0.0_dp; uperp = 0.0_dp; fm = 0.0_dp
     rgx = prm%rho0 * prm%gx

@@ -14,7 +14,7 @@
     integer :: a, b, row, first(STENCIL_ROWS), last(STENCIL_ROWS)
     real(dp) :: dxab, dzab, q, fv, m11, m12, m22, det, hinv, scale
     hinv = 1.0_dp / prm%h
-    scale = -prm%mass * kernel_alpha(prm%kernel, prm%h) / (prm%h * prm%h)
+    scale = -prm%mass * kernel_alpha(prm%kernel, prm%h) * prm%grad_scale / (prm%h * prm%h)
     !$omp parallel do schedule(static) default(shared) &
     !$omp private(a, b, row, first, last, dxab, dzab, q, fv, m11, m12, m22, det)
     do a = 1, nact

@@ -23,6 +23,9 @@ module params
     real(dp) :: dt_min, dt_max, eta2, delta, wall_visc
     ! Monaghan-Kos force range and depth/speed scaling (walls.f90 repulsive_magnitude)
     real(dp) :: mk_reach, mk_scaled
+    ! every kernel gradient is multiplied by this (docs/equations.md, "Kernels": 1 / the
+    ! first moment's size on the start lattice, or 1 for the analytic normalisation)
+    real(dp) :: grad_scale
     real(dp) :: paddle_stroke, paddle_omega, paddle_ramp, hinge_x, hinge_z, damp_x0, damp_x1, damp_rate
     ! the paddle's modes, one row (amplitude [m], omega [rad/s], phase [rad]) each (paddle.f90)
     real(dp), allocatable :: paddle_modes(:, :)
@@ -123,6 +126,7 @@ contains
     prm%absorb_gap = rp(R_ABSORB_GAP)
     prm%absorb_tau = rp(R_ABSORB_TAU)
     prm%absorb_near = rp(R_ABSORB_NEAR)
+    prm%grad_scale = rp(R_GRAD_SCALE)
     prm%kernel = ip(I_KERNEL)
     prm%viscosity = ip(I_VISC)
     prm%boundary = ip(I_BC)

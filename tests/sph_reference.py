@@ -57,6 +57,7 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
     r2 = dx ** 2 + dz ** 2
     q = np.sqrt(r2) / h
     Wk, F = kernel(kernel_name, q, h)
+    F = F * rp[L.R_GRAD_SCALE]   # the case's gradient normalisation (docs/equations.md, Kernels)
     if ip[L.I_KGC] and bc == "repulsive":
         # L_a = M_a^-1, M_a = -sum_b (m/rho_b) F r_ab (x) r_ab over the neighbours in the sums
         V = m / R[None, :]
@@ -120,6 +121,7 @@ def rates(fluid: np.ndarray, boundary: np.ndarray, rp: np.ndarray, ip: np.ndarra
         ddz = zb[:, None] - z[None, :]
         qb = np.sqrt(ddx ** 2 + ddz ** 2) / h
         _, Fb = kernel(kernel_name, qb, h)
+        Fb = Fb * rp[L.R_GRAD_SCALE]
         drhob = np.sum(m * ((ub[:, None] - u[None, :]) * ddx + (wb[:, None] - w[None, :]) * ddz) * Fb, axis=1)
     else:
         fx, fz = repulsive(fluid, boundary, rp, c, [ip[L.I_KERNEL]], ghosts=bool(ip[L.I_WALL_GHOSTS]))
@@ -209,6 +211,7 @@ def pressure_ghosts(fluid, boundary, rp, p, c, kernel_name, viscosity, interpola
     dz = z[:, None] - gz_[None, :]
     r2 = dx ** 2 + dz ** 2
     _, F = kernel(kernel_name, np.sqrt(r2) / h, h)
+    F = F * rp[L.R_GRAD_SCALE]
     if interpolated:
         Wg, _ = kernel(kernel_name, np.sqrt(r2) / h, h)   # [fluid, ghost]
         hydro = rho[:, None] * (rp[L.R_GX] * (gx_[None, :] - x[:, None]) + rp[L.R_GZ] * (gz_[None, :] - z[:, None]))
@@ -285,6 +288,7 @@ def repulsive(fluid, boundary, rp, c_fluid, ip_kernel, ghosts=False):
     nu_w, eta2 = rp[L.R_WALL_VISC], rp[L.R_ETA2] * h * h
     r2 = dx ** 2 + dz ** 2
     _, F = kernel(KERNEL_NAMES[int(ip_kernel[0])], np.sqrt(r2) / h, h)
+    F = F * rp[L.R_GRAD_SCALE]
     t = nu_w * db[None, :] * rp[L.R_DX] * r2 * F / (r2 + eta2)
     fx += np.sum(t * (u[:, None] - bu[None, :]), axis=1)
     fz += np.sum(t * (w[:, None] - bw[None, :]), axis=1)

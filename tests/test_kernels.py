@@ -66,26 +66,68 @@ def test_lattice_first_moment(kernel, coef_h):
     assert abs(m + 1.0) < tol, f"{kernel}, h = {h / DX:.2f} dx: first moment {m:.4f}"
 
 
-# Issue 12 item 3 asks for 2% at every h >= 1.2 dx. Below 1.41 dx (coef_h 1.0, where the test
-# above starts) the lattice sums, measured (python -m benchmarks.smoothing_length --moments,
-# RESULTS session 25): Wendland -0.964 / -0.967 / -0.974 / -0.983 at h = 1.20 / 1.25 / 1.30 /
-# 1.35 dx, the Gaussian -1.004 / -1.019 / -1.023 / -1.018, the cubic spline -0.991 / -1.001 /
-# -1.011 / -1.016. Strict xfails where it is not met (the validator warns for the Wendland
-# kernel below coef_h 1.0, i.e. h < 1.41 dx).
-LOW_H_MISSES = {("wendland", 1.2): -0.964, ("wendland", 1.25): -0.967, ("wendland", 1.3): -0.974,
-                ("gaussian", 1.3): -1.023}
+# Issue 12 item 3 asks for an exact-within-2% gradient at every h >= 1.2 dx. The analytic
+# normalisation (alpha_D / h^2 from int W = 1) misses it below 1.41 dx, a property of the
+# lattice sums at small h/dx (python -m benchmarks.smoothing_length --moments): Wendland -0.964 /
+# -0.967 / -0.974 at h = 1.20 / 1.25 / 1.30 dx, the Gaussian -1.023 at 1.30 dx. The default
+# physics.kernel_gradient = "lattice" divides the gradient by that sum's size at the case's h/dx
+# (python/sphflume/kernels.py). Both are checked through the compiled loops below.
+ANALYTIC_MISSES = {("wendland", 1.2): -0.964, ("wendland", 1.25): -0.967, ("wendland", 1.3): -0.974,
+                   ("gaussian", 1.3): -1.023}
 
 
+def test_gradient_scale_is_the_brute_force_lattice_sum():
+    # kernels.lattice_first_moment (compiled kernel) against the docs/equations.md formulas of
+    # tests/sph_reference.py summed over a wider lattice: agreement to 1e-12 (round-off)
+    from sph_reference import kernel as reference_kernel
+    from sphflume.kernels import gradient_scale, lattice_first_moment
+    i = np.arange(-12, 13) * DX
+    x, z = np.meshgrid(i, i)
+    for name in ("gaussian", "cubic", "wendland", "quadratic"):
+        for h_over_dx in (1.2, 1.3, 1.7, 1.98):
+            h = h_over_dx * DX
+            _, f = reference_kernel(name, np.hypot(x, z) / h, h)
+            want = DX * DX * np.sum(f * x * x)
+            assert abs(lattice_first_moment(name, h, DX) - want) < 1e-12
+            assert gradient_scale(name, h, DX) == pytest.approx(-1.0 / want, rel=1e-12)
+            assert gradient_scale(name, h, DX, "analytic") == 1.0
+
+
+@pytest.mark.parametrize("normalisation", ["lattice", "analytic"])
 @pytest.mark.parametrize("kernel", ["gaussian", "cubic", "wendland"])
-@pytest.mark.parametrize("h_over_dx", [1.2, 1.25, 1.3, 1.35])
-def test_lattice_first_moment_from_1_2_dx(kernel, h_over_dx, request):
-    if (kernel, h_over_dx) in LOW_H_MISSES:
-        request.applymarker(pytest.mark.xfail(strict=True, reason=f"{kernel}, h = {h_over_dx} dx: lattice first "
-                                              f"moment {LOW_H_MISSES[(kernel, h_over_dx)]} (bound 2% of -1)"))
-    x, z = lattice_offsets(8)
-    _, f = _core.sph_kernel(KERNELS[kernel], h_over_dx * DX, np.hypot(x, z))
-    m = DX * DX * np.sum(f * x * x)
-    assert abs(m + 1.0) < 0.02, f"{kernel}, h = {h_over_dx:.2f} dx: first moment {m:.4f}"
+@pytest.mark.parametrize("h_over_dx", [1.2, 1.25, 1.3, 1.35, 1.41, 1.7, 1.98])
+def test_loop_pressure_gradient_of_a_linear_field(kernel, h_over_dx, normalisation, request):
+    # A block of water on the start lattice with p = p0 + G x (tiny G, so rho is constant to
+    # 1e-8): the loops' pressure term -sum m (p_a/rho_a^2 + p_b/rho_b^2) grad W gives
+    # -(G / rho) |M| at every particle 2h clear of the block's edges, M the lattice first
+    # moment. Bound 2% of -G/rho (the issue's). The cubic spline's tensile term adds
+    # 0.01 (p_a + p_b) (W/W(dx))^4 grad W / rho^2, whose share of a linear field is below 0.3%.
+    if normalisation == "analytic" and (kernel, h_over_dx) in ANALYTIC_MISSES:
+        request.applymarker(pytest.mark.xfail(strict=True, reason=f"{kernel}, h = {h_over_dx} dx, analytic: lattice "
+                                              f"first moment {ANALYTIC_MISSES[(kernel, h_over_dx)]} (bound 2% of -1)"))
+    from sphflume import layout as L
+    from sphflume.core import Simulation
+    from sphflume.scene import build_scene
+    from conftest import make_case
+    case = make_case(tank={"length": 1.0, "height": 1.0},
+                     water=[{"x": 0.3, "z": 0.3, "width": 0.4, "height": 0.4}],
+                     resolution={"dx": DX, "coef_h": h_over_dx / np.sqrt(2.0)},
+                     physics={"kernel": kernel, "kernel_gradient": normalisation})
+    sim = Simulation(build_scene(case))
+    rho0, gamma, c0 = case.physics.rho0, case.physics.gamma, case.c0
+    b = c0 * c0 * rho0 / gamma
+    p0, grad = 100.0, 10.0
+    x = sim.fluid[:, L.FX]
+    sim.fluid[:, L.FRHO] = rho0 * (1.0 + (p0 + grad * (x - 0.5)) / b) ** (1.0 / gamma)
+    state = sim.fluid_state()
+    got = sim.rates(xsph=False)["ax"]
+    reach = 2.0 * case.h + 1e-9
+    inner = ((state[:, L.FX] > 0.3 + reach) & (state[:, L.FX] < 0.7 - reach)
+             & (state[:, L.FZ] > 0.3 + reach) & (state[:, L.FZ] < 0.7 - reach))
+    assert inner.sum() >= 25
+    want = -grad / state[inner, L.FRHO]
+    worst = np.max(np.abs(got[inner] / want - 1.0))
+    assert worst < 0.02, f"{kernel}, h = {h_over_dx} dx, {normalisation}: pressure gradient off by {worst:.2%}"
 
 
 def test_gaussian_vanishes_smoothly_at_the_edge():

@@ -105,7 +105,8 @@ def test_forced_blow_up_stops_clearly_and_keeps_the_file(tmp_path):
         expected = np.arange(0.0, t_fail - 1e-9, 0.05)
         assert times.size == expected.size + 1
         np.testing.assert_allclose(times[:-1], expected, atol=1e-9)
-        assert times[-1] <= t_fail + 1e-12
+        # the message prints t to 6 significant digits (rounded, so up to 5e-6 of t either way)
+        assert times[-1] <= t_fail * (1.0 + 5e-6)
         assert np.all(np.isfinite(f["snapshots/x"][-1]))
     assert checkpoint_path(out).exists()
 

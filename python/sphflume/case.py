@@ -147,6 +147,11 @@ class Physics:
     density_diffusion: float = _spec(
         0.0, float, "delta-SPH coefficient delta (Molteni-Colagrossi with Fourtakas hydrostatic "
         "correction; 0 = off, DualSPHysics uses 0.1)", ge=0.0, le=1.0)
+    kernel_gradient: str = _spec(
+        "lattice", str, "normalisation of the kernel gradient: lattice (divided by the size of its first "
+        "moment on the square start lattice, so that the gradient of a linear field is exact there: "
+        "x 1.0011 for Wendland at h = 1.98 dx, 1.038 at 1.20 dx) or analytic (alpha_D / h^2 from int W = 1 "
+        "alone, as SPHysics; docs/equations.md, Kernels)", choices=("lattice", "analytic"))
     kernel_correction: bool = _spec(
         False, bool, "kernel gradient correction (Bonet & Lok 1999, SPHysics's KGC); repulsive walls only",
         )
@@ -490,6 +495,12 @@ class Case:
         if self.physics.density_filter != "auto":
             return self.physics.density_filter
         return "shepard_hydrostatic" if self.boundary.model == "repulsive" else "shepard"
+
+    @functools.cached_property
+    def gradient_scale(self) -> float:
+        """The factor on every kernel gradient (physics.kernel_gradient; python/sphflume/kernels.py)."""
+        from .kernels import gradient_scale
+        return gradient_scale(self.physics.kernel, self.h, self.resolution.dx, self.physics.kernel_gradient)
 
     @functools.cached_property
     def h(self) -> float:

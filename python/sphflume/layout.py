@@ -23,7 +23,7 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
         "SKIN", "DT_MIN", "ETA2", "SWL_DEPTH", "MK_COEF", "DT_MAX", "DELTA", "WALL_VISC",
         "PADDLE_STROKE", "PADDLE_OMEGA", "PADDLE_RAMP", "HINGE_X", "HINGE_Z", "DAMP_X0", "DAMP_X1",
         "DAMP_RATE", "ABSORB_GAIN", "ABSORB_CU", "ABSORB_CX", "ABSORB_TWO_COS", "ABSORB_GAP", "ABSORB_TAU",
-        "ABSORB_NEAR")),
+        "ABSORB_NEAR", "GRAD_SCALE")),
     # integer parameters ip(:)
     "integer parameters": ("I_", "N_INT", (
         "KERNEL", "VISC", "BC", "XSPH", "SHEPARD", "MAX_OUT", "KGC", "PADDLE", "ABSORB",

@@ -564,6 +564,7 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
     rp = np.zeros(L.N_REAL)
     rp[L.R_H] = h
     rp[L.R_DX] = case.resolution.dx
+    rp[L.R_GRAD_SCALE] = case.gradient_scale
     rp[L.R_MASS] = case.particle_mass
     rp[L.R_RHO0] = ph.rho0
     rp[L.R_C0] = case.c0
