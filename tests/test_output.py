@@ -76,6 +76,26 @@ def test_resume_refuses_other_numerics_and_allows_a_longer_run(tmp_path):
         run_case(make_case(**small, physics={"alpha": 0.2}), out, progress=False, resume=True)
 
 
+def test_a_run_started_before_the_gradient_normalisation_resumes_only_as_it_ran(tmp_path):
+    # runs before physics.kernel_gradient existed used the analytic normalisation: resuming one
+    # under the new default ("lattice") would change its numerics mid-run, so it is refused
+    # with the --set that resumes it as it ran; with that set it passes the check
+    import h5py
+    from sphflume.errors import CaseError
+    from sphflume.run import _check_same_case, run_case
+    from conftest import make_case
+    small = dict(tank={"length": 0.2, "height": 0.3}, water=[{"width": 0.2, "height": 0.1}],
+                 resolution={"dx": 0.02}, time={"t_end": 0.004})
+    out = tmp_path / "r.h5"
+    run_case(make_case(**small, physics={"kernel_gradient": "analytic"}), out, progress=False)
+    with h5py.File(out, "r+") as f:   # as a run file of layout 5 stored its case
+        f.attrs["case_toml"] = "\n".join(line for line in f.attrs["case_toml"].splitlines()
+                                         if not line.startswith("kernel_gradient"))
+    with pytest.raises(CaseError, match=r"physics\.kernel_gradient existed and ran as 'analytic'.*--set"):
+        _check_same_case(out, make_case(**small))
+    _check_same_case(out, make_case(**small, physics={"kernel_gradient": "analytic"}))
+
+
 def test_a_run_started_before_body_contact_resumes(tmp_path):
     # a run file and checkpoint as the sphflume before session 21 wrote them (no body.friction
     # in the stored case, 14 body columns in the checkpoint, no contact records) resume, and

@@ -341,25 +341,35 @@ def test_solver_refuses_bodies_of_another_layout(tmp_path):
 
 
 @needs_solver
-def test_layout_4_solver_input_is_brought_up_to_date_and_solved_alike(tmp_path):
-    # layout 5 only removed the tensile slot (index 6) from /solver/ip: `sphflume solve`
-    # rewrites a layout-4 file's ip in place and solves it, and the records are those of
-    # the same case prepared at this layout, bit for bit (any slot misread moves them)
+@pytest.mark.parametrize("version", [4, 5])
+def test_older_solver_input_is_brought_up_to_date_and_solved_alike(tmp_path, version):
+    # layout 5 only removed the tensile slot (index 6) from /solver/ip, layout 6 only added
+    # GRAD_SCALE to /solver/rp (files before it ran with the analytic normalisation, 1.0):
+    # `sphflume solve` rewrites an older file's input in place and solves it, and the records
+    # are those of the same case with kernel_gradient = "analytic" prepared at this layout,
+    # bit for bit (any slot misread moves them)
     import contextlib
     import io
+    import tomllib
     from sphflume import layout as L
     from sphflume.cli import main
-    from sphflume.runfile import LAYOUT_VERSION, UPGRADABLE_SOLVER_INPUT
-    case = small_case(0.1)
+    from sphflume.runfile import LAYOUT_VERSION, TENSILE_SLOT_OF_LAYOUT_4
+    case = load_case(ROOT / "cases" / "floating_breakwater.toml",
+                     OVERRIDES + ["time.t_end=0.1", 'physics.kernel_gradient="analytic"'])
     current = prepare_case(case, tmp_path / "current.h5")
     old = prepare_case(case, tmp_path / "old.h5")
-    drop = UPGRADABLE_SOLVER_INPUT[4]
     with h5py.File(old, "r+") as f:
-        ip = f["solver/ip"][:]
-        del f["solver/ip"]
-        f["solver"].create_dataset("ip", data=np.insert(ip, drop, 1).astype(ip.dtype))  # the cubic's 1
-        f.attrs["layout_version"] = 4
-    assert h5py.File(old, "r")["solver/ip"].shape == (L.N_INT + 1,)
+        rp = f["solver/rp"][:]
+        del f["solver/rp"]
+        f["solver"].create_dataset("rp", data=np.delete(rp, L.R_GRAD_SCALE))
+        f.attrs["case_toml"] = "\n".join(line for line in f.attrs["case_toml"].splitlines()
+                                         if not line.startswith("kernel_gradient"))
+        if version == 4:
+            ip = f["solver/ip"][:]
+            del f["solver/ip"]
+            f["solver"].create_dataset("ip", data=np.insert(ip, TENSILE_SLOT_OF_LAYOUT_4, 1).astype(ip.dtype))
+        f.attrs["layout_version"] = version
+    assert "kernel_gradient" not in h5py.File(old, "r").attrs["case_toml"]
     for path in (current, old):
         err = io.StringIO()
         with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
@@ -368,6 +378,8 @@ def test_layout_4_solver_input_is_brought_up_to_date_and_solved_alike(tmp_path):
     with h5py.File(old, "r") as f, h5py.File(current, "r") as g:
         assert int(f.attrs["layout_version"]) == LAYOUT_VERSION
         assert np.array_equal(f["solver/ip"][:], g["solver/ip"][:])
+        assert np.array_equal(f["solver/rp"][:], g["solver/rp"][:])
+        assert tomllib.loads(f.attrs["case_toml"])["physics"]["kernel_gradient"] == "analytic"
     a, b = records(current), records(old)
     assert a.keys() == b.keys() and len(a) > 10
     for name in a:

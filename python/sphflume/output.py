@@ -4,7 +4,7 @@ opens directly. This module is the one place that knows the layout
 
     /                       attrs: layout_version (runfile.LAYOUT_VERSION), case_toml, sphflume_version,
                                    source_commit (git, "+modified" if changed),
-                                   h, c0, particle_mass, dx,
+                                   h, c0, gradient_scale (physics.kernel_gradient's factor), particle_mass, dx,
                                    n_fluid, n_boundary, kernel, viscosity, boundary_model,
                                    status, message
     /particles/kind         [N] int8   0 fluid, 1 wall, 2 paddle, 3 floating body, 4 pressure ghost
@@ -108,7 +108,7 @@ class RunWriter:
         f.attrs.update(dict(
             layout_version=LAYOUT_VERSION, case_toml=case.to_toml(), sphflume_version=__version__,
             source_commit=SOURCE_COMMIT,
-            h=case.h, c0=case.c0,
+            h=case.h, c0=case.c0, gradient_scale=case.gradient_scale,
             particle_mass=case.particle_mass, dx=case.resolution.dx, n_fluid=nf, n_boundary=nb,
             kernel=case.physics.kernel, viscosity=case.physics.viscosity,
             boundary_model=case.boundary.model, still_water_level=case.still_water_level,

@@ -123,6 +123,9 @@ def _field_default(key: str):
 
 # fields a resumed run may change: how long it runs and how it reports
 RESUMABLE_CHANGES = ("time.t_end", "output.progress")
+# fields added with a default that differs from how runs behaved before them: a run
+# started without the field ran as given here
+BEHAVIOUR_BEFORE_FIELD = {"physics.kernel_gradient": "analytic"}
 
 
 def _check_same_case(out: Path, case: Case) -> None:
@@ -142,8 +145,12 @@ def _check_same_case(out: Path, case: Case) -> None:
     for key in sorted(set(was) | set(now)):
         if key in RESUMABLE_CHANGES or was.get(key) == now.get(key):
             continue
-        if key not in was and now[key] == _field_default(key):
-            continue    # a field added since the run was started, at its default
+        if key not in was and now[key] == BEHAVIOUR_BEFORE_FIELD.get(key, _field_default(key)):
+            continue    # a field added since the run was started, set as the run behaved
+        if key not in was and key in BEHAVIOUR_BEFORE_FIELD:
+            raise CaseError(f"--resume: {str(out)!r} was started before {key} existed and ran as "
+                            f"{BEHAVIOUR_BEFORE_FIELD[key]!r}, this case has {now[key]!r}; resume it with "
+                            f"--set '{key}=\"{BEHAVIOUR_BEFORE_FIELD[key]}\"', or start again with --overwrite")
         raise CaseError(f"--resume: {str(out)!r} was started with {key} = {was.get(key, '(unset)')!r}, this case "
                         f"has {now.get(key, '(unset)')!r}; resume it with the case it was started with "
                         "(e.g. --set), or start again with --overwrite")

@@ -17,11 +17,16 @@ from .errors import CaseError
 # 3: body contact (the contact segments, the bodies' shape and friction); 4: segments move;
 # 5: /solver/ip lost its tensile slot (the tensile correction is compiled into the cubic
 # kernel's loops; the slot was set and never read), records as in 4
-LAYOUT_VERSION = 5
-READABLE_LAYOUTS = (1, 2, 3, 4, 5)
-# the old solver inputs 'sphflume solve' brings up to date in place: from layout 4, the
-# integer parameters without the tensile slot (its index then, 0-based)
-UPGRADABLE_SOLVER_INPUT = {4: 6}
+# 6: /solver/rp gained the GRAD_SCALE slot (physics.kernel_gradient; a file of layout 5
+# ran with the analytic normalisation, 1.0), records as in 5
+LAYOUT_VERSION = 6
+READABLE_LAYOUTS = (1, 2, 3, 4, 5, 6)
+# the old solver inputs 'sphflume solve' brings up to date in place, a layout at a time:
+# 4 -> 5 drops the unused tensile slot (this 0-based index) from /solver/ip; 5 -> 6 inserts
+# GRAD_SCALE = 1.0 into /solver/rp (the analytic normalisation such a file ran with) and
+# names physics.kernel_gradient = "analytic" in its case_toml
+TENSILE_SLOT_OF_LAYOUT_4 = 6
+UPGRADABLE_SOLVER_INPUT = (4, 5)
 
 # statuses a run file can carry ("prepared": written by 'sphflume prepare', not yet solved)
 STATUSES = ("running", "completed", "failed", "interrupted", "prepared")
@@ -76,10 +81,11 @@ def check_run_file(path: str | Path, field: str = "run_file", need_solver_input:
 
 def upgrade_solver_input(path: str | Path) -> str | None:
     """Bring an older run file's solver input up to this layout in place, where only
-    /solver/ip changed (UPGRADABLE_SOLVER_INPUT), so that a prepared or interrupted run
-    is solved or resumed, not prepared again. Returns a note saying what changed, or None
-    when nothing did (already current, not upgradable, or not a readable run file: the
-    check that follows names the problem)."""
+    /solver/ip or /solver/rp changed (UPGRADABLE_SOLVER_INPUT), so that a prepared or
+    interrupted run is solved or resumed, not prepared again, with the numerics it was
+    prepared with. Returns a note saying what changed, or None when nothing did (already
+    current, not upgradable, or not a readable run file: the check that follows names the
+    problem)."""
     from . import layout as L
     path = Path(path)
     try:
@@ -88,28 +94,54 @@ def upgrade_solver_input(path: str | Path) -> str | None:
             status = f.attrs.get("status", b"")
             status = status.decode(errors="replace") if isinstance(status, bytes) else str(status)
             if (version is None or int(version) not in UPGRADABLE_SOLVER_INPUT or "solver/ip" not in f
-                    or status == "completed"):
+                    or "solver/rp" not in f or status == "completed"):
                 return None
-            old = f["solver/ip"][:]
+            ip_size = f["solver/ip"].shape
+            rp_size = f["solver/rp"].shape[0]
     except (OSError, ValueError):
         return None
     version = int(version)
-    drop = UPGRADABLE_SOLVER_INPUT[version]
-    if old.shape != (L.N_INT + 1,):
-        return None   # not what that layout wrote: leave it to the check
+    # what that layout wrote, or leave it to the check
+    if ip_size != (L.N_INT + (1 if version == 4 else 0),) or rp_size < L.N_REAL - 1:
+        return None
     try:
         f = h5py.File(path, "r+")
     except OSError as exc:
         raise CaseError(f"run_file: {str(path)!r} has layout {version}, which this sphflume brings up to date in "
                         f"place, but it cannot be opened for writing ({exc})") from None
+    done = []
     with f:
-        attrs = dict(f["solver/ip"].attrs)
-        del f["solver/ip"]
-        new = f["solver"].create_dataset("ip", data=np.delete(old, drop).astype(old.dtype))
-        new.attrs.update(attrs)
+        if version == 4:
+            _replace(f, "solver/ip", np.delete(f["solver/ip"][:], TENSILE_SLOT_OF_LAYOUT_4))
+            done.append("the unused tensile slot removed from /solver/ip")
+        _replace(f, "solver/rp", np.insert(f["solver/rp"][:], L.R_GRAD_SCALE, 1.0))
+        toml = f.attrs.get("case_toml", "")
+        toml = toml.decode() if isinstance(toml, bytes) else str(toml)
+        f.attrs["case_toml"] = _named_analytic_gradient(toml)
+        done.append("the analytic kernel-gradient normalisation it was prepared with written into /solver/rp "
+                    "and case_toml")
         f.attrs["layout_version"] = LAYOUT_VERSION
     return (f"{path}: solver input of layout {version} brought to layout {LAYOUT_VERSION} in place "
-            "(the unused tensile slot removed from /solver/ip)")
+            f"({'; '.join(done)})")
+
+
+def _replace(f: h5py.File, name: str, data: np.ndarray) -> None:
+    attrs = dict(f[name].attrs)
+    dtype = f[name].dtype
+    del f[name]
+    f.create_dataset(name, data=data.astype(dtype)).attrs.update(attrs)
+
+
+def _named_analytic_gradient(toml: str) -> str:
+    """case_toml with physics.kernel_gradient = "analytic" (unchanged if it cannot be read)."""
+    import tomllib
+    from .case import case_from_dict
+    try:
+        raw = tomllib.loads(toml)
+        raw.setdefault("physics", {})["kernel_gradient"] = "analytic"
+        return case_from_dict(raw).to_toml()
+    except Exception:   # noqa: BLE001 - an unreadable case is left as it was; the solver uses /solver/rp
+        return toml
 
 
 def status_note(attrs: dict, path: str | Path) -> str | None:
