@@ -5,6 +5,7 @@ The near-field transfer against the closed-form first-order transfer functions
 absorber U = (c/h)(2 eta_target - eta), and, in a flume whose far end is a
 reflecting wall, the incident wave that an absorbing paddle keeps at its height
 while the plain paddle's grows with the re-reflected wave."""
+import dataclasses
 import math
 
 import h5py
@@ -58,7 +59,7 @@ def incident_heights(absorbing: bool, tmp_path):
         "output.progress=false", "resolution.dx=0.01", 'absorber.type="none"', f"time.t_end={T_END}",
         f"tank.length={FLUME}", f"water[0].width={FLUME}",
         f"wavemaker.absorbing={'true' if absorbing else 'false'}", 'gauge[0].name="g1"', "gauge[0].x=0.5"])
-    case.gauges.append(Gauge(name="g2", x=0.65))
+    case = dataclasses.replace(case, gauges=(*case.gauges, Gauge(name="g2", x=0.65)))
     out = run_case(case, tmp_path / f"absorbing_{absorbing}.h5", progress=False).path
     T, h, H = case.wavemaker.period, case.still_water_level, case.wave_height
     with h5py.File(out) as f:
