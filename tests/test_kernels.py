@@ -100,8 +100,11 @@ def test_loop_pressure_gradient_of_a_linear_field(kernel, h_over_dx, normalisati
     # A block of water on the start lattice with p = p0 + G x (tiny G, so rho is constant to
     # 1e-8): the loops' pressure term -sum m (p_a/rho_a^2 + p_b/rho_b^2) grad W gives
     # -(G / rho) |M| at every particle 2h clear of the block's edges, M the lattice first
-    # moment. Bound 2% of -G/rho (the issue's). The cubic spline's tensile term adds
-    # 0.01 (p_a + p_b) (W/W(dx))^4 grad W / rho^2, whose share of a linear field is below 0.3%.
+    # moment. Bound 2% of -G/rho (the issue's). Measured with "lattice" (RESULTS session 26):
+    # -0.044% at every h for Wendland and the Gaussian (the p/rho^2 form's own compressibility
+    # term, 2 p0 / (rho c^2) and kin, not the kernel), +0.11% to +0.46% for the cubic spline,
+    # whose tensile term adds 0.01 (p_a + p_b) (W/W(dx))^4 grad W / rho^2; with "analytic" up to
+    # -3.66% (Wendland, 1.2 dx) and +2.26% (Gaussian, 1.3 dx).
     if normalisation == "analytic" and (kernel, h_over_dx) in ANALYTIC_MISSES:
         request.applymarker(pytest.mark.xfail(strict=True, reason=f"{kernel}, h = {h_over_dx} dx, analytic: lattice "
                                               f"first moment {ANALYTIC_MISSES[(kernel, h_over_dx)]} (bound 2% of -1)"))
