@@ -101,8 +101,8 @@ def test_loop_pressure_gradient_of_a_linear_field(kernel, h_over_dx, normalisati
     # 1e-8): the loops' pressure term -sum m (p_a/rho_a^2 + p_b/rho_b^2) grad W gives
     # -(G / rho) |M| at every particle 2h clear of the block's edges, M the lattice first
     # moment. Bound 2% of -G/rho (the issue's). Measured with "lattice" (RESULTS session 26):
-    # -0.044% at every h for Wendland and the Gaussian (the p/rho^2 form's own compressibility
-    # term, 2 p0 / (rho c^2) and kin, not the kernel), +0.11% to +0.46% for the cubic spline,
+    # -0.044% at every h for Wendland and the Gaussian (not the kernel: the symmetric form's own
+    # term of order p0 / (rho0 c0^2), proportional to p0 and 5e-6 at p0 = 0), +0.11% to +0.46% for the cubic spline,
     # whose tensile term adds 0.01 (p_a + p_b) (W/W(dx))^4 grad W / rho^2; with "analytic" up to
     # -3.66% (Wendland, 1.2 dx) and +2.26% (Gaussian, 1.3 dx).
     if normalisation == "analytic" and (kernel, h_over_dx) in ANALYTIC_MISSES:
