@@ -72,8 +72,9 @@ def test_lattice_first_moment(kernel, coef_h):
 # -0.967 / -0.974 at h = 1.20 / 1.25 / 1.30 dx, the Gaussian -1.023 at 1.30 dx. The default
 # physics.kernel_gradient = "lattice" divides the gradient by that sum's size at the case's h/dx
 # (python/sphflume/kernels.py). Both are checked through the compiled loops below.
-ANALYTIC_MISSES = {("wendland", 1.2): -0.964, ("wendland", 1.25): -0.967, ("wendland", 1.3): -0.974,
-                   ("gaussian", 1.3): -1.023}
+# (lattice first moment, measured error of the loops' gradient below, RESULTS session 26)
+ANALYTIC_MISSES = {("wendland", 1.2): (-0.964, "-3.66%"), ("wendland", 1.25): (-0.967, "-3.39%"),
+                   ("wendland", 1.3): (-0.974, "-2.65%"), ("gaussian", 1.3): (-1.023, "+2.26%")}
 
 
 def test_gradient_scale_is_the_brute_force_lattice_sum():
@@ -106,8 +107,9 @@ def test_loop_pressure_gradient_of_a_linear_field(kernel, h_over_dx, normalisati
     # whose tensile term adds 0.01 (p_a + p_b) (W/W(dx))^4 grad W / rho^2; with "analytic" up to
     # -3.66% (Wendland, 1.2 dx) and +2.26% (Gaussian, 1.3 dx).
     if normalisation == "analytic" and (kernel, h_over_dx) in ANALYTIC_MISSES:
+        moment, error = ANALYTIC_MISSES[(kernel, h_over_dx)]
         request.applymarker(pytest.mark.xfail(strict=True, reason=f"{kernel}, h = {h_over_dx} dx, analytic: lattice "
-                                              f"first moment {ANALYTIC_MISSES[(kernel, h_over_dx)]} (bound 2% of -1)"))
+                                              f"first moment {moment}, pressure gradient off by {error} (bound 2%)"))
     from sphflume import layout as L
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
