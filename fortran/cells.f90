@@ -83,57 +83,76 @@ contains
     real(dp), intent(in) :: x(n), z(n)
     integer, intent(out) :: cell(n), cstart(0:g%ncell + 1), order(n)
     integer, intent(inout) :: fill(0:g%ncell + 1), ucell(n)
-    ! the cell-wise passes run in blocks on all threads (the grid has several cells
-    ! per particle, so these, not the particle passes, were the serial part of a step)
+    ! The grid has many cells per particle (an eighth of the reach wide, and room above the
+    ! tank for splashes), most of them empty: the cell-wise passes (count, prefix sum, fill)
+    ! run over the occupied span clo..chi only, in blocks on all threads, and the cells
+    ! outside it take their constant starts with plain stores.
     integer, parameter :: NBLK = 64
-    integer :: i, ix, iz, c, k, lo, hi, run, bsize, bsum(NBLK), boff(NBLK)
+    integer :: i, ix, iz, c, k, lo, hi, run, bsize, clo, chi, nvoid, bsum(NBLK), boff(NBLK)
 
-    !$omp parallel do schedule(static) private(ix, iz, c)
+    clo = g%ncell
+    chi = -1
+    nvoid = 0
+    !$omp parallel do schedule(static) private(ix, iz, c) reduction(min:clo) reduction(max:chi) reduction(+:nvoid)
     do i = 1, n
       ! the comparisons are false for NaN, which sends such particles to the void
       if (x(i) >= g%xmin .and. x(i) <= g%xmax .and. z(i) >= g%zmin .and. z(i) <= g%zmax) then
         ix = min(COL_REACH + int((x(i) - g%xmin) * g%inv_x), g%ncx - 1 - COL_REACH)
         iz = min(ROW_REACH + int((z(i) - g%zmin) * g%inv_z), g%ncz - 1 - ROW_REACH)
         c = iz * g%ncx + ix
+        clo = min(clo, c)
+        chi = max(chi, c)
       else
         c = g%ncell
+        nvoid = nvoid + 1
       end if
       ucell(i) = c
     end do
-    bsize = (g%ncell + 2 + NBLK - 1) / NBLK
+    if (chi < clo) then
+      ! every particle in the void (or none at all)
+      clo = 0
+      chi = -1
+    end if
+    ! counts of the occupied cells, shifted by one: cstart(c + 1) counts cell c
+    bsize = max(1, (chi - clo + 1 + NBLK - 1) / NBLK)
     !$omp parallel do schedule(static) private(lo, hi)
     do k = 1, NBLK
-      lo = (k - 1) * bsize
-      hi = min(g%ncell + 1, k * bsize - 1)
+      lo = clo + (k - 1) * bsize + 1
+      hi = min(chi + 1, clo + k * bsize)
       if (lo <= hi) cstart(lo:hi) = 0
     end do
     do i = 1, n
-      cstart(ucell(i) + 1) = cstart(ucell(i) + 1) + 1
+      if (ucell(i) < g%ncell) cstart(ucell(i) + 1) = cstart(ucell(i) + 1) + 1
     end do
-    cstart(0) = 1
-    ! inclusive prefix sum in blocks: block sums, their running offsets, then each block
+    ! inclusive prefix sum over clo+1..chi+1 in blocks: block sums, their running offsets
+    ! (from cstart(clo) = 1), then each block
     !$omp parallel do schedule(static) private(lo, hi)
     do k = 1, NBLK
-      lo = (k - 1) * bsize
-      hi = min(g%ncell + 1, k * bsize - 1)
+      lo = clo + (k - 1) * bsize + 1
+      hi = min(chi + 1, clo + k * bsize)
       bsum(k) = 0
       if (lo <= hi) bsum(k) = sum(cstart(lo:hi))
     end do
-    boff(1) = 0
+    boff(1) = 1
     do k = 2, NBLK
       boff(k) = boff(k - 1) + bsum(k - 1)
     end do
     !$omp parallel do schedule(static) private(lo, hi, run, c)
     do k = 1, NBLK
-      lo = (k - 1) * bsize
-      hi = min(g%ncell + 1, k * bsize - 1)
+      lo = clo + (k - 1) * bsize + 1
+      hi = min(chi + 1, clo + k * bsize)
       run = boff(k)
       do c = lo, hi
         run = run + cstart(c)
         cstart(c) = run
-        fill(c) = run
       end do
     end do
+    ! below the span every cell starts at 1, above it at the first void particle
+    cstart(0:clo) = 1
+    cstart(chi + 2:g%ncell) = n - nvoid + 1
+    cstart(g%ncell + 1) = n + 1
+    fill(clo:chi) = cstart(clo:chi)
+    fill(g%ncell) = n - nvoid + 1
     do i = 1, n
       c = ucell(i)
       order(fill(c)) = i

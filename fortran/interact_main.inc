@@ -42,47 +42,57 @@
     !$ nteam = omp_get_num_threads()
     if (nteam > nwork) error stop 'interactions: more threads than slabs of the work array'
     !$omp end single
-    ! the cost of each block: its candidate pairs (half stencils and boundary) plus a fixed
-    ! per-particle share, and the highest index its particles write to
-    !$omp do schedule(static)
-    do k = 1, nblk
-      a0 = (k - 1) * bsz + 1
-      a1 = min(nact, k * bsz)
-      cost = PARTICLE_COST * (a1 - a0 + 1)
-      tp = a1
-      do a = a0, a1
-        do row = 1, hrows(a)
-          cost = cost + max(0, hlast(row, a) - hfirst(row, a) + 1)
-          tp = max(tp, hlast(row, a))
+    ! one thread takes every particle; more share them by cost
+    if (nteam == 1) then
+      !$omp single
+      alo(1) = 1
+      ahi(1) = nact
+      ! the sweep writes a's own row for every a, and b > a only up to nact
+      atop(1) = nact
+      !$omp end single
+    else
+      ! the cost of each block: its candidate pairs (half stencils and boundary) plus a fixed
+      ! per-particle share, and the highest index its particles write to
+      !$omp do schedule(static)
+      do k = 1, nblk
+        a0 = (k - 1) * bsz + 1
+        a1 = min(nact, k * bsz)
+        cost = PARTICLE_COST * (a1 - a0 + 1)
+        tp = a1
+        do a = a0, a1
+          do row = 1, hrows(a)
+            cost = cost + max(0, hlast(row, a) - hfirst(row, a) + 1)
+            tp = max(tp, hlast(row, a))
+          end do
+          ! the boundary candidates too: the rows next to a wall carry most of them
+          call cell_ranges(g, cstb, cellf(a), bfirst, blast)
+          do row = 1, STENCIL_ROWS
+            cost = cost + max(0, blast(row) - bfirst(row) + 1)
+          end do
         end do
-        ! the boundary candidates too: the rows next to a wall carry most of them
-        call cell_ranges(g, cstb, cellf(a), bfirst, blast)
-        do row = 1, STENCIL_ROWS
-          cost = cost + max(0, blast(row) - bfirst(row) + 1)
+        bcost(k) = cost
+        btop(k) = tp
+      end do
+      !$omp end do
+      ! one contiguous run of blocks per thread, of about equal cost: balanced like dynamic
+      ! scheduling, but a function of the state alone, so the sums are reproducible
+      !$omp single
+      tgt = real(sum(bcost(1:nblk)), dp) / nteam
+      k = 1
+      acc = 0
+      do t = 1, nteam
+        alo(t) = (k - 1) * bsz + 1
+        atop(t) = 0
+        do while (k <= nblk)
+          if (t < nteam .and. acc + 0.5_dp * bcost(k) > t * tgt) exit
+          acc = acc + bcost(k)
+          atop(t) = max(atop(t), btop(k))
+          k = k + 1
         end do
+        ahi(t) = min(nact, (k - 1) * bsz)
       end do
-      bcost(k) = cost
-      btop(k) = tp
-    end do
-    !$omp end do
-    ! one contiguous run of blocks per thread, of about equal cost: balanced like dynamic
-    ! scheduling, but a function of the state alone, so the sums are reproducible
-    !$omp single
-    tgt = real(sum(bcost(1:nblk)), dp) / nteam
-    k = 1
-    acc = 0
-    do t = 1, nteam
-      alo(t) = (k - 1) * bsz + 1
-      atop(t) = 0
-      do while (k <= nblk)
-        if (t < nteam .and. acc + 0.5_dp * bcost(k) > t * tgt) exit
-        acc = acc + bcost(k)
-        atop(t) = max(atop(t), btop(k))
-        k = k + 1
-      end do
-      ahi(t) = min(nact, (k - 1) * bsz)
-    end do
-    !$omp end single
+      !$omp end single
+    end if
     ! only the rows this thread writes, only the columns this variant fills
     if (atop(me) >= alo(me)) then
       work(alo(me):atop(me), W_AX:W_MU, me) = 0.0_dp
