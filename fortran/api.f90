@@ -85,18 +85,20 @@ end subroutine sph_density_for_pressure
 !> itself included. count > maxnb means the list was cut. method picks the
 !> stencil under test: 0 the full block of cells (cell_ranges), 1 the rows trimmed
 !> to the disc (clipped_ranges), 2 the trimmed half stencil of the symmetric pair
-!> loops, each pair found once and entered for both particles.
+!> loops (half_stencils, as the stepper builds it), each pair found once and entered
+!> for both particles.
 subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, method, counts, nbr)
   use kinds, only: dp
-  use cells, only: grid_t, make_grid, sort_by_cell, cell_ranges, clipped_ranges, STENCIL_ROWS
+  use cells, only: grid_t, make_grid, sort_by_cell, cell_ranges, clipped_ranges, half_stencils, STENCIL_ROWS, &
+                   HALF_ROWS
   implicit none
   integer, intent(in) :: n, maxnb, method
   real(dp), intent(in) :: x(n), z(n), radius, xmin, xmax, zmin, zmax
   integer, intent(out) :: counts(n), nbr(maxnb, n)
   type(grid_t) :: g
-  integer, allocatable :: cell(:), cstart(:), order(:)
+  integer, allocatable :: cell(:), cstart(:), order(:), hrows(:), hfirst(:, :), hlast(:, :)
   real(dp), allocatable :: xs(:), zs(:)
-  integer :: i, a, b, row, nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
+  integer :: i, a, b, row, nrows, nact, first(STENCIL_ROWS), last(STENCIL_ROWS)
   g = make_grid(xmin, xmax, zmin, zmax, radius)
   allocate (cell(n), cstart(0:g%ncell + 1), order(n), xs(n), zs(n))
   call sort_by_cell(g, n, x, z, cell, cstart, order)
@@ -104,7 +106,10 @@ subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, method
   zs = z(order)
   counts = 0
   nbr = 0
-  do i = 1, cstart(g%ncell) - 1
+  nact = cstart(g%ncell) - 1
+  allocate (hrows(n), hfirst(HALF_ROWS, n), hlast(HALF_ROWS, n))
+  if (method == 2) call half_stencils(g, cstart, nact, cell, xs, zs, hrows, hfirst, hlast)
+  do i = 1, nact
     a = order(i)
     select case (method)
     case (0)
@@ -113,7 +118,9 @@ subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, method
     case (1)
       call clipped_ranges(g, cstart, cell(i), i, xs(i), zs(i), .false., nrows, first, last)
     case default
-      call clipped_ranges(g, cstart, cell(i), i, xs(i), zs(i), .true., nrows, first, last)
+      nrows = hrows(i)
+      first(1:HALF_ROWS) = hfirst(:, i)
+      last(1:HALF_ROWS) = hlast(:, i)
       call add(a, a)  ! the half stencil starts after the particle itself
     end select
     do row = 1, nrows

@@ -2,14 +2,16 @@
 !> that each cell is a contiguous index range. Cells are numbered row-major
 !> (c = iz*ncx + ix), so a run of cells of one row is one index range
 !> [cstart(c1), cstart(c2+1)-1] and a stencil is one contiguous loop per row.
-!> Rows are half the reach tall (ROW_REACH = 2 rows per reach, reach = support +
+!> Rows are as tall as the reach (ROW_REACH = 1 row per reach, reach = support +
 !> skin) and columns an eighth of it wide (COL_REACH = 8): cell_ranges gives the
-!> full block of 5 rows x 17 columns, clipped_ranges trims each row to the columns
-!> that meet the disc of the reach around the particle. Against square cells of
-!> half the reach this leaves 1.45x fewer candidates (h = 1.3 dx: 32 against 46 for
-!> 20 neighbours) with the same five long rows, which keeps the pair loops' vectors
-!> full (square cells of a quarter of the reach trim as well but leave rows of ~5
-!> candidates and ran slower).
+!> full block of 3 rows x 17 columns, clipped_ranges trims each row to the columns
+!> that meet the disc of the reach around the particle, and the symmetric sweep's half
+!> stencil is two rows (the rest of the own row, the row above). Rows of half the reach
+!> (five trimmed rows, three in the half stencil) hold fewer candidates, but at
+!> 10-20 neighbours their rows are ~5 candidates long: the vector loop's set-up,
+!> remainder and per-row sums then cost more than the extra candidates of taller rows
+!> (dam break mid-flow, 1 thread: 4.3-4.8e6 against 5.0-5.5e6 particle-steps/s at
+!> h = 1.3 dx, 3.3-3.4e6 against 3.7-3.9e6 at 1.98 dx; benchmarks/RESULTS.md, session 27).
 !> A ring of empty ghost cells lets the stencil run without bounds checks.
 !> Particles outside the domain box (or with NaN positions) go to a void cell
 !> numbered ncell, which sorts last and is in no stencil.
@@ -20,7 +22,7 @@ module cells
   public :: grid_t, make_grid, sort_by_cell, permute_real, permute_int, cell_ranges, clipped_ranges, half_stencils
   public :: ROW_REACH, COL_REACH, STENCIL_ROWS, HALF_ROWS
 
-  integer, parameter :: ROW_REACH = 2, COL_REACH = 8, STENCIL_ROWS = 2 * ROW_REACH + 1, HALF_ROWS = ROW_REACH + 1
+  integer, parameter :: ROW_REACH = 1, COL_REACH = 8, STENCIL_ROWS = 2 * ROW_REACH + 1, HALF_ROWS = ROW_REACH + 1
   !> bins of the half-width table over 0 <= dz <= reach
   integer, parameter :: NHW = 512
 
@@ -255,12 +257,40 @@ contains
     integer, intent(in) :: cstart(0:g%ncell + 1), n, cell(n)
     real(dp), intent(in) :: x(n), z(n)
     integer, intent(out) :: hrows(n), hfirst(HALF_ROWS, n), hlast(HALF_ROWS, n)
-    integer :: a, first(STENCIL_ROWS), last(STENCIL_ROWS)
-    !$omp parallel do schedule(static) private(first, last)
+    ! clipped_ranges(half = .true.) written out for the whole set: the call with its
+    ! scratch rows per particle cost more than the ranges themselves
+    integer :: a, j, nr, ix, iz, base, lo, hi
+    real(dp) :: zlo, dz, hw, slack, xrel, inv_reach
+    slack = 1.0e-9_dp * g%reach
+    inv_reach = NHW / g%reach
+    !$omp parallel do schedule(static) private(j, nr, ix, iz, base, lo, hi, zlo, dz, hw, xrel)
     do a = 1, n
-      call clipped_ranges(g, cstart, cell(a), a, x(a), z(a), .true., hrows(a), first, last)
-      hfirst(:, a) = first(1:HALF_ROWS)
-      hlast(:, a) = last(1:HALF_ROWS)
+      iz = int((cell(a) + 0.5_dp) * g%inv_ncx)
+      ix = cell(a) - iz * g%ncx
+      xrel = (x(a) - g%xmin) * g%inv_x
+      nr = 0
+      do j = 0, ROW_REACH
+        zlo = g%zmin + (iz + j - ROW_REACH) * g%size_z
+        dz = max(0.0_dp, zlo - z(a), z(a) - (zlo + g%size_z))
+        if (dz > g%reach + slack) cycle
+        hw = g%hw_cols(min(NHW, int(dz * inv_reach)))
+        base = (iz + j) * g%ncx
+        hi = min(ix + COL_REACH, COL_REACH + int(xrel + hw))
+        nr = nr + 1
+        if (j == 0) then
+          hfirst(nr, a) = a + 1
+          hlast(nr, a) = cstart(base + max(hi, ix) + 1) - 1
+        else
+          lo = max(ix - COL_REACH, COL_REACH + int(xrel - hw))
+          hfirst(nr, a) = cstart(base + lo)
+          hlast(nr, a) = cstart(base + hi + 1) - 1
+        end if
+      end do
+      hrows(a) = nr
+      do j = nr + 1, HALF_ROWS
+        hfirst(j, a) = 1
+        hlast(j, a) = 0
+      end do
     end do
   end subroutine half_stencils
 
