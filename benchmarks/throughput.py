@@ -1,7 +1,7 @@
 """Throughput on the dam break: particle-steps/s, pair interactions/s and pair evaluations/s.
 
     python -m benchmarks.throughput [--dx 0.01] [--t-end 0.05] [--start 0] [--coef-h 1.2] [--threads 1 2]
-        [--scheme symplectic]
+        [--scheme symplectic] [--append-csv benchmarks/tables/throughput.csv]
 
 Each thread count runs in a fresh process (OpenMP reads OMP_NUM_THREADS at
 start-up). With --start S the run first goes (untimed) to t = S, e.g. 0.4 s, when the
@@ -13,7 +13,9 @@ sums each particle sees). Pair evaluations: what the loops compute, each fluid-f
 pair once (the symmetric sweep) and each fluid-boundary pair once. Both for the
 neighbour loops of a step (two for symplectic and predictor-corrector: the rates at n and
 at n+1/2; one for verlet), counted on the final state. Particle-steps/s is the figure to
-compare between schemes; simulated seconds per wall hour are printed too."""
+compare between schemes; simulated seconds per wall hour are printed too. --append-csv adds
+the rows, with the commit, the date and the CPU model, to a table (the committed one is
+benchmarks/tables/throughput.csv)."""
 from __future__ import annotations
 
 import argparse
@@ -71,6 +73,36 @@ def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = 
                 threads=int(os.environ.get("OMP_NUM_THREADS", "0")))
 
 
+def append_csv(path: Path, rows: list[dict], coef_h: float | None) -> None:
+    """The rows with where and when they were measured, appended (header on a new file)."""
+    import csv
+    import datetime
+    import platform
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
+                            text=True).stdout.strip() or "unknown"
+    cpu = platform.processor() or "unknown"
+    try:
+        cpu = next(line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                   if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    fields = ["commit", "date", "cpu", "scheme", "threads", "coef_h", "start", "n_fluid", "steps", "wall",
+              "particle_steps_per_s", "sim_s_per_wall_h", "pairs_per_s", "evaluations_per_s",
+              "neighbours_per_particle"]
+    new = not path.exists()
+    with path.open("a", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=fields, extrasaction="ignore")
+        if new:
+            w.writeheader()
+        for r in rows:
+            w.writerow({**r, "commit": commit, "date": datetime.date.today().isoformat(), "cpu": cpu,
+                        "coef_h": coef_h if coef_h else "default", "wall": f"{r['wall']:.3f}",
+                        "particle_steps_per_s": f"{r['particle_steps_per_s']:.4g}",
+                        "sim_s_per_wall_h": f"{r['sim_s_per_wall_h']:.4g}", "pairs_per_s": f"{r['pairs_per_s']:.4g}",
+                        "evaluations_per_s": f"{r['evaluations_per_s']:.4g}",
+                        "neighbours_per_particle": f"{r['neighbours_per_particle']:.2f}"})
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--dx", type=float, default=0.01, help="particle spacing (a = 1 m; 0.01 = a/100)")
@@ -79,6 +111,7 @@ def main() -> None:
     ap.add_argument("--coef-h", type=float, help="resolution.coef_h (0.92: SPHysics's h = 1.3 dx)")
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--scheme", default="symplectic", choices=("symplectic", "predictor_corrector", "verlet"))
+    ap.add_argument("--append-csv", type=Path, help="append the rows (with commit, date and CPU) to this CSV")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
@@ -99,6 +132,8 @@ def main() -> None:
         print(f"| {r['scheme']} | {r['threads']} | {r['start']:g} | {r['n_fluid']} | {r['steps']} | {r['wall']:.2f} "
               f"| {r['particle_steps_per_s']:.3g} | {r['sim_s_per_wall_h']:.3g} | {r['pairs_per_s']:.3g} "
               f"| {r['evaluations_per_s']:.3g} | {r['neighbours_per_particle']:.1f} |")
+    if args.append_csv:
+        append_csv(args.append_csv, rows, args.coef_h)
     if len(rows) > 1:
         print(f"\nspeed-up {rows[-1]['threads']} vs {rows[0]['threads']} threads: "
               f"{rows[-1]['particle_steps_per_s'] / rows[0]['particle_steps_per_s']:.2f}x")
