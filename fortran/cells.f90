@@ -17,6 +17,7 @@
 !> numbered ncell, which sorts last and is in no stencil.
 module cells
   use kinds, only: dp
+  !$ use omp_lib, only: omp_get_max_threads
   implicit none
   private
   public :: grid_t, make_grid, sort_by_cell, permute_real, permute_int, cell_ranges, clipped_ranges, half_stencils
@@ -88,9 +89,13 @@ contains
     ! The grid has many cells per particle (an eighth of the reach wide, and room above the
     ! tank for splashes), most of them empty: the cell-wise passes (count, prefix sum, fill)
     ! run over the occupied span clo..chi only, in blocks on all threads, and the cells
-    ! outside it take their constant starts with plain stores.
+    ! outside it take their constant starts, also in blocks.
+    ! The particle-wise count and scatter run on all threads too, each thread over its own
+    ! run of cells (split where the previous order puts the thread's share of particles) and
+    ! over all particles in index order, so the order within a cell is the serial one.
     integer, parameter :: NBLK = 64
-    integer :: i, ix, iz, c, k, lo, hi, run, bsize, clo, chi, nvoid, bsum(NBLK), boff(NBLK)
+    integer :: i, ix, iz, c, k, lo, hi, run, bsize, clo, chi, nvoid, nsplit, bsum(NBLK), boff(NBLK)
+    integer, allocatable :: csplit(:)
 
     clo = g%ncell
     chi = -1
@@ -115,6 +120,17 @@ contains
       clo = 0
       chi = -1
     end if
+    ! the threads' runs of cells: thread k takes cells csplit(k-1)+1 .. csplit(k) (the void
+    ! cell with the last); split at the cells of particles n k / nsplit, which the previous
+    ! step's order leaves close to the k-th share
+    nsplit = 1
+    !$ nsplit = max(1, min(omp_get_max_threads(), n / 1024))
+    allocate (csplit(0:nsplit))
+    csplit(0) = clo - 1
+    do k = 1, nsplit - 1
+      csplit(k) = min(chi, max(csplit(k - 1), ucell(max(1, (n * k) / nsplit))))
+    end do
+    csplit(nsplit) = g%ncell
     ! counts of the occupied cells, shifted by one: cstart(c + 1) counts cell c
     bsize = max(1, (chi - clo + 1 + NBLK - 1) / NBLK)
     !$omp parallel do schedule(static) private(lo, hi)
@@ -123,8 +139,12 @@ contains
       hi = min(chi + 1, clo + k * bsize)
       if (lo <= hi) cstart(lo:hi) = 0
     end do
-    do i = 1, n
-      if (ucell(i) < g%ncell) cstart(ucell(i) + 1) = cstart(ucell(i) + 1) + 1
+    !$omp parallel do schedule(static) private(i, c)
+    do k = 1, nsplit
+      do i = 1, n
+        c = ucell(i)
+        if (c > csplit(k - 1) .and. c <= csplit(k) .and. c < g%ncell) cstart(c + 1) = cstart(c + 1) + 1
+      end do
     end do
     ! inclusive prefix sum over clo+1..chi+1 in blocks: block sums, their running offsets
     ! (from cstart(clo) = 1), then each block
@@ -147,19 +167,31 @@ contains
       do c = lo, hi
         run = run + cstart(c)
         cstart(c) = run
+        fill(c) = run
       end do
     end do
     ! below the span every cell starts at 1, above it at the first void particle
     cstart(0:clo) = 1
-    cstart(chi + 2:g%ncell) = n - nvoid + 1
+    fill(clo) = 1
+    bsize = max(1, (g%ncell - chi - 1 + NBLK - 1) / NBLK)
+    !$omp parallel do schedule(static) private(lo, hi)
+    do k = 1, NBLK
+      lo = chi + 2 + (k - 1) * bsize
+      hi = min(g%ncell, chi + 1 + k * bsize)
+      if (lo <= hi) cstart(lo:hi) = n - nvoid + 1
+    end do
     cstart(g%ncell + 1) = n + 1
-    fill(clo:chi) = cstart(clo:chi)
     fill(g%ncell) = n - nvoid + 1
-    do i = 1, n
-      c = ucell(i)
-      order(fill(c)) = i
-      cell(fill(c)) = c
-      fill(c) = fill(c) + 1
+    !$omp parallel do schedule(static) private(i, c)
+    do k = 1, nsplit
+      do i = 1, n
+        c = ucell(i)
+        if (c > csplit(k - 1) .and. c <= csplit(k)) then
+          order(fill(c)) = i
+          cell(fill(c)) = c
+          fill(c) = fill(c) + 1
+        end if
+      end do
     end do
   end subroutine counting_sort
 
