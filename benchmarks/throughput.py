@@ -47,7 +47,7 @@ def fluid_pairs(sim, h: float) -> tuple[float, float]:
 
 
 def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = None,
-            scheme: str = "symplectic") -> dict:
+            scheme: str = "symplectic", segments: int = 1) -> dict:
     from sphflume.case import load_case
     from sphflume.core import Simulation
     from sphflume.scene import build_scene
@@ -55,9 +55,16 @@ def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = 
     extra = ([f"resolution.coef_h={coef_h}"] if coef_h else []) + [f'time.scheme="{scheme}"']
     case = load_case(ROOT / "cases" / "dam_break.toml", [f"resolution.dx={dx}", f"time.t_end={start + t_end}"] + extra)
     sim = Simulation(build_scene(case))
-    sim.advance(start if start > 0 else 0.2 * t_end)  # mid-flow, or a warm-up (first-touch, caches)
+    t_from = start if start > 0 else 0.2 * t_end
+    sim.advance(t_from)  # mid-flow, or a warm-up (first-touch, caches)
     steps0, t0 = sim.step, time.perf_counter()
-    sim.advance(start + t_end)
+    segment_rates = []
+    for k in range(1, segments + 1):
+        # consecutive segments: on a VM whose speed swings, the best of them is the machine's,
+        # the median what a run sees
+        s_k, t_k = sim.step, time.perf_counter()
+        sim.advance(t_from + (start + t_end - t_from) * k / segments)
+        segment_rates.append((sim.step - s_k) * sim.fluid.shape[0] / (time.perf_counter() - t_k))
     wall = time.perf_counter() - t0
     steps = sim.step - steps0
     f, b = sim.fluid, sim.boundary
@@ -70,6 +77,8 @@ def measure(dx: float, t_end: float, start: float = 0.0, coef_h: float | None = 
                 pairs_per_s=loops * pairs_per_loop * steps / wall,
                 evaluations_per_s=loops * evaluations * steps / wall,
                 neighbours_per_particle=pairs_per_loop / nf, start=start,
+                segments=segments, best_segment=max(segment_rates),
+                median_segment=float(sorted(segment_rates)[len(segment_rates) // 2]),
                 threads=int(os.environ.get("OMP_NUM_THREADS", "0")))
 
 
@@ -88,7 +97,7 @@ def append_csv(path: Path, rows: list[dict], coef_h: float | None) -> None:
         pass
     fields = ["commit", "date", "cpu", "scheme", "threads", "coef_h", "start", "n_fluid", "steps", "wall",
               "particle_steps_per_s", "sim_s_per_wall_h", "pairs_per_s", "evaluations_per_s",
-              "neighbours_per_particle"]
+              "neighbours_per_particle", "segments", "best_segment", "median_segment"]
     new = not path.exists()
     with path.open("a", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=fields, extrasaction="ignore")
@@ -100,7 +109,8 @@ def append_csv(path: Path, rows: list[dict], coef_h: float | None) -> None:
                         "particle_steps_per_s": f"{r['particle_steps_per_s']:.4g}",
                         "sim_s_per_wall_h": f"{r['sim_s_per_wall_h']:.4g}", "pairs_per_s": f"{r['pairs_per_s']:.4g}",
                         "evaluations_per_s": f"{r['evaluations_per_s']:.4g}",
-                        "neighbours_per_particle": f"{r['neighbours_per_particle']:.2f}"})
+                        "neighbours_per_particle": f"{r['neighbours_per_particle']:.2f}",
+                        "best_segment": f"{r['best_segment']:.4g}", "median_segment": f"{r['median_segment']:.4g}"})
 
 
 def main() -> None:
@@ -111,27 +121,31 @@ def main() -> None:
     ap.add_argument("--coef-h", type=float, help="resolution.coef_h (0.92: SPHysics's h = 1.3 dx)")
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--scheme", default="symplectic", choices=("symplectic", "predictor_corrector", "verlet"))
+    ap.add_argument("--segments", type=int, default=1,
+                    help="time the span in this many consecutive segments and report the best and median")
     ap.add_argument("--append-csv", type=Path, help="append the rows (with commit, date and CPU) to this CSV")
     ap.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.worker:
-        print(json.dumps(measure(args.dx, args.t_end, args.start, args.coef_h, args.scheme)))
+        print(json.dumps(measure(args.dx, args.t_end, args.start, args.coef_h, args.scheme, args.segments)))
         return
     rows = []
     for n in args.threads:
         env = {**os.environ, "OMP_NUM_THREADS": str(n)}
         out = subprocess.run([sys.executable, "-m", "benchmarks.throughput", "--worker", "--dx", str(args.dx),
-                              "--t-end", str(args.t_end), "--start", str(args.start), "--scheme", args.scheme]
+                              "--t-end", str(args.t_end), "--start", str(args.start), "--scheme", args.scheme,
+                              "--segments", str(args.segments)]
                              + (["--coef-h", str(args.coef_h)] if args.coef_h else []), env=env, cwd=ROOT, check=True,
                              capture_output=True, text=True).stdout
         rows.append(json.loads(out.strip().splitlines()[-1]))
     print("| scheme | threads | from t [s] | fluid N | steps | wall [s] | particle-steps/s | simulated s per wall h "
-          "| pair interactions/s | pair evaluations/s | neighbours |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "| pair interactions/s | pair evaluations/s | neighbours | segments: best / median particle-steps/s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['scheme']} | {r['threads']} | {r['start']:g} | {r['n_fluid']} | {r['steps']} | {r['wall']:.2f} "
               f"| {r['particle_steps_per_s']:.3g} | {r['sim_s_per_wall_h']:.3g} | {r['pairs_per_s']:.3g} "
-              f"| {r['evaluations_per_s']:.3g} | {r['neighbours_per_particle']:.1f} |")
+              f"| {r['evaluations_per_s']:.3g} | {r['neighbours_per_particle']:.1f} "
+              f"| {r['best_segment']:.3g} / {r['median_segment']:.3g} ({r['segments']}) |")
     if args.append_csv:
         append_csv(args.append_csv, rows, args.coef_h)
     if len(rows) > 1:

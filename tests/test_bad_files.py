@@ -225,3 +225,25 @@ def test_layout_1_is_read_but_not_solved(good_run, tmp_path):
     assert code == 0, err
     msg = assert_rejected(["solve", str(p)], tmp_path, "run_file")
     assert "prepare it again" in msg, msg
+
+
+def test_output_open_in_another_process_is_a_clear_error(tmp_path):
+    """Two runs to one -o: HDF5 locks the file the first one writes, and the second stops with
+    a message naming the file (exit 2), not h5py's BlockingIOError from deep inside."""
+    import subprocess
+    import sys
+    out = tmp_path / "busy.h5"
+    holder = subprocess.Popen([sys.executable, "-c", "import h5py, sys, time; f = h5py.File(sys.argv[1], 'w'); "
+                               "print('open', flush=True); time.sleep(120)", str(out)],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "open"
+        code, err = run_cli(["run", str(ROOT / "cases" / "still_water.toml"), "-o", str(out), "--overwrite",
+                             "--no-progress", "--set", "time.t_end=0.01"])
+    finally:
+        holder.kill()
+        holder.wait()
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert code == 2, err
+    assert len(lines) == 1 and lines[0].startswith("error: -o: ") and "another process" in lines[0], err
+    assert str(out) in lines[0], err

@@ -35,6 +35,7 @@ from . import __version__
 from . import layout as L
 from .case import Case
 from .core import Simulation
+from .errors import CaseError
 from .runfile import LAYOUT_VERSION
 
 SNAPSHOT_FIELDS = ("x", "z", "u", "w", "rho", "p")
@@ -88,7 +89,7 @@ class RunWriter:
         self.path = Path(path)
         self.case = case
         if resume_counts is not None:
-            self.file = h5py.File(self.path, "r+")
+            self.file = open_for_writing(self.path, "r+")
             truncate_records(self.file, resume_counts)
             # a run started by an older sphflume lacks the body records added since (the
             # contact force, session 21): they start here, NaN for the samples before
@@ -101,7 +102,7 @@ class RunWriter:
             self.file.flush()
             return
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.file = h5py.File(self.path, "w")
+        self.file = open_for_writing(self.path, "w")
         f = self.file
         nf, nb = sim.fluid.shape[0], sim.boundary.shape[0]
         self.n = nf + nb
@@ -233,6 +234,19 @@ def interruption_message(signum: int, t: float) -> str:
 # The same file as the standalone solver's (fortran/standalone.f90): arrays in the
 # stepper's own particle order, 2D arrays stored transposed (C order), so either
 # driver can resume the other's run.
+def open_for_writing(path: Path, mode: str) -> h5py.File:
+    """The run file opened to write ("w": new, "r+": resume), or a CaseError that says why not:
+    HDF5 locks a file while a process writes it, so a second run to the same -o fails here
+    (rather than deep inside h5py), and so does a directory without write permission."""
+    try:
+        return h5py.File(path, mode)
+    except BlockingIOError as exc:
+        raise CaseError(f"-o: {str(path)!r} is open in another process (another run writing the same file?); "
+                        f"wait for it, stop it, or choose another -o ({exc.strerror or exc})") from None
+    except OSError as exc:
+        raise CaseError(f"-o: {str(path)!r} cannot be opened for writing ({exc})") from None
+
+
 def record_counts(f: h5py.File) -> list[int]:
     first = lambda grp: next(iter(grp.values()))["time"].shape[0] if len(grp) else 0  # noqa: E731
     return [f["snapshots/time"].shape[0], f["series/step_time"].shape[0], f["series/time"].shape[0],
