@@ -272,12 +272,16 @@ def write_table(dxs: list[float], schemes: list[str]) -> None:
                 ax.plot(*zip(*pts), mark, label=f"{label} ({scheme})")
     ax.set_xscale("log")
     ticks = sorted({float(r["dx"]) for r in rows})
-    ax.set_xticks(ticks, [f"{d:g}" for d in ticks])
+    # a row kept from an earlier code says so under its dx: the commit of the body run
+    commits = [r["source_commit"] for r in rows]
+    newest = max(set(commits), key=commits.count)
+    made = {float(r["dx"]): r["source_commit"] for r in rows}
+    ax.set_xticks(ticks, [f"{d:g}" if made[d] == newest else f"{d:g}\n(at {made[d]})" for d in ticks])
     ax.minorticks_off()
     ax.invert_xaxis()
     ax.set_xlabel("dx [m]")
     ax.set_ylabel("heave RAO")
-    ax.set_title("Floating breakwater: heave RAO against resolution")
+    ax.set_title(f"Floating breakwater: heave RAO against resolution (runs at {newest})", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
