@@ -116,7 +116,7 @@ subroutine sph_neighbours(n, x, z, radius, xmin, xmax, zmin, zmax, maxnb, method
       call cell_ranges(g, cstart, cell(i), first, last)
       nrows = STENCIL_ROWS
     case (1)
-      call clipped_ranges(g, cstart, cell(i), i, xs(i), zs(i), .false., nrows, first, last)
+      call clipped_ranges(g, cstart, cell(i), xs(i), zs(i), nrows, first, last)
     case default
       nrows = hrows(i)
       first(1:HALF_ROWS) = hfirst(:, i)

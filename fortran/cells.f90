@@ -235,15 +235,14 @@ contains
 
   !> The stencil rows of a particle at (xa, za) in cell c, each trimmed to the columns
   !> that meet the disc of radius g%reach around it (exact geometry with a hair of
-  !> slack, so nothing within the reach is missed). With half = .true. only the pairs
-  !> the particle owns in a symmetric sweep: in its own row the particles after index
-  !> a (the rest of its cell and the columns to its right), then the rows above; with
-  !> half = .false. all rows. nrows ranges are returned; an empty one has last < first.
-  pure subroutine clipped_ranges(g, cstart, c, a, xa, za, half, nrows, first, last)
+  !> slack, so nothing within the reach is missed): all rows, for the gathering loops.
+  !> nrows ranges are returned; an empty one has last < first. The symmetric sweep's
+  !> half of it (the particle's own row after it, then the rows above) is half_stencils',
+  !> trimmed the same way; tests/test_cells.py checks both against brute force.
+  pure subroutine clipped_ranges(g, cstart, c, xa, za, nrows, first, last)
     type(grid_t), intent(in) :: g
-    integer, intent(in) :: cstart(0:g%ncell + 1), c, a
+    integer, intent(in) :: cstart(0:g%ncell + 1), c
     real(dp), intent(in) :: xa, za
-    logical, intent(in) :: half
     integer, intent(out) :: nrows, first(STENCIL_ROWS), last(STENCIL_ROWS)
     integer :: ix, iz, j, base, lo, hi
     real(dp) :: zlo, dz, hw, slack, xrel, inv_reach
@@ -257,7 +256,7 @@ contains
     nrows = 0
     first = 1
     last = 0
-    do j = merge(0, -ROW_REACH, half), ROW_REACH
+    do j = -ROW_REACH, ROW_REACH
       ! distance from za to the z-interval of row iz+j
       zlo = g%zmin + (iz + j - ROW_REACH) * g%size_z
       dz = max(0.0_dp, zlo - za, za - (zlo + g%size_z))
@@ -268,19 +267,15 @@ contains
       ! int() truncates towards zero, which only differs from floor() left of the
       ! box, where the columns are ghosts (and lo is clamped to the block anyway)
       hi = min(ix + COL_REACH, COL_REACH + int(xrel + hw))
+      lo = max(ix - COL_REACH, COL_REACH + int(xrel - hw))
       nrows = nrows + 1
-      if (half .and. j == 0) then
-        first(nrows) = a + 1
-        last(nrows) = cstart(base + max(hi, ix) + 1) - 1
-      else
-        lo = max(ix - COL_REACH, COL_REACH + int(xrel - hw))
-        first(nrows) = cstart(base + lo)
-        last(nrows) = cstart(base + hi + 1) - 1
-      end if
+      first(nrows) = cstart(base + lo)
+      last(nrows) = cstart(base + hi + 1) - 1
     end do
   end subroutine clipped_ranges
 
-  !> The half stencil (clipped_ranges with half = .true.) of particles 1..n at the
+  !> The half stencil of particles 1..n (clipped_ranges' rows, in the particle's own row only
+  !> those after it, and no rows below) at the
   !> positions of the sort. The reach covers the support plus the skin, and no particle
   !> moves more than half the skin in a step, so these ranges serve both rate
   !> evaluations of the step: they are worked out once per step.
@@ -289,8 +284,8 @@ contains
     integer, intent(in) :: cstart(0:g%ncell + 1), n, cell(n)
     real(dp), intent(in) :: x(n), z(n)
     integer, intent(out) :: hrows(n), hfirst(HALF_ROWS, n), hlast(HALF_ROWS, n)
-    ! clipped_ranges(half = .true.) written out for the whole set: the call with its
-    ! scratch rows per particle cost more than the ranges themselves
+    ! a loop of its own rather than a call of clipped_ranges per particle: the call with its
+    ! scratch rows cost more than the ranges themselves
     integer :: a, j, nr, ix, iz, base, lo, hi
     real(dp) :: zlo, dz, hw, slack, xrel, inv_reach
     slack = 1.0e-9_dp * g%reach

@@ -51,7 +51,7 @@
       pra = poa * rhoa * rhoa; zra = rhoa * ca
       l11a = l11(a); l12a = l12(a); l22a = l22(a)
       sax = 0; saz = 0; svx = 0; svz = 0; sdrho = 0; smu = 0; sfx = 0; sfz = 0; sxx = 0; sxz = 0; sdel = 0; swx = 0; swz = 0
-      call clipped_ranges(g, cstf, cellf(a), a, xa, za, .false., nrows, first, last)
+      call clipped_ranges(g, cstf, cellf(a), xa, za, nrows, first, last)
       do row = 1, nrows
 #define PX xf
 #define PZ zf
