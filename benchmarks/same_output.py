@@ -2,11 +2,11 @@
 dataset-by-dataset comparison of two such sets (for refactoring: run it on a checkout of
 the old revision and of the new, then compare).
 
-    python -m benchmarks.same_output run OUT_DIR          # this checkout's build, one thread
+    python -m benchmarks.same_output run OUT_DIR [--threads 1]   # this checkout's build
     python -m benchmarks.same_output compare OLD_DIR NEW_DIR
 
-Each run is a fresh `sphflume run` process with OMP_NUM_THREADS=1 (two threads may add the
-per-thread sums in another order). Compared: every numeric dataset the two files share,
+Each run is a fresh `sphflume run` process with OMP_NUM_THREADS=1, or --threads N (the
+per-thread sums are added in thread order, so compare runs of the same thread count). Compared: every numeric dataset the two files share,
 outside /solver (wall times); equal means numpy.array_equal, NaNs equal. Exit 1 if any
 file differs."""
 from __future__ import annotations
@@ -40,9 +40,9 @@ RUNS = {
 }
 
 
-def run(out: Path) -> None:
+def run(out: Path, threads: int = 1) -> None:
     out.mkdir(parents=True, exist_ok=True)
-    env = dict(os.environ, OMP_NUM_THREADS="1")
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     for name, (case, sets) in RUNS.items():
         cmd = [sys.executable, "-m", "sphflume", "run", str(ROOT / case), "-o", str(out / f"{name}.h5"),
                "--no-progress", "--overwrite"]
@@ -92,12 +92,13 @@ def main() -> None:
     sub = ap.add_subparsers(dest="what", required=True)
     r = sub.add_parser("run", help="the short runs with this checkout's build")
     r.add_argument("out", type=Path)
+    r.add_argument("--threads", type=int, default=1, help="OpenMP threads per run (default 1)")
     c = sub.add_parser("compare", help="two directories of such runs, dataset by dataset")
     c.add_argument("old", type=Path)
     c.add_argument("new", type=Path)
     args = ap.parse_args()
     if args.what == "run":
-        run(args.out)
+        run(args.out, args.threads)
     else:
         sys.exit(compare(args.old, args.new))
 

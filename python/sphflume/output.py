@@ -230,10 +230,6 @@ def interruption_message(signum: int, t: float) -> str:
     return f"interrupted by {signal.Signals(signum).name} at t = {t:.6g} s"
 
 
-# ---------------------------------------------------------------- checkpoints
-# The same file as the standalone solver's (fortran/standalone.f90): arrays in the
-# stepper's own particle order, 2D arrays stored transposed (C order), so either
-# driver can resume the other's run.
 def open_for_writing(path: Path, mode: str) -> h5py.File:
     """The run file opened to write ("w": new, "r+": resume), or a CaseError that says why not:
     HDF5 locks a file while a process writes it, so a second run to the same -o fails here
@@ -247,6 +243,10 @@ def open_for_writing(path: Path, mode: str) -> h5py.File:
         raise CaseError(f"-o: {str(path)!r} cannot be opened for writing ({exc})") from None
 
 
+# ---------------------------------------------------------------- checkpoints
+# The same file as the standalone solver's (fortran/standalone.f90): arrays in the
+# stepper's own particle order, 2D arrays stored transposed (C order), so either
+# driver can resume the other's run.
 def record_counts(f: h5py.File) -> list[int]:
     first = lambda grp: next(iter(grp.values()))["time"].shape[0] if len(grp) else 0  # noqa: E731
     return [f["snapshots/time"].shape[0], f["series/step_time"].shape[0], f["series/time"].shape[0],
