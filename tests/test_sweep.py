@@ -3,7 +3,8 @@ break (a/20, 0.1 s: seconds per case): the summary against each case run on its 
 `sphflume run` (the same numerics and one OpenMP thread each, so the front position at
 the end must agree bit for bit), a case forced to fail (its dt limit above its dt)
 reported while the others complete, a sweep killed mid-way and rerun giving the same
-summary, and a bad --vary value refused before anything starts."""
+summary, Ctrl-C stopping the runs with checkpoints from which a rerun finishes bit for
+bit, and a bad --vary value refused before anything starts."""
 from __future__ import annotations
 
 import csv
@@ -99,6 +100,46 @@ def test_killed_sweep_rerun_gives_the_same_summary(swept, tmp_path):
     for ra, rb in zip(a, b):
         for key in ("index", "name", "status", "values", "front_x_end"):
             assert ra[key] == rb[key], (key, ra[key], rb[key])
+
+
+def test_ctrl_c_stops_the_runs_with_checkpoints_and_a_rerun_resumes_them(tmp_path):
+    # Ctrl-C in a terminal sends SIGINT to the whole process group: the driver and its Dask
+    # workers. The runs (3 s of dam break, several seconds of wall each) must stop at a
+    # record with a checkpoint, the sweep exit 130 with one line and no summary, and a rerun
+    # must finish each run as if it had never stopped: the front at the end equal bit for
+    # bit to the same case run alone (same numerics, one thread).
+    out = tmp_path / "ctrl_c"
+    base = ["--dx", "0.05", "--t-end", "3"]
+    cmd = [sys.executable, "-m", "sphflume", "sweep", CASE, *base, "--vary", "physics.alpha=0.3,0.5",
+           "-o", str(out), "--workers", "2", "--threads", "1"]
+    proc = subprocess.Popen(cmd, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True, restore_signals=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.time() + 300
+    while time.time() < deadline and proc.poll() is None and len(list(out.glob("dam_break_*.h5"))) < 2:
+        time.sleep(0.05)
+    time.sleep(1.0)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 128 + signal.SIGINT, err
+    assert "Traceback" not in err, err
+    assert err.strip().splitlines()[-1].startswith("stopped: sweep stopped by SIGINT"), err
+    assert not (out / "summary.csv").exists() and not (out / ".sweep_stop").exists()
+    runs = sorted(out.glob("dam_break_*.h5"))
+    assert len(runs) == 2
+    for run in runs:
+        with h5py.File(run) as f:
+            assert f.attrs["status"] == "interrupted", (run, f.attrs["status"])
+            assert 0.0 < float(f["series/time"][-1]) < 3.0
+        assert Path(f"{run}.checkpoint").exists()
+    res = subprocess.run(cmd, env=ENV, capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr
+    rows = read_summary(out)
+    assert [r["status"] for r in rows] == ["completed", "completed"]
+    alone = tmp_path / "alone.h5"
+    subprocess.run([sys.executable, "-m", "sphflume", "run", CASE, *base, "--no-progress", "-o", str(alone),
+                    "--set", "physics.alpha=0.5"], env=ENV, check=True, capture_output=True)
+    assert float(rows[1]["front_x_end"]) == front_x_end(alone)
 
 
 @pytest.mark.parametrize("vary,names", [

@@ -157,12 +157,15 @@ def _check_same_case(out: Path, case: Case) -> None:
 
 
 def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: bool = False,
-             checkpoint_every: float = 60.0, keep_checkpoint: bool = False) -> RunResult:
+             checkpoint_every: float = 60.0, keep_checkpoint: bool = False,
+             stop_file: Path | None = None) -> RunResult:
     """Run a case into `out`. After a snapshot, once checkpoint_every wall seconds have
     passed (0 = every snapshot), the full state goes to OUT.checkpoint; resume=True
     continues from it (written by this driver or by sphflume-solve), cutting every
     record back to the checkpoint, so the result equals an uninterrupted run. A run that
-    completes removes its checkpoint unless keep_checkpoint."""
+    completes removes its checkpoint unless keep_checkpoint. If stop_file exists at a
+    record boundary, the run stops there as on SIGINT (a sweep's runs sit in worker
+    threads, where no signal handler can be installed)."""
     sim = Simulation(build_scene(case))
     out = Path(out)
     snap_dt, sample_dt, gauge_dt = case.output.snapshot_every, case.output.sample_every, case.output.gauge_every
@@ -197,6 +200,9 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: 
     try:
         stop.install()
         while sim.t < t_end:
+            if stop.signum is None and stop_file is not None and stop_file.exists():
+                text = stop_file.read_text().strip()   # the signal the sweep got, by number
+                stop.signum = int(text) if text.isdigit() else int(signal.SIGINT)
             if stop.signum is not None:
                 # at a record boundary: everything for the last target is written, so the
                 # checkpoint (taken before the extra snapshot) resumes bit for bit

@@ -9,14 +9,19 @@ Cases with bodies get companion runs without the bodies (one per distinct set of
 non-body values, shared across body variants), so that each response is normalised by
 the wave that reaches the body. A rerun skips completed runs and resumes interrupted
 ones from their checkpoints; a case that fails numerically is reported in the summary
-with its message and the others go on."""
+with its message and the others go on. Ctrl-C (SIGINT) or SIGTERM stops the running
+cases at their next record, each with a checkpoint, and starts no more; a second one
+stops at once (the cases then resume from their last periodic checkpoint)."""
 from __future__ import annotations
 
 import csv
 import itertools
 import json
+import logging
 import math
 import os
+import signal
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,8 +30,9 @@ import h5py
 import numpy as np
 
 from .case import load_case, parse_override
-from .errors import CaseError
+from .errors import CaseError, RunInterrupted
 
+STOP_FILE_NAME = ".sweep_stop"   # created in the sweep's directory on SIGINT; the runs poll it
 SUMMARY_FIELDS = ("index", "name", "status", "message", "values", "wave_period", "wave_height", "kh",
                   "body_width_over_L", "heave_height", "rao_target", "incident_height", "rao_incident",
                   "phase_lag_deg", "transmission", "reflection", "peak_water_speed", "front_x_end", "wall_seconds",
@@ -109,8 +115,11 @@ def build_sweep(case_file: str | Path, varies: list[str], base: list[str], outdi
 
 
 # ---------------------------------------------------------------- one run (on a worker)
-def run_one(case_file: str, overrides: list[str], out: str, companion: bool = False) -> dict:
-    """Run (or skip, or resume) one case; never raises for a numerical failure."""
+def run_one(case_file: str, overrides: list[str], out: str, companion: bool = False,
+            stop_file: str | None = None) -> dict:
+    """Run (or skip, or resume) one case; never raises for a numerical failure. Once
+    stop_file exists, a running case stops at its next record with a checkpoint and one
+    not yet started does not start."""
     from .errors import SimulationError
     from .run import run_case
     from .output import checkpoint_path
@@ -127,14 +136,22 @@ def run_one(case_file: str, overrides: list[str], out: str, companion: bool = Fa
                             skipped=True)
         except CaseError:
             pass   # damaged or foreign: run it again
+    stop = Path(stop_file) if stop_file else None
+    if stop is not None and stop.exists():
+        return dict(status="not started", message="the sweep was stopped", wall_seconds=float("nan"),
+                    skipped=False)
     resume = out_path.exists() and checkpoint_path(out_path).exists()
     if out_path.exists() and not resume:
         out_path.unlink()
     try:
-        res = run_case(case, out_path, progress=False, resume=resume, checkpoint_every=60.0)
+        res = run_case(case, out_path, progress=False, resume=resume, checkpoint_every=60.0, stop_file=stop)
         return dict(status="completed", message="", wall_seconds=res.wall_seconds, skipped=False)
     except SimulationError as exc:
         return dict(status="failed", message=str(exc), wall_seconds=float("nan"), skipped=False)
+    except RunInterrupted as exc:
+        # the sweep's own message says how to go on
+        return dict(status="interrupted", message=str(exc).removesuffix("; continue it with --resume"),
+                    wall_seconds=float("nan"), skipped=False)
 
 
 def summarise(sc: SweepCase, status: dict) -> dict:
@@ -196,11 +213,75 @@ def write_summary(rows: list[dict], outdir: Path) -> tuple[Path, Path]:
 
 
 # ---------------------------------------------------------------- the sweep
+class _SweepStop:
+    """The sweep's SIGINT/SIGTERM handler. The runs sit in worker threads of other
+    processes, where no handler can reach them, so the first signal creates a file that
+    each run polls at every record; the second stops at once."""
+
+    def __init__(self, path: Path, echo) -> None:
+        self.path, self.echo = path, echo
+        self.signum: int | None = None
+        self.hard = False
+        self._previous: dict[int, object] = {}
+
+    def __call__(self, signum: int, frame) -> None:
+        if self.signum is not None:
+            self.hard = True   # read by the driver's loop: raising here would land inside Dask's machinery
+            return
+        self.signum = signum
+        self.path.write_text(str(int(signum)))   # the runs record this signal
+        self.echo(f"{signal.Signals(signum).name}: the running cases stop at their next record with a checkpoint "
+                  "and no more start (once more to stop at once)")
+
+    def install(self) -> None:
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self)
+
+    def restore(self) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+        self._previous.clear()
+
+
+def _local_cluster(workers: int):
+    """A LocalCluster whose worker processes ignore SIGINT: Ctrl-C in a terminal reaches
+    the whole process group, and a worker killed by it would take its run's last records
+    with it; the driver's handler stops the runs instead."""
+    from dask.distributed import LocalCluster
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+    try:
+        # ":0": the scheduler's HTTP server on any free port, so a second sweep does not warn
+        # silence_logs: the workers' warnings about the tasks a stop at once cancels are not news
+        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
+                            silence_logs=logging.ERROR)
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
+
+
+def _as_finished(futures, stop: _SweepStop, poll: float = 0.2):
+    """The futures as they finish, until all have or a second signal asks to stop at once
+    (a polling loop, so that the signal handler never has to raise inside Dask's waits)."""
+    pending = list(futures)
+    while pending and not stop.hard:
+        finished = [f for f in pending if f.done()]
+        if not finished:
+            time.sleep(poll)
+            continue
+        for fut in finished:
+            pending.remove(fut)
+            yield fut
+
+
 def run_sweep(sweep: Sweep, workers: int | None = None, threads: int | None = None,
               scheduler: str | None = None, echo=print) -> list[dict]:
     """Run every companion and case on Dask; returns the summary rows (also written)."""
-    from dask.distributed import Client, LocalCluster, as_completed
+    from dask.distributed import Client
     sweep.outdir.mkdir(parents=True, exist_ok=True)
+    stop = _SweepStop(sweep.outdir / STOP_FILE_NAME, echo)
+    stop.path.unlink(missing_ok=True)   # left by a sweep stopped at once
     cores = os.cpu_count() or 1
     if scheduler is None:
         if workers is None and threads is None:
@@ -209,30 +290,38 @@ def run_sweep(sweep: Sweep, workers: int | None = None, threads: int | None = No
         threads = threads or max(1, cores // workers)
         # OpenMP reads OMP_NUM_THREADS when a worker process loads the core
         os.environ["OMP_NUM_THREADS"] = str(threads)
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(cluster)
-    else:
-        cluster, client = None, Client(scheduler)
-    echo(f"sweep: {len(sweep.cases)} cases + {len(sweep.companions)} companion runs -> {sweep.outdir} "
-         f"({'scheduler ' + scheduler if scheduler else f'{workers} workers x {threads} threads'})")
+    total = len(sweep.companions) + len(sweep.cases)
+    counts: dict[str, int] = {}
+    cluster = client = None
+    stop.install()
     try:
+        if scheduler is None:
+            cluster = _local_cluster(workers)
+            client = Client(cluster)
+        else:
+            client = Client(scheduler)
+        echo(f"sweep: {len(sweep.cases)} cases + {len(sweep.companions)} companion runs -> {sweep.outdir} "
+             f"({'scheduler ' + scheduler if scheduler else f'{workers} workers x {threads} threads'})")
+        stop_file = str(stop.path)
         futures = {}
         for key, (ov, path) in sweep.companions.items():
-            futures[client.submit(run_one, str(sweep.case_file), ov, str(path), True, pure=False)] = ("companion", key)
+            futures[client.submit(run_one, str(sweep.case_file), ov, str(path), True, stop_file,
+                                  pure=False)] = ("companion", key)
         for sc in sweep.cases:
-            futures[client.submit(run_one, str(sweep.case_file), sc.overrides, str(sc.run_file), pure=False)] = ("case", sc)
+            futures[client.submit(run_one, str(sweep.case_file), sc.overrides, str(sc.run_file), False, stop_file,
+                                  pure=False)] = ("case", sc)
         status: dict[int, dict] = {}
         done = failed = reused = 0
         t0 = time.perf_counter()
-        total = len(futures)
-        for fut in as_completed(list(futures)):
+        for fut in _as_finished(futures, stop):
             kind, what = futures[fut]
             try:
                 st = fut.result()
             except Exception as exc:   # a worker lost, or an error outside the numerics
                 st = dict(status="failed", message=f"{type(exc).__name__}: {exc}", wall_seconds=float("nan"))
             done += 1
-            failed += st["status"] != "completed"
+            counts[st["status"]] = counts.get(st["status"], 0) + 1
+            failed += st["status"] == "failed"
             reused += bool(st.get("skipped"))
             if kind == "case":
                 status[what.index] = st
@@ -240,13 +329,29 @@ def run_sweep(sweep: Sweep, workers: int | None = None, threads: int | None = No
             # runs reused from an earlier sitting take no time: estimate from the ones run
             ran = done - reused
             eta_text = f"ETA {elapsed / ran * (total - done):.0f} s" if ran else "ETA -"
+            if stop.signum is not None:
+                eta_text = "stopping"
             label = what.name if kind == "case" else f"companion {Path(sweep.companions[what][1]).name}"
+            if st["status"] == "not started":
+                continue
             echo(f"  [{done}/{total}] {label}: {st['status']}{' (reused)' if st.get('skipped') else ''}"
                  f"{': ' + st['message'] if st['message'] else ''}; {failed} failed, {eta_text}")
     finally:
-        client.close()
+        stop.restore()
+        if client is not None:
+            client.close()
         if cluster is not None:
             cluster.close()
+        stop.path.unlink(missing_ok=True)
+    if stop.signum is not None:
+        name = signal.Signals(stop.signum).name
+        if stop.hard:
+            raise RunInterrupted(f"sweep stopped at once by a second {name}; the cases that were running resume "
+                                 "from their last checkpoint (taken every 60 s) when the same command is run again",
+                                 stop.signum)
+        told = ", ".join(f"{n} {what}" for what, n in sorted(counts.items()))
+        raise RunInterrupted(f"sweep stopped by {name} ({told} of {total} runs), no summary written; run the same "
+                             "command again to resume", stop.signum)
     rows = [summarise(sc, status[sc.index]) for sc in sweep.cases]
     csv_path, h5_path = write_summary(rows, sweep.outdir)
     from .plots import plot_response_curves
