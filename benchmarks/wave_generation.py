@@ -17,8 +17,9 @@
         (Welch, 16 Tp segments) against the target,
         Hm0 and Tp; writes benchmarks/out/wave_generation/irregular_spectra.png.
 
-Runs use the flume case's numerics (Wendland, h = 1.7 dx, DBC, alpha = 0.01) with Verlet
-time stepping (issue 13's cheaper scheme: the wave at the body within 0.5% of symplectic).
+Runs use the flume cases' numerics (cases/piston_flume.toml, cases/jonswap_flume.toml: Wendland
+at the default h = 1.98 dx, DBC, laminar viscosity with delta-SPH 0.1) with Verlet time stepping
+(issue 13's cheaper scheme: the wave at the body within 0.5% of symplectic).
 --report analyses existing runs only."""
 from __future__ import annotations
 
