@@ -18,7 +18,9 @@ after --standalone runs through the compiled solver instead (`sphflume prepare`,
 Fortran, no Python in the step loop, and checkpoints every 60 wall seconds. --write
 also writes the table of every completed run to benchmarks/tables/breakwater_rao.csv
 (with each run's source commit) and plots the RAO against dx beside it
-(breakwater_rao_vs_dx.png)."""
+(breakwater_rao_vs_dx.png), with the run time against error: each run's RAO (against the
+split) relative to the finest run's, against its wall time (a reference, not a converged
+value)."""
 from __future__ import annotations
 
 import argparse
@@ -261,7 +263,7 @@ def write_table(dxs: list[float], schemes: list[str]) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, (ax, ax_t) = plt.subplots(1, 2, figsize=(11, 4))
     for scheme in schemes:
         sel = [r for r in rows if r["scheme"] == scheme]
         for key, label, mark in (("rao_companion", "against the companion's wave", "o-"),
@@ -281,9 +283,28 @@ def write_table(dxs: list[float], schemes: list[str]) -> None:
     ax.invert_xaxis()
     ax.set_xlabel("dx [m]")
     ax.set_ylabel("heave RAO")
-    ax.set_title(f"Floating breakwater: heave RAO against resolution (runs at {newest})", fontsize=10)
+    ax.set_title(f"Heave RAO against resolution (runs at {newest})", fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
+    # run time against error: each run's RAO (split: every row has it) against the finest
+    # run's, which is a reference, not a converged value (the RAO still moves at 0.005)
+    finest = min((r for r in rows if r["rao_split"] != ""), key=lambda r: float(r["dx"]))
+    ref = float(finest["rao_split"])
+    for scheme in schemes:
+        pts = [(float(r["wall_s"]), abs(float(r["rao_split"]) - ref) / ref, float(r["dx"])) for r in rows
+               if r["scheme"] == scheme and r["rao_split"] != "" and r is not finest]
+        if pts:
+            ax_t.plot([p[0] for p in pts], [p[1] for p in pts], "s-", label=scheme)
+            for wall, err, dx in pts:
+                ax_t.annotate(f"dx {dx:g}", (wall, err), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    ax_t.set_xscale("log")
+    ax_t.set_yscale("log")
+    ax_t.set_xlabel("wall time of the body run [s] (9 s simulated)")
+    ax_t.set_ylabel("|RAO - RAO_finest| / RAO_finest")
+    ax_t.set_title(f"Run time against error (RAO against the split; reference: dx {float(finest['dx']):g} "
+                   f"{finest['scheme']})", fontsize=9)
+    ax_t.grid(True, which="both", alpha=0.3)
+    ax_t.legend(fontsize=8)
     fig.tight_layout()
     png = TABLE.with_name("breakwater_rao_vs_dx.png")
     fig.savefig(png, dpi=120)
