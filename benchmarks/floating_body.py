@@ -1,9 +1,11 @@
 """Floating-body benchmarks.
 
-    python -m benchmarks.floating_body decay [--dx 0.01] [--lift 0.02]
+    python -m benchmarks.floating_body decay [--dx 0.01] [--lift 0.02] [--section box|breakwater]
         free heave decay: a box (density 500) released `lift` above its
         equilibrium in still water; the measured natural period and the decay
-        of the peaks, against a strip-theory estimate.
+        of the peaks, against a strip-theory estimate (--section breakwater: the
+        breakwater's own section, whose damping ratio against dx says whether the
+        heave RAO's rise with resolution is the damping's fall).
     python -m benchmarks.floating_body roll [--dx 0.01] [--inertia 0.06 0.15] [--tilt 10] [--start spin|tilt]
         free roll decay: the breakwater's section, ballasted (centre of mass 2 cm below
         its centre), pitch only, started upright with an angular velocity (or released
@@ -51,6 +53,18 @@ def damped_oscillator_fit(t: np.ndarray, s: np.ndarray, t_max: float,
             r = float(np.sum((M @ coef - sf) ** 2))
             if r < best[0]:
                 best = (r, w, sigma)
+    # a second, finer grid around the best point: the first one's step in the damping
+    # ratio (0.015) is as large as the changes between resolutions it is used to compare
+    _, w0, s0 = best
+    dw, ds = (2 * math.pi / periods[0] - 2 * math.pi / periods[1]) / 399, 3 * w0 / 199
+    for w in np.linspace(w0 - dw, w0 + dw, 41):
+        for sigma in np.linspace(max(0.0, s0 - ds), s0 + ds, 41):
+            e = np.exp(-sigma * tf)
+            M = np.column_stack([e * np.cos(w * tf), e * np.sin(w * tf), np.ones(tf.size)])
+            coef, *_ = np.linalg.lstsq(M, sf, rcond=None)
+            r = float(np.sum((M @ coef - sf) ** 2))
+            if r < best[0]:
+                best = (r, w, sigma)
     _, w_d, sigma = best
     return 2 * math.pi / w_d, sigma / math.hypot(w_d, sigma), 2 * math.pi / math.hypot(w_d, sigma)
 
@@ -65,14 +79,32 @@ def _run_once(case, out: Path, reuse: bool):
     return run_case(case, out, progress=False)
 
 
-def decay(dx: float, lift: float, t_end: float, reuse: bool = False) -> list[str]:
+ROLL_BOX = dict(width=0.24, height=0.12, density=500.0)   # the paper's breakwater section
+
+
+# the heave-decay boxes: the default one (session 2), and the breakwater's section
+# (cases/floating_breakwater.toml: 0.24 x 0.12 m, density 500, 6 cm draft, its numerics) in 0.5 m of
+# water (kh = 3.3 at its natural period: deep water, as in the 1.17 m flume)
+DECAY_BOXES = {
+    "box": dict(tank=4.0, depth=0.4, overrides=["body[0].draft=0.05"], draft=0.05, tag=""),
+    "breakwater": dict(tank=2.0, depth=0.5, draft=0.06, tag="_breakwater", overrides=[
+        f"body[0].width={ROLL_BOX['width']}", f"body[0].height={ROLL_BOX['height']}",
+        f"body[0].density={ROLL_BOX['density']}", "body[0].draft=0.06",
+        # and the breakwater case's numerics (laminar viscosity, delta-SPH, no XSPH), not
+        # the floating box's alpha = 0.1, whose damping would hide the one that matters
+        'physics.viscosity="laminar"', "physics.nu=1e-6", "physics.xsph=0.0", "physics.density_diffusion=0.1"]),
+}
+
+
+def decay(dx: float, lift: float, t_end: float, reuse: bool = False, section: str = "box") -> list[str]:
     from sphflume.case import load_case
 
+    box = DECAY_BOXES[section]
     case = load_case(ROOT / "cases" / "floating_box.toml", [
-        f"resolution.dx={dx}", "tank.length=4.0", "water[0].width=4.0", "water[0].height=0.4",
-        "body[0].x=2.0", "body[0].draft=0.05", f"body[0].lift={lift}", f"time.t_end={t_end}",
-        "output.progress=false", "output.snapshot_every=0.5"])
-    out = OUT / f"heave_decay_dx{dx:g}.h5"
+        f"resolution.dx={dx}", f"tank.length={box['tank']}", f"water[0].width={box['tank']}",
+        f"water[0].height={box['depth']}", f"body[0].x={box['tank'] / 2}", *box["overrides"],
+        f"body[0].lift={lift}", f"time.t_end={t_end}", "output.progress=false", "output.snapshot_every=0.5"])
+    out = OUT / f"heave_decay{box['tag']}_dx{dx:g}.h5"
     _run_once(case, out, reuse)
     with h5py.File(out) as f:
         g = f["bodies/box"]
@@ -80,7 +112,8 @@ def decay(dx: float, lift: float, t_end: float, reuse: bool = False) -> list[str
         n_fluid, steps = int((f["particles/kind"][:] == 0).sum()), f["series/dt"].shape[0]
         wall = float(f.attrs.get("wall_seconds", float("nan")))
     b = case.bodies[0]
-    z_eq = case.still_water_level - 0.05 + 0.5 * b.height
+    d = box["draft"]
+    z_eq = case.still_water_level - d + 0.5 * b.height
     s = z - z_eq
     # damped-oscillator fit over the first second (before the radiated waves come back
     # from the end walls)
@@ -88,23 +121,22 @@ def decay(dx: float, lift: float, t_end: float, reuse: bool = False) -> list[str
     ext = [0] + [i for i in range(1, len(s) - 1) if (s[i] - s[i - 1]) * (s[i + 1] - s[i]) < 0 and t[i] <= 1.1]
     # strip-theory estimate: m + a33 with the low-frequency added mass of a floating
     # rectangle ~ rho pi B^2 / 8 (half the flat-plate value), restoring rho g B
-    rho, g, B, d = case.physics.rho0, case.physics.gravity, b.width, 0.05
+    rho, g, B = case.physics.rho0, case.physics.gravity, b.width
     m = rho * B * d
     a33 = rho * math.pi * B * B / 8
     t_est = 2 * math.pi * math.sqrt((m + a33) / (rho * g * B))
-    rows = [f"box {B:g} m x {b.height:g} m, density 500, draft 0.05 m, released {lift * 100:g} cm above "
-            f"equilibrium in 0.4 m of water (4 m tank), dx = {dx:g} m: {n_fluid} fluid particles, "
+    rows = [f"box {B:g} m x {b.height:g} m, density 500, draft {d:g} m, released {lift * 100:g} cm above "
+            f"equilibrium in {box['depth']:g} m of water ({box['tank']:g} m tank), dx = {dx:g} m: {n_fluid} fluid particles, "
             f"{steps} steps, {wall:.0f} s wall",
             "| extremum | t [s] | displacement from Archimedes equilibrium [mm] |", "|---|---|---|"]
     rows += [f"| {k} | {t[i]:.3f} | {s[i] * 1000:+.2f} |" for k, i in enumerate(ext)]
-    rows.append(f"damped-oscillator fit (t <= 1.1 s): damped period {T_d:.3f} s, damping ratio {zeta:.2f}, "
+    rows.append(f"damped-oscillator fit (t <= 1.1 s): damped period {T_d:.3f} s, damping ratio {zeta:.3f}, "
                 f"undamped natural period {T_n:.3f} s; strip-theory estimate {t_est:.3f} s. "
                 f"Largest |displacement| over the last second: {np.max(np.abs(s[t > t[-1] - 1.0])) * 1000:.2f} mm "
                 f"(the tank's sloshing; start {lift * 1000:.0f} mm)")
     return rows
 
 
-ROLL_BOX = dict(width=0.24, height=0.12, density=500.0)   # the paper's breakwater section
 ROLL_COM_Z = -0.02                                         # ballast: centre of mass 2 cm below the centre
 
 
@@ -234,6 +266,9 @@ def main() -> None:
     d.add_argument("--lift", type=float, default=0.02)
     d.add_argument("--t-end", type=float, default=4.0)
     d.add_argument("--reuse", action="store_true", help="analyse an existing run of the same dx")
+    d.add_argument("--section", choices=tuple(DECAY_BOXES), default="box",
+                   help="box: 0.2 x 0.1 m in 0.4 m of water; breakwater: the breakwater's 0.24 x 0.12 m section "
+                        "(6 cm draft) in 0.5 m")
     r = sub.add_parser("roll", help="free roll decay of a ballasted box for given inertias")
     r.add_argument("--dx", type=float, default=0.01)
     r.add_argument("--inertia", type=float, nargs="+", default=[0.06, 0.15],
@@ -253,7 +288,7 @@ def main() -> None:
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if args.what == "decay":
-        rows = decay(args.dx, args.lift, args.t_end, args.reuse)
+        rows = decay(args.dx, args.lift, args.t_end, args.reuse, args.section)
     elif args.what == "roll":
         rows = roll(args.dx, args.inertia, args.tilt, args.t_end, args.reuse, args.start)
     elif args.what == "heel":
