@@ -25,6 +25,7 @@ for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import time
 from pathlib import Path
 
@@ -62,7 +63,7 @@ def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, flo
         extra = ["wavemaker.absorbing_near_field=false"] if absorbing and not near_field else []
         case = load_case(case_file, base + [f"wavemaker.absorbing={'true' if absorbing else 'false'}",
                                              "output.progress=false", *extra])
-        case.gauges[:] = [Gauge(name=n, x=x) for n, x in extra_gauges]
+        case = dataclasses.replace(case, gauges=tuple(Gauge(name=n, x=x) for n, x in extra_gauges))
         kind = ("on" if near_field else "on_no_near_field") if absorbing else "off"
         out = OUT / f"absorbing_{tag}_{kind}_dx{case.resolution.dx:g}.h5"
         out.parent.mkdir(parents=True, exist_ok=True)

@@ -12,6 +12,7 @@ third-order amplitude dispersion in the transfer function)."""
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import time
 from pathlib import Path
 
@@ -50,7 +51,7 @@ def main() -> None:
     case = load_case(ROOT / "cases" / "test_flume.toml", [f"resolution.dx={args.dx}", "output.progress=false"]
                      + args.set)
     L, T, H, h = case.wavelength, case.wavemaker.period, case.wave_height, case.still_water_level
-    case.gauges[:] = [Gauge(name=f"q{i}", x=i * 0.25 * L) for i in (1, 2, 3, 4)]
+    case = dataclasses.replace(case, gauges=tuple(Gauge(name=f"q{i}", x=i * 0.25 * L) for i in (1, 2, 3, 4)))
     out = OUT / f"wave_height_decay_{args.tag}_dx{args.dx:g}.h5"
     out.parent.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()

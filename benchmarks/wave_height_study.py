@@ -47,6 +47,7 @@ figures can be redrawn from the repository alone."""
 from __future__ import annotations
 
 import csv
+import dataclasses
 import datetime
 import json
 import os
@@ -103,7 +104,7 @@ def flume_case(candidate: str, paddle: str, h_over_dx: float):
         overrides.append(f"physics.alpha={0.01 * dx / (H / 4):.6g}" if o == "ALPHA_SCALED" else o)
     t_end = steady_from(paddle, max(DISTANCES) * L) + N_STEADY * T
     case = load_case(ROOT / "cases" / "test_flume.toml", overrides + [f"time.t_end={t_end:.3f}"])
-    case.gauges[:] = [Gauge(name=f"L{n}", x=n * L) for n in DISTANCES]
+    case = dataclasses.replace(case, gauges=tuple(Gauge(name=f"L{n}", x=n * L) for n in DISTANCES))
     return case
 
 
