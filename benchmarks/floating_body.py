@@ -38,11 +38,11 @@ OUT = ROOT / "benchmarks" / "out"
 
 
 def damped_oscillator_fit(t: np.ndarray, s: np.ndarray, t_max: float,
-                          periods: tuple[float, float] = (0.3, 2.0)) -> tuple[float, float, float]:
+                          periods: tuple[float, float] = (0.3, 2.0), t_min: float = -np.inf) -> tuple[float, float, float]:
     """(damped period, damping ratio, undamped natural period) of
-    s = exp(-sigma t) (a cos wt + b sin wt) + c fitted by least squares over t <= t_max
+    s = exp(-sigma t) (a cos wt + b sin wt) + c fitted by least squares over t_min <= t <= t_max
     (grid over w and sigma, linear in a, b, c)."""
-    fit = t <= t_max
+    fit = (t <= t_max) & (t >= t_min)
     tf, sf = t[fit] - t[fit][0], s[fit]
     best = (np.inf, 0.0, 0.0)
     for w in np.linspace(2 * math.pi / periods[1], 2 * math.pi / periods[0], 400):
@@ -84,10 +84,13 @@ ROLL_BOX = dict(width=0.24, height=0.12, density=500.0)   # the paper's breakwat
 
 # the heave-decay boxes: the default one (session 2), and the breakwater's section
 # (cases/floating_breakwater.toml: 0.24 x 0.12 m, density 500, 6 cm draft, its numerics) in 0.5 m of
-# water (kh = 3.3 at its natural period: deep water, as in the 1.17 m flume)
+# water (kh = 3.3 at its natural period: deep water, as in the 1.17 m flume; 6 m tank)
 DECAY_BOXES = {
-    "box": dict(tank=4.0, depth=0.4, overrides=["body[0].draft=0.05"], draft=0.05, tag=""),
-    "breakwater": dict(tank=2.0, depth=0.5, draft=0.06, tag="_breakwater", overrides=[
+    "box": dict(tank=4.0, depth=0.4, overrides=["body[0].draft=0.05"], draft=0.05, tag="", fit_from_trough=False),
+    # 6 m: the release's long waves (sqrt(g h) = 2.2 m/s) are back from the end walls at
+    # 2.6 s; the fit starts at the first trough, after the lattice's gap under the lifted
+    # box has closed (the first half period changes with dx: a gap of up to one dx)
+    "breakwater": dict(tank=6.0, depth=0.5, draft=0.06, tag="_breakwater", fit_from_trough=True, overrides=[
         f"body[0].width={ROLL_BOX['width']}", f"body[0].height={ROLL_BOX['height']}",
         f"body[0].density={ROLL_BOX['density']}", "body[0].draft=0.06",
         # and the breakwater case's numerics (laminar viscosity, delta-SPH, no XSPH), not
@@ -96,15 +99,18 @@ DECAY_BOXES = {
 }
 
 
-def decay(dx: float, lift: float, t_end: float, reuse: bool = False, section: str = "box") -> list[str]:
+def decay(dx: float, lift: float, t_end: float, reuse: bool = False, section: str = "box",
+          settings: tuple[str, ...] = ()) -> list[str]:
     from sphflume.case import load_case
 
     box = DECAY_BOXES[section]
     case = load_case(ROOT / "cases" / "floating_box.toml", [
         f"resolution.dx={dx}", f"tank.length={box['tank']}", f"water[0].width={box['tank']}",
         f"water[0].height={box['depth']}", f"body[0].x={box['tank'] / 2}", *box["overrides"],
-        f"body[0].lift={lift}", f"time.t_end={t_end}", "output.progress=false", "output.snapshot_every=0.5"])
-    out = OUT / f"heave_decay{box['tag']}_dx{dx:g}.h5"
+        f"body[0].lift={lift}", f"time.t_end={t_end}", "output.progress=false", "output.snapshot_every=0.5",
+        *settings])
+    tag = "".join("_" + "".join(c if c.isalnum() or c in ".-" else "_" for c in kv) for kv in settings)
+    out = OUT / f"heave_decay{box['tag']}_dx{dx:g}{tag}.h5"
     _run_once(case, out, reuse)
     with h5py.File(out) as f:
         g = f["bodies/box"]
@@ -115,10 +121,15 @@ def decay(dx: float, lift: float, t_end: float, reuse: bool = False, section: st
     d = box["draft"]
     z_eq = case.still_water_level - d + 0.5 * b.height
     s = z - z_eq
-    # damped-oscillator fit over the first second (before the radiated waves come back
-    # from the end walls)
-    T_d, zeta, T_n = damped_oscillator_fit(t, s, 1.1)
-    ext = [0] + [i for i in range(1, len(s) - 1) if (s[i] - s[i - 1]) * (s[i + 1] - s[i]) < 0 and t[i] <= 1.1]
+    # damped-oscillator fit until the radiated waves come back from the end walls (the
+    # default box: its first 1.1 s, as since session 2; the breakwater section: until the
+    # release's long waves are back, 0.9 of their return time at sqrt(g h))
+    fit_end = 1.1
+    if box["fit_from_trough"]:
+        fit_end = 0.9 * (box["tank"] - b.width) / math.sqrt(case.physics.gravity * box["depth"])
+    ext = [0] + [i for i in range(1, len(s) - 1) if (s[i] - s[i - 1]) * (s[i + 1] - s[i]) < 0 and t[i] <= fit_end]
+    fit_start = t[ext[1]] if box["fit_from_trough"] and len(ext) > 1 else -np.inf
+    T_d, zeta, T_n = damped_oscillator_fit(t, s, fit_end, t_min=fit_start)
     # strip-theory estimate: m + a33 with the low-frequency added mass of a floating
     # rectangle ~ rho pi B^2 / 8 (half the flat-plate value), restoring rho g B
     rho, g, B = case.physics.rho0, case.physics.gravity, b.width
@@ -130,7 +141,8 @@ def decay(dx: float, lift: float, t_end: float, reuse: bool = False, section: st
             f"{steps} steps, {wall:.0f} s wall",
             "| extremum | t [s] | displacement from Archimedes equilibrium [mm] |", "|---|---|---|"]
     rows += [f"| {k} | {t[i]:.3f} | {s[i] * 1000:+.2f} |" for k, i in enumerate(ext)]
-    rows.append(f"damped-oscillator fit (t <= 1.1 s): damped period {T_d:.3f} s, damping ratio {zeta:.3f}, "
+    window = f"{fit_start:.3f} <= t <= {fit_end:.2f} s" if np.isfinite(fit_start) else f"t <= {fit_end:.2f} s"
+    rows.append(f"damped-oscillator fit ({window}): damped period {T_d:.3f} s, damping ratio {zeta:.3f}, "
                 f"undamped natural period {T_n:.3f} s; strip-theory estimate {t_est:.3f} s. "
                 f"Largest |displacement| over the last second: {np.max(np.abs(s[t > t[-1] - 1.0])) * 1000:.2f} mm "
                 f"(the tank's sloshing; start {lift * 1000:.0f} mm)")
@@ -268,7 +280,10 @@ def main() -> None:
     d.add_argument("--reuse", action="store_true", help="analyse an existing run of the same dx")
     d.add_argument("--section", choices=tuple(DECAY_BOXES), default="box",
                    help="box: 0.2 x 0.1 m in 0.4 m of water; breakwater: the breakwater's 0.24 x 0.12 m section "
-                        "(6 cm draft) in 0.5 m")
+                        "(6 cm draft) in 0.5 m of a 6 m tank")
+    d.add_argument("--set", dest="settings", action="append", default=[], metavar="FIELD=VALUE",
+                   help="a case override on top (repeatable), e.g. physics.density_diffusion=0.05: what the damping "
+                        "depends on")
     r = sub.add_parser("roll", help="free roll decay of a ballasted box for given inertias")
     r.add_argument("--dx", type=float, default=0.01)
     r.add_argument("--inertia", type=float, nargs="+", default=[0.06, 0.15],
@@ -288,7 +303,7 @@ def main() -> None:
     args = ap.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
     if args.what == "decay":
-        rows = decay(args.dx, args.lift, args.t_end, args.reuse, args.section)
+        rows = decay(args.dx, args.lift, args.t_end, args.reuse, args.section, tuple(args.settings))
     elif args.what == "roll":
         rows = roll(args.dx, args.inertia, args.tilt, args.t_end, args.reuse, args.start)
     elif args.what == "heel":

@@ -97,3 +97,44 @@ def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
     ref = float(np.mean(before))
     lo, hi = min(after) / ref, max(after) / ref
     assert 0.9 <= lo and hi <= 1.1, f"incident height after / before the wall's wave: {lo:.3f}-{hi:.3f} (bound 0.9-1.1)"
+
+
+BOX_PERIOD = 0.87   # s, the breakwater case's wave (cases/floating_breakwater.toml)
+BOX_PERIODS = 20    # the issue's reflection time: 20 periods after the 2-period ramp
+BOX_SETTLED = 5.1   # s: the first window whose wave at 1 L has the paddle's full height
+                    # (front at c_g = 0.68 m/s plus the ramp), as in benchmarks/RESULTS.md
+
+
+# a long validation run (~10 min on one core at dx = 0.02): python -m benchmarks.validation
+@pytest.mark.validation
+@pytest.mark.xfail(strict=True, reason="issue 11, not met: with a fixed box 2 m from the absorbing flap the "
+                   "incident wave at 1 L swings over 0.81-1.02 H at dx = 0.02 (this test at fb53b8f, RESULTS session 29; "
+                   "0.89-1.05 H at dx = 0.01, session 16) against 0.95-1.05; the wall test's first-order absorber "
+                   "leaves 4-8% of a returning wave at every dx")
+def test_absorbing_flap_holds_the_wave_against_a_fixed_box(tmp_path):
+    """Issue 11's check: the breakwater flume (dx = 0.02, the quick-start numerics) with
+    the box held (dof = "none"), reflecting for 20 periods. The incident height at one
+    wavelength (two-gauge split, 1.18 and 1.43 m, two-period windows every period)
+    must stay within 5% of the target from the first settled window to the end: 5% is
+    the issue's bound; at dx = 0.02 the wave also loses ~1% on its way to 1 L
+    (cases/floating_breakwater.toml), well inside it."""
+    t_end = (2 + BOX_PERIODS) * BOX_PERIOD
+    case = load_case(ROOT / "cases" / "floating_breakwater.toml", [
+        "output.progress=false", 'body[0].dof="none"', f"time.t_end={t_end}", "wavemaker.absorbing=true",
+        "output.snapshot_every=5"])
+    case = dataclasses.replace(case, gauges=(Gauge(name="g1", x=1.18), Gauge(name="g2", x=1.43)))
+    out = run_case(case, tmp_path / "box.h5", progress=False).path
+    T, h, H = case.wavemaker.period, case.still_water_level, case.wave_height
+    assert T == pytest.approx(BOX_PERIOD)
+    with h5py.File(out) as f:
+        t, e1, e2 = f["gauges/g1/time"][:], f["gauges/g1/eta"][:], f["gauges/g2/eta"][:]
+    k = waves.wavenumber(T, h)
+    heights = []
+    for lo in np.arange(BOX_SETTLED, t[-1] - 2 * T + 1e-9, T):
+        s = (t >= lo) & (t < lo + 2 * T)
+        a_i, _, _ = reflection_two_gauges(t[s], e1[s], e2[s], 0.25, k, T)
+        heights.append(2 * a_i / H)
+    assert len(heights) >= 15, heights
+    lo, hi = min(heights), max(heights)
+    assert 0.95 <= lo and hi <= 1.05, (f"incident height at 1 L over {len(heights)} windows: {lo:.3f}-{hi:.3f} H "
+                                       f"(bound 0.95-1.05): {' '.join(f'{x:.3f}' for x in heights)}")
