@@ -44,27 +44,25 @@ def damped_oscillator_fit(t: np.ndarray, s: np.ndarray, t_max: float,
     (grid over w and sigma, linear in a, b, c)."""
     fit = (t <= t_max) & (t >= t_min)
     tf, sf = t[fit] - t[fit][0], s[fit]
-    best = (np.inf, 0.0, 0.0)
-    for w in np.linspace(2 * math.pi / periods[1], 2 * math.pi / periods[0], 400):
-        for sigma in np.linspace(0.0, 3 * w, 200):
-            e = np.exp(-sigma * tf)
-            M = np.column_stack([e * np.cos(w * tf), e * np.sin(w * tf), np.ones(tf.size)])
-            coef, *_ = np.linalg.lstsq(M, sf, rcond=None)
-            r = float(np.sum((M @ coef - sf) ** 2))
-            if r < best[0]:
-                best = (r, w, sigma)
+
+    def best_on(ws, sigmas_of, best):
+        for w in ws:
+            for sigma in sigmas_of(w):
+                e = np.exp(-sigma * tf)
+                M = np.column_stack([e * np.cos(w * tf), e * np.sin(w * tf), np.ones(tf.size)])
+                coef, *_ = np.linalg.lstsq(M, sf, rcond=None)
+                r = float(np.sum((M @ coef - sf) ** 2))
+                if r < best[0]:
+                    best = (r, w, sigma)
+        return best
+
+    best = best_on(np.linspace(2 * math.pi / periods[1], 2 * math.pi / periods[0], 400),
+                   lambda w: np.linspace(0.0, 3 * w, 200), (np.inf, 0.0, 0.0))
     # a second, finer grid around the best point: the first one's step in the damping
     # ratio (0.015) is as large as the changes between resolutions it is used to compare
     _, w0, s0 = best
     dw, ds = (2 * math.pi / periods[0] - 2 * math.pi / periods[1]) / 399, 3 * w0 / 199
-    for w in np.linspace(w0 - dw, w0 + dw, 41):
-        for sigma in np.linspace(max(0.0, s0 - ds), s0 + ds, 41):
-            e = np.exp(-sigma * tf)
-            M = np.column_stack([e * np.cos(w * tf), e * np.sin(w * tf), np.ones(tf.size)])
-            coef, *_ = np.linalg.lstsq(M, sf, rcond=None)
-            r = float(np.sum((M @ coef - sf) ** 2))
-            if r < best[0]:
-                best = (r, w, sigma)
+    best = best_on(np.linspace(w0 - dw, w0 + dw, 41), lambda w: np.linspace(max(0.0, s0 - ds), s0 + ds, 41), best)
     _, w_d, sigma = best
     return 2 * math.pi / w_d, sigma / math.hypot(w_d, sigma), 2 * math.pi / math.hypot(w_d, sigma)
 
