@@ -105,6 +105,7 @@ py.install_sources(
     'python/sphflume/core.py',
     'python/sphflume/output.py',
     'python/sphflume/run.py',
+    'python/sphflume/stop_signals.py',
     'python/sphflume/diagnostics.py',
     'python/sphflume/plots.py',
     'python/sphflume/waves.py',

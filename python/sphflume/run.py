@@ -7,7 +7,6 @@ import dataclasses
 import math
 import signal
 import sys
-import threading
 import time as wallclock
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,6 +16,7 @@ from .core import Simulation
 from .errors import CaseError, RunInterrupted, SimulationError
 from .output import RunWriter, checkpoint_path, interruption_message, read_checkpoint, write_checkpoint
 from .scene import build_scene
+from .stop_signals import StopRequest
 
 
 @dataclass
@@ -71,28 +71,6 @@ class Progress:
         if self.tty:
             self.stream.write("\n")
             self.stream.flush()
-
-
-class _StopRequest:
-    """SIGINT/SIGTERM set a flag that the run loop reads between advance() calls, so a
-    run stops at a record boundary with a checkpoint, never half-way through a record."""
-
-    def __init__(self) -> None:
-        self.signum: int | None = None
-        self._previous: dict[int, object] = {}
-
-    def __call__(self, signum: int, frame) -> None:
-        self.signum = signum
-
-    def install(self) -> None:
-        if threading.current_thread() is threading.main_thread():
-            for sig in (signal.SIGINT, signal.SIGTERM):
-                self._previous[sig] = signal.signal(sig, self)
-
-    def restore(self) -> None:
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-        self._previous.clear()
 
 
 def _flatten(d: dict, prefix: str = "") -> dict:
@@ -196,7 +174,9 @@ def run_case(case: Case, out: str | Path, progress: bool | None = None, resume: 
     bar = Progress(t_end, show, t_start=sim.t)
     start = wallclock.perf_counter()
     last_checkpoint = start
-    stop = _StopRequest()
+    # SIGINT/SIGTERM set a flag that the loop reads between advance() calls, so a run stops
+    # at a record boundary with a checkpoint, never half-way through a record
+    stop = StopRequest()
     try:
         stop.install()
         while sim.t < t_end:

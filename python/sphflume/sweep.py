@@ -31,6 +31,7 @@ import numpy as np
 
 from .case import load_case, parse_override
 from .errors import CaseError, RunInterrupted
+from .stop_signals import StopRequest
 
 STOP_FILE_NAME = ".sweep_stop"   # created in the sweep's directory on SIGINT; the runs poll it
 SUMMARY_FIELDS = ("index", "name", "status", "message", "values", "wave_period", "wave_height", "kh",
@@ -213,16 +214,15 @@ def write_summary(rows: list[dict], outdir: Path) -> tuple[Path, Path]:
 
 
 # ---------------------------------------------------------------- the sweep
-class _SweepStop:
+class _SweepStop(StopRequest):
     """The sweep's SIGINT/SIGTERM handler. The runs sit in worker threads of other
     processes, where no handler can reach them, so the first signal creates a file that
     each run polls at every record; the second stops at once."""
 
     def __init__(self, path: Path, echo) -> None:
+        super().__init__()
         self.path, self.echo = path, echo
-        self.signum: int | None = None
         self.hard = False
-        self._previous: dict[int, object] = {}
 
     def __call__(self, signum: int, frame) -> None:
         if self.signum is not None:
@@ -232,16 +232,6 @@ class _SweepStop:
         self.path.write_text(str(int(signum)))   # the runs record this signal
         self.echo(f"{signal.Signals(signum).name}: the running cases stop at their next record with a checkpoint "
                   "and no more start (once more to stop at once)")
-
-    def install(self) -> None:
-        if threading.current_thread() is threading.main_thread():
-            for sig in (signal.SIGINT, signal.SIGTERM):
-                self._previous[sig] = signal.signal(sig, self)
-
-    def restore(self) -> None:
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-        self._previous.clear()
 
 
 def _local_cluster(workers: int):
