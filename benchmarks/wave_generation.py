@@ -15,7 +15,9 @@
         cases/jonswap_flume.toml: a JONSWAP sea (Hs = 4 cm, Tp = 1 s, gamma 3.3, 200
         components, seed 1) from a piston in h = 0.25 m; the spectrum at 1 L and 2 L
         (Welch, 16 Tp segments) against the target,
-        Hm0 and Tp; writes benchmarks/out/wave_generation/irregular_spectra.png.
+        Hm0 and Tp, and against linear theory of the same components over the same record
+        (a record shorter than the repeat period, 80 s, does not hold the target's variance:
+        --duration 90 analyses 83 s at 1 L); writes benchmarks/out/wave_generation/irregular_spectra.png.
 
 Runs use the flume cases' numerics (cases/piston_flume.toml, cases/jonswap_flume.toml: Wendland
 at the default h = 1.98 dx, DBC, laminar viscosity with delta-SPH 0.1) with Verlet time stepping
@@ -211,10 +213,13 @@ def irregular(dx: float, duration: float, report: bool) -> list[str]:
     lines = [f"JONSWAP Hs = {wm.height} m, Tp = {wm.period} s, gamma {wm.gamma}, {wm.components} components "
              f"(repeat after {wm.components * wm.period / 2.5:.0f} s), seed {wm.seed}; piston, h = 0.25 m, dx = {dx:g} m "
              f"(Hs/dx = {wm.height / dx:.3g}); record {duration:g} s",
-             "| gauge | x [m] | record analysed [s] | Hm0 [cm] | / Hs | Tp [s] | / Tp |", "|---|---|---|---|---|---|---|"]
+             "| gauge | x [m] | record analysed [s] | Hm0 [cm] | / Hs | Tp [s] | / Tp | "
+             "linear theory, same components and record: Hm0 [cm] | / Hs | measured / linear |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for g in gauge_sea_states(out):
         lines.append(f"| {g['name']} | {g['x']:g} | {g['duration']:.1f} | {100 * g['hm0']:.2f} | "
-                     f"{g['hm0'] / wm.height:.3f} | {g['tp']:.3f} | {g['tp'] / wm.period:.3f} |")
+                     f"{g['hm0'] / wm.height:.3f} | {g['tp']:.3f} | {g['tp'] / wm.period:.3f} | "
+                     f"{100 * g['hm0_linear']:.2f} | {g['hm0_linear'] / wm.height:.3f} | {g['hm0'] / g['hm0_linear']:.3f} |")
     with h5py.File(out) as f:
         lines.append(f"wall {float(f.attrs.get('wall_seconds', float('nan'))):.0f} s")
     plot_gauge_spectra(out, OUT / "irregular_spectra.png")

@@ -66,6 +66,24 @@ def test_welch_estimate_of_a_synthetic_sea():
     assert np.sum(s) * fr[1] == pytest.approx(0.09, rel=0.02)
 
 
+def test_linear_surface_is_each_components_paddle_wave_and_a_short_record_misses_hs():
+    # the reference the flume's gauges are measured against: the sum over the components of
+    # the first-order far-field wave of a paddle X = (S/2) sin(w t + phase)
+    # (waves.paddle_wave, the solver's convention) evaluated one by one, to rounding
+    hs, tp, n, depth, x = 0.04, 1.0, 40, 0.25, 1.3
+    f, a, ph = irregular.spectrum_components("jonswap", hs, tp, n, seed=3)
+    t = np.linspace(30.0, 40.0, 501)      # long after every component's front (ramp 0) passed x
+    brute = sum(waves.paddle_wave(x, t, 2 * ai, 1 / fi, depth, phase=pi) for fi, ai, pi in zip(f, a, ph))
+    lin = irregular.linear_surface(x, t, "jonswap", hs, tp, n, 3, 3.3, depth)
+    assert np.max(np.abs(lin - brute)) < 1e-12
+    # over the repeat period its variance is the target's (the components are orthogonal
+    # there; 1e-3 is the sampling at 100 Hz); over a shorter record it need not be, which is
+    # why the benchmark reports the measured Hm0 against this surface's as well as Hs
+    period = irregular.repeat_period(tp, n)
+    full = np.arange(0.0, period, 0.01)
+    assert 4 * np.std(irregular.linear_surface(x, full, "jonswap", hs, tp, n, 3, 3.3, depth)) == pytest.approx(hs, rel=1e-3)
+
+
 def test_madsen_second_order_piston_tends_to_the_shallow_water_flux():
     # shallow water: the paddle's second harmonic carries the bound wave's flux,
     # X2 -> a2 / (2 kh), with a relative correction O((kh)^2) (docs/equations.md)

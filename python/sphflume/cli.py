@@ -221,7 +221,9 @@ def _print_sea_states(run_file: Path) -> None:
             print(f"  {g['name']} (x = {g['x']:g} m): record after the sea develops too short ({g['duration']:.1f} s)")
         else:
             print(f"  {g['name']} (x = {g['x']:g} m, {g['duration']:.1f} s): Hm0 = {100 * g['hm0']:.2f} cm "
-                  f"({g['hm0'] / hs:.3f} x Hs), Tp = {g['tp']:.3f} s ({g['tp'] / tp:.3f} x Tp)")
+                  f"({g['hm0'] / hs:.3f} x Hs), Tp = {g['tp']:.3f} s ({g['tp'] / tp:.3f} x Tp); "
+                  f"linear theory of the same components over the same record: Hm0 = {100 * g['hm0_linear']:.2f} cm "
+                  f"(measured / linear {g['hm0'] / g['hm0_linear']:.3f})")
 
 
 def _run_sweep(args: argparse.Namespace) -> int:

@@ -111,23 +111,46 @@ def record_start(ramp_time: float, tp: float, depth: float, x: float) -> float:
     return ramp_time + x / group_speed(tp / BAND[1], depth)
 
 
+def linear_surface(x: float, t: np.ndarray, kind: str, hs: float, tp: float, count: int, seed: int,
+                   gamma: float, depth: float) -> np.ndarray:
+    """The first-order far-field surface at x of the components a paddle is driven with,
+    eta = sum a cos(w t + phase - k x) (a paddle X = sum (a / (H/S)) sin(w t + phase): the
+    surface in phase with the paddle velocity, as waves.paddle_wave), without the ramp:
+    the sea this seed and record would show if the flume were exact."""
+    from .waves import wavenumber
+    f, a, phase = spectrum_components(kind, hs, tp, count, seed, gamma)
+    k = np.array([wavenumber(1.0 / fi, depth) for fi in f])
+    t = np.asarray(t, dtype=float)
+    return np.cos(np.outer(t, 2.0 * math.pi * f) + (phase - k * x)) @ a
+
+
 def gauge_sea_states(run_file, segment_periods: float = 16.0) -> list[dict]:
     """Per gauge of an irregular-wave run: name, x, the analysed record (from record_start
-    to the end), Welch spectrum (f, S), Hm0 and Tp."""
+    to the end), Welch spectrum (f, S), Hm0 and Tp; and hm0_linear, tp_linear: the same
+    analysis of linear_surface over the same samples. A record shorter than the components'
+    repeat period does not hold the target's variance (its Hm0 differs from Hs by the
+    phases' beating over the window, ~10% for 57 s of an 80 s period): measured against
+    hm0_linear, that sampling error is taken out and what is left is the flume's."""
     import h5py
     with h5py.File(run_file, "r") as f:
         attrs = dict(f.attrs)
         recs = sorted([(n, float(f["gauges"][n].attrs["x"]), f["gauges"][n]["time"][:], f["gauges"][n]["eta"][:])
                        for n in f.get("gauges", {})], key=lambda r: r[1])
     tp = float(attrs["wave_period"])
+    depth = float(attrs["still_water_level"])
     out = []
     for name, x, t, eta in recs:
-        sel = t >= record_start(float(attrs["ramp_time"]), tp, float(attrs["still_water_level"]), x)
+        sel = t >= record_start(float(attrs["ramp_time"]), tp, depth, x)
         if sel.sum() < 2 or t[sel][-1] - t[sel][0] < segment_periods * tp:
             out.append(dict(name=name, x=x, duration=float(t[sel][-1] - t[sel][0]) if sel.sum() > 1 else 0.0,
-                            f=None, s=None, hm0=float("nan"), tp=float("nan")))
+                            f=None, s=None, hm0=float("nan"), tp=float("nan"), hm0_linear=float("nan"),
+                            tp_linear=float("nan")))
             continue
         fr, s = welch_spectrum(t[sel], eta[sel], segment_periods * tp)
+        lin = linear_surface(x, t[sel], str(attrs["spectrum"]), float(attrs["wave_height"]), tp,
+                             int(attrs["spectrum_components"]), int(attrs["spectrum_seed"]),
+                             float(attrs["spectrum_gamma"]), depth)
+        fl, sl = welch_spectrum(t[sel], lin, segment_periods * tp)
         out.append(dict(name=name, x=x, duration=float(t[sel][-1] - t[sel][0]), f=fr, s=s, hm0=hm0(fr, s),
-                        tp=peak_period(fr, s)))
+                        tp=peak_period(fr, s), hm0_linear=hm0(fl, sl), tp_linear=peak_period(fl, sl)))
     return out
