@@ -11,13 +11,13 @@
         Stokes theory, and the mean level from the gauges, from the particle count and
         from the top particles every 5 s; writes benchmarks/out/wave_generation/second_order.png (the
         second harmonic along the flume, and the phase-averaged profile at 1 L).
-    python -m benchmarks.wave_generation irregular [--dx 0.01] [--duration 64] [--report]
+    python -m benchmarks.wave_generation irregular [--dx 0.01] [--duration 90] [--report]
         cases/jonswap_flume.toml: a JONSWAP sea (Hs = 4 cm, Tp = 1 s, gamma 3.3, 200
         components, seed 1) from a piston in h = 0.25 m; the spectrum at 1 L and 2 L
         (Welch, 16 Tp segments) against the target,
         Hm0 and Tp, and against linear theory of the same components over the same record
         (a record shorter than the repeat period, 80 s, does not hold the target's variance:
-        --duration 90 analyses 83 s at 1 L); writes benchmarks/out/wave_generation/irregular_spectra.png.
+        the default 90 s analyses 83 s at 1 L); writes benchmarks/out/wave_generation/irregular_spectra.png.
 
 Runs use the flume cases' numerics (cases/piston_flume.toml, cases/jonswap_flume.toml: Wendland
 at the default h = 1.98 dx, DBC, laminar viscosity with delta-SPH 0.1) with Verlet time stepping
@@ -237,7 +237,8 @@ def main() -> None:
     parsers["second-order"].add_argument("--paddle", choices=("piston", "flap"), default="piston")
     parsers["second-order"].add_argument("--only-order", type=int, choices=(1, 2),
                                          help="run (or resume) just this one of the pair")
-    parsers["irregular"].add_argument("--duration", type=float, default=64.0, help="simulated seconds")
+    parsers["irregular"].add_argument("--duration", type=float, default=90.0,
+                                      help="simulated seconds (default: the repeat period, 80 s, plus the sea's arrival)")
     args = ap.parse_args()
     if args.what == "second-order" and args.only_order:
         run_second_order(args.dx, args.only_order, args.paddle)
