@@ -20,7 +20,19 @@ reflection comes back, with and without `wavemaker.absorbing`.
         and a table per period of the correction's mean and range and of the surface's mean
         and high-passed mean: whether, when and why the correction leaves the centre
 
-Each prints the incident and reflected heights over successive two-period windows,
+    python -m benchmarks.absorbing_paddle face flap|piston [--dx D] [--boundary dbc|repulsive]
+        where the plain paddle's wave comes from: the paddle alone in a flume without
+        reflection (flap: the breakwater flume without its box, 6 s; piston: the test
+        flume, 4.7 s), gauges every 0.05 m (flap; 0.025 m piston) from 2h beyond the paddle's
+        reach to about one
+        wavelength, each gauge's first harmonic over two-period windows fitted by linear
+        wavemaker theory (near field included) of a paddle whose face is delta ahead of
+        the nominal one, A(x) = beta A_theory(x - delta); prints delta (also in units of
+        h) and beta, and the fit with delta = 0. The absorbing paddle predicts its own
+        wave at its gauge from this theory, so a face the water sees elsewhere than
+        the absorber assumes is a residual the absorber acts on
+
+Each of wall and box prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
 from __future__ import annotations
 
@@ -101,6 +113,59 @@ def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, flo
               f"{'plain' if kinds[0] else 'absorbing'} for the comparison)")
 
 
+def face_offset(paddle: str, dx: float | None, boundary: str) -> None:
+    """Fit the plain paddle's first-harmonic field along a reflection-free flume by
+    linear theory of a paddle face shifted by delta (docs/equations.md, "Absorbing paddle")."""
+    from sphflume.case import Gauge, load_case
+    from sphflume.run import run_case
+    from sphflume.wave_analysis import harmonics
+    from sphflume.waves import wavelength
+    if paddle == "flap":
+        dx = dx or 0.02
+        case = load_case(ROOT / "cases" / "floating_breakwater.toml", [
+            f"resolution.dx={dx}", f'boundary.model="{boundary}"', "time.t_end=6", "output.snapshot_every=0.5",
+            "output.progress=false"]).companion()
+        spacing = 0.05
+    else:
+        dx = dx or 0.005
+        case = load_case(ROOT / "cases" / "test_flume.toml", [
+            f"resolution.dx={dx}", f'boundary.model="{boundary}"', "time.t_end=4.7", "output.progress=false"])
+        spacing = 0.025
+    wm, h_depth = case.wavemaker, case.still_water_level
+    T, S, H, w = wm.period, case.paddle_stroke, case.wave_height, 2 * np.pi / wm.period
+    L = wavelength(T, h_depth)
+    xs = np.arange(0.5 * S + 2 * case.h, 1.05 * L, spacing)   # 2h clear of the paddle at full stroke
+    case = dataclasses.replace(case, gauges=tuple(Gauge(name=f"g{i:02d}", x=round(float(x), 4)) for i, x in enumerate(xs)),
+                               warnings=[])
+    out = OUT / f"paddle_face_{paddle}_{boundary}_dx{dx:g}.h5"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    if not out.exists():
+        run_case(case, out, progress=False)
+    wall = time.perf_counter() - t0
+    with h5py.File(out) as f:
+        names = sorted(n for n in f["gauges"] if n.startswith("g"))
+        x = np.array([f["gauges"][n].attrs["x"] for n in names])
+        t = f["gauges"][names[0]]["time"][:]
+        eta = np.array([f["gauges"][n]["eta"][:] for n in names])
+    from sphflume.wave_analysis import paddle_face_fit
+    offsets = np.arange(-1.0, 3.0, 0.02) * case.h
+    offsets = offsets[offsets < x[0]]   # the theory holds in front of the face
+    print(f"{paddle} paddle, {boundary}, dx = {dx:g} m, h = {case.h:.4f} m, T = {T:g} s, kh = {2 * np.pi / L * h_depth:.2f}; "
+          f"{x.size} gauges {x[0]:.3f}-{x[-1]:.3f} m ({'run ' + format(wall, '.0f') + ' s' if wall > 1 else 'read'})")
+    print("| window [s] | gauges | face offset [mm] | offset / h | scale | misfit | offset 0: lead [deg] | misfit |")
+    print("|---|---|---|---|---|---|---|---|")
+    ramp = wm.ramp_periods * T
+    for lo in np.arange(ramp + T, t[-1] - 2 * T + 1e-9, T):
+        s = (t >= lo) & (t < lo + 2 * T)
+        reach = x <= x[0] + 0.9 * (lo - ramp) * 0.5 * L / T   # where the ramped front has passed (c_g >= c/2)
+        a = np.array([harmonics(t[s], e[s], T, 1)[0] for e in eta[reach]])
+        fit = paddle_face_fit(x[reach], a, T, h_depth, wm.type, w * S / 2, offsets, wm.hinge_below_bed)
+        print(f"| {lo:.2f}-{lo + 2 * T:.2f} | {x[reach][0]:.2f}-{x[reach][-1]:.2f} m | {fit.offset * 1e3:.1f} | "
+              f"{fit.offset / case.h:.2f} | {fit.scale:.3f} | {fit.misfit:.3f} | {np.degrees(fit.lead_unshifted):+.1f} | "
+              f"{fit.misfit_unshifted:.3f} |")
+
+
 def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
     """Step the absorbing case in T/20 chunks and record the paddle state (layout.PS_*)."""
     from sphflume import layout as L
@@ -135,8 +200,10 @@ def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("which", choices=("wall", "box", "trace"))
-    ap.add_argument("trace_of", nargs="?", choices=("wall", "box"), help="trace: which absorbing run")
+    ap.add_argument("which", choices=("wall", "box", "trace", "face"))
+    ap.add_argument("trace_of", nargs="?", choices=("wall", "box", "flap", "piston"),
+                    help="trace: which absorbing run (wall, box); face: which paddle (flap, piston)")
+    ap.add_argument("--boundary", choices=("dbc", "repulsive"), default="dbc", help="face: the wall model")
     ap.add_argument("--dx", type=float)
     ap.add_argument("--periods", type=float, default=20.0)
     ap.add_argument("--length", type=float, default=1.5, help="wall: flume length, m")
@@ -148,7 +215,14 @@ def main() -> None:
                     help="the absorbing paddle without its correction's near-field term "
                          "(wavemaker.absorbing_near_field = false, the absorber before session 15)")
     args = ap.parse_args()
+    if args.which == "face":
+        if args.trace_of not in ("flap", "piston"):
+            ap.error("face: say which paddle, flap or piston")
+        face_offset(args.trace_of, args.dx, args.boundary)
+        return
     if args.which == "trace":
+        if args.trace_of not in (None, "wall", "box"):
+            ap.error("trace: say which run, box or wall")
         if args.trace_of is None:
             ap.error("trace: say which run, box or wall")
         if args.trace_of == "wall":

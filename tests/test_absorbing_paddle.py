@@ -51,6 +51,57 @@ FLUME = 1.5     # m, the far wall: the wall's wave is back at the paddle at ~4 s
 T_END = 8.4     # s: two two-period windows after the paddle's re-reflection has reached the gauges
 
 
+def test_absorber_theory_is_that_of_the_face_it_is_given():
+    """The absorbing paddle's own-wave coefficients are first-order theory at the gauge's
+    distance from the face wavemaker.absorbing_face ahead of the nominal one (0 by
+    default), while the gauge itself stays 2h ahead of the nominal face. Exact (the
+    same function, the same arguments)."""
+    from sphflume import layout as L
+    from sphflume.case import CaseError
+    from sphflume.scene import build_scene
+    path = ROOT / "cases" / "floating_breakwater.toml"
+    for extra, delta in (([], 0.0), (["wavemaker.absorbing_face=0.01"], 0.01)):
+        case = load_case(path, ["wavemaker.absorbing=true", *extra]).companion()
+        rp = build_scene(case).rp
+        co = waves.absorption_coefficients(case.wavemaker.period, case.still_water_level, "flap", 2 * case.h - delta)
+        assert (rp[L.R_ABSORB_CU], rp[L.R_ABSORB_CX], rp[L.R_ABSORB_TWO_COS]) == (co["c_u"], co["c_x"], co["two_cos_kd"])
+        assert rp[L.R_ABSORB_GAP] == 2 * case.h
+    with pytest.raises(CaseError, match=r"^wavemaker.absorbing_face: 0.01 is for an absorbing paddle"):
+        load_case(path, ["wavemaker.absorbing_face=0.01"])
+    with pytest.raises(CaseError, match=r"^wavemaker.absorbing_face: 0.08 m puts the face at or beyond"):
+        load_case(path, ["wavemaker.absorbing=true", "wavemaker.absorbing_face=0.08"])
+
+
+def test_dbc_flap_wave_comes_from_a_face_about_one_smoothing_length_ahead(tmp_path):
+    """Where the water sees a DBC paddle (docs/equations.md, "Absorbing paddle"): a plain
+    flap in the test flume (h = 0.15 m, T = 0.8 s, kh = 1.15, dx = 0.01), gauges every
+    0.025 m from 2h ahead of the paddle's furthest reach to 0.4 m, the first harmonic over
+    two periods from 2.4 s (the ramp and a period) fitted by linear theory of a face
+    shifted by delta (wave_analysis.paddle_face_fit). `benchmarks.absorbing_paddle face`
+    measured, session 31: the breakwater's flap 1.00-1.08 h (dx = 0.02), the test flume's
+    piston 0.74 h (dx = 0.005) and 0.72 h (dx = 0.01); this flap 0.78 h. Bound: delta
+    within 0.6-1.4 h, the spread of those (an absorber given absorbing_face = h would then
+    leave, in linear theory, under 4% of a returning wave for the face); and the shifted
+    theory must fit within 2% rms (the two-period harmonic fits' scatter; measured 1.2%).
+    At kh = 1.15 a plain phase lead (7 degrees, k delta) fits about as well: the flap's
+    near field is weak here; the deep-water breakwater flume is where the two differ."""
+    from sphflume.wave_analysis import harmonics, paddle_face_fit
+    case = load_case(ROOT / "cases" / "test_flume.toml", [
+        "output.progress=false", "resolution.dx=0.01", 'wavemaker.type="flap"', "time.t_end=4.0",
+        "output.snapshot_every=4.0"])
+    x = np.arange(0.5 * case.paddle_stroke + 2 * case.h, 0.4001, 0.025)   # 2h clear of the paddle at full stroke
+    case = dataclasses.replace(case, gauges=tuple(Gauge(name=f"g{i:02d}", x=float(xx)) for i, xx in enumerate(x)))
+    out = run_case(case, tmp_path / "flap.h5", progress=False).path
+    T, depth, S = case.wavemaker.period, case.still_water_level, case.paddle_stroke
+    with h5py.File(out) as f:
+        t = f["gauges/g00/time"][:]
+        s = (t >= 2.4) & (t < 2.4 + 2 * T)
+        a = np.array([harmonics(t[s], f[f"gauges/g{i:02d}/eta"][s], T, 1)[0] for i in range(x.size)])
+    fit = paddle_face_fit(x, a, T, depth, "flap", math.pi * S / T, np.arange(-1.0, 1.98, 0.02) * case.h)
+    assert 0.6 <= fit.offset / case.h <= 1.4, fit
+    assert fit.misfit < 0.02, fit
+
+
 def incident_heights(absorbing: bool, tmp_path):
     """Test flume (h = 0.15 m, T = 0.8 s, H = 0.03 m) at dx = 0.01, shortened to 1.5 m
     with a reflecting far wall instead of the damping zone; incident height from the
@@ -109,8 +160,8 @@ BOX_SETTLED = 5.1   # s: the first window whose wave at 1 L has the paddle's ful
 @pytest.mark.validation
 @pytest.mark.xfail(strict=True, reason="issue 11, not met: with a fixed box 2 m from the absorbing flap the "
                    "incident wave at 1 L swings over 0.81-1.02 H at dx = 0.02 (this test at fb53b8f, RESULTS session 29; "
-                   "0.89-1.05 H at dx = 0.01, session 16) against 0.95-1.05; the wall test's first-order absorber "
-                   "leaves 4-8% of a returning wave at every dx")
+                   "0.89-1.05 H at dx = 0.01, session 16) against 0.95-1.05; with wavemaker.absorbing_face = h, "
+                   "the face the water sees, 0.85-1.05 H (session 31)")
 def test_absorbing_flap_holds_the_wave_against_a_fixed_box(tmp_path):
     """Issue 11's check: the breakwater flume (dx = 0.02, the quick-start numerics) with
     the box held (dof = "none"), reflecting for 20 periods. The incident height at one

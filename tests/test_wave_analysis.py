@@ -109,3 +109,26 @@ def test_spatial_split_refuses_gauges_that_cannot_separate_the_waves():
         spatial_components(np.array([0.0, 2 * np.pi / k, 4 * np.pi / k]), np.ones(3, complex), [k, -k])
     with pytest.raises(ValueError, match="cannot separate"):
         spatial_components(np.array([0.0]), np.ones(1, complex), [k, -k])
+
+
+@pytest.mark.parametrize("paddle,period,depth", [("flap", 0.87, 1.16), ("piston", 0.8, 0.15)])
+def test_paddle_face_fit_finds_a_shifted_face(paddle, period, depth):
+    """A synthetic field: linear theory of a paddle whose face is 30 mm ahead of the
+    nominal one, scaled by 0.97 and with 1% noise. The fit finds the grid offset nearest
+    30 mm and the scale within the noise."""
+    from sphflume.wave_analysis import paddle_face_fit
+    from sphflume.waves import paddle_surface_transfer
+    rng = np.random.default_rng(7)
+    w, u = 2 * np.pi / period, 0.1
+    x = np.arange(0.04, 1.2, 0.05)
+    a = 0.97 * u * paddle_surface_transfer(x - 0.03, period, depth, paddle)
+    a = a + 0.01 * np.abs(a).mean() * (rng.standard_normal(x.size) + 1j * rng.standard_normal(x.size))
+    fit = paddle_face_fit(x, a, period, depth, paddle, u, np.arange(-0.02, 0.0351, 0.005))
+    assert fit.offset == pytest.approx(0.03, abs=1e-12)
+    assert fit.scale == pytest.approx(0.97, abs=0.01)
+    # the unshifted fit takes it for a phase lead (a face nearer the gauges: the wave
+    # arrives early); for the flap, whose near field is strong, a lead fits worse than
+    # the noise; for the piston's weak near field the two are close
+    assert fit.misfit < 0.02 and fit.misfit <= fit.misfit_unshifted
+    assert (fit.misfit_unshifted > 0.02) == (paddle == "flap")
+    assert fit.lead_unshifted > 0

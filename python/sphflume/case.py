@@ -253,6 +253,10 @@ class Wavemaker:
     absorbing: bool = _spec(False, bool, "active absorption: the paddle also cancels the waves coming back "
                             "to it, from the surface it measures 2h in front of its face (first order, tuned to "
                             "the wave period)")
+    absorbing_face: float = _spec(0.0, float, "absorbing paddle: how far ahead of its nominal face the water "
+                                  "sees the paddle [m], for the theory of its own wave at its gauge (0: the "
+                                  "nominal face; with DBC walls the plain paddle's wave comes from 0.7-1.1 h "
+                                  "ahead: python -m benchmarks.absorbing_paddle face)", ge=0.0)
     absorbing_near_field: bool = _spec(True, bool, "absorbing paddle: also subtract the near field of its own "
                                        "correction from the surface it measures (first-order theory; false: "
                                        "only the target motion's, as before session 15)")
@@ -909,6 +913,13 @@ class Case:
         if wm.absorbing and (wm.order != 1 or wm.spectrum != "none"):
             raise CaseError("wavemaker.absorbing: active absorption is tuned to one regular first-order wave; "
                             f"it cannot be combined with order = {wm.order} or spectrum = {wm.spectrum!r}")
+        if wm.absorbing_face != 0.0:
+            if not wm.absorbing:
+                raise CaseError(f"wavemaker.absorbing_face: {wm.absorbing_face:g} is for an absorbing paddle; "
+                                "set wavemaker.absorbing = true or leave it out")
+            if wm.absorbing_face >= 2.0 * self.h:
+                raise CaseError(f"wavemaker.absorbing_face: {wm.absorbing_face:g} m puts the face at or beyond "
+                                f"the paddle's gauge, 2h = {2.0 * self.h:.4g} m ahead of the nominal face")
         if wm.start == "full_stroke":
             if wm.spectrum != "none":
                 raise CaseError("wavemaker.start: 'full_stroke' is for regular waves, not a spectrum")

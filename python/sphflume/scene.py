@@ -624,8 +624,10 @@ def parameter_arrays(case: Case, fluid: np.ndarray, boundary: np.ndarray) -> tup
         if wm.absorbing:
             from .waves import absorption_coefficients
             gap = 2.0 * h
-            co = absorption_coefficients(wm.period, case.still_water_level, wm.type, gap, wm.hinge_below_bed,
-                                         ph.gravity)
+            # the gauge is `gap` ahead of the nominal face; the theory is that of a face
+            # wavemaker.absorbing_face nearer to it
+            co = absorption_coefficients(wm.period, case.still_water_level, wm.type, gap - wm.absorbing_face,
+                                         wm.hinge_below_bed, ph.gravity)
             ip[L.I_ABSORB] = 1
             rp[L.R_ABSORB_GAIN], rp[L.R_ABSORB_CU], rp[L.R_ABSORB_CX] = co["gain"], co["c_u"], co["c_x"]
             rp[L.R_ABSORB_TWO_COS], rp[L.R_ABSORB_GAP] = co["two_cos_kd"], gap

@@ -116,3 +116,43 @@ def second_order_split(x: np.ndarray, first: np.ndarray, second: np.ndarray, per
     (inc, ref), r1 = spatial_components(x, first, [k1, -k1])
     (b, f), r2 = spatial_components(x, second, [2 * k1, k2])
     return SecondOrderSplit(k1, k2, complex(inc), complex(ref), complex(b), complex(f), r1, r2)
+
+
+@dataclass
+class PaddleFace:
+    """Where the water sees a paddle: the first harmonic along a reflection-free flume
+    fitted by linear wavemaker theory of a paddle whose face is `offset` ahead of the
+    nominal one, A(x) = scale * A_theory(x - offset)."""
+    offset: float          # m, ahead of the nominal face
+    scale: float           # the wave's amplitude over theory's
+    misfit: float          # rms |fit - A| / rms |A|
+    lead_unshifted: float  # rad: the phase of A over theory with offset 0 (a least-squares complex ratio)
+    misfit_unshifted: float
+
+
+def paddle_face_fit(x: np.ndarray, amplitudes: np.ndarray, period: float, depth: float, paddle: str,
+                    velocity: float, offsets: np.ndarray, hinge_below_bed: float = 0.0) -> PaddleFace:
+    """The offset (from the candidates `offsets`, m) and real scale that best fit the
+    complex first-harmonic amplitudes A(x) (eta ~ Re(A e^{iwt}), as from `harmonics`) of
+    a paddle moving with velocity Re(velocity e^{iwt}) at the still-water level, by
+    linear theory with the near field (waves.paddle_surface_transfer) at x - offset.
+    A shift of the face moves the far field's phase by k offset and the near field's by
+    less, so near and far gauges together tell it from a plain phase lead."""
+    from .waves import paddle_surface_transfer
+    x, a = np.asarray(x, float), np.asarray(amplitudes, complex)
+    offsets = np.asarray(offsets, float)
+    if offsets.max() >= x.min():
+        raise ValueError(f"offsets: up to {offsets.max():g} m would put the face at or beyond the first gauge "
+                         f"({x.min():g} m), where the theory does not hold")
+    norm = float(np.sqrt(np.mean(np.abs(a) ** 2)))
+    best = None
+    for d in offsets:
+        th = velocity * paddle_surface_transfer(x - d, period, depth, paddle, hinge_below_bed)
+        scale = float(np.real(np.vdot(th, a)) / np.real(np.vdot(th, th)))
+        misfit = float(np.sqrt(np.mean(np.abs(scale * th - a) ** 2))) / norm
+        if best is None or misfit < best[0]:
+            best = (misfit, float(d), scale)
+    th0 = velocity * paddle_surface_transfer(x, period, depth, paddle, hinge_below_bed)
+    c0 = np.vdot(th0, a) / np.vdot(th0, th0)
+    m0 = float(np.sqrt(np.mean(np.abs(c0 * th0 - a) ** 2))) / norm
+    return PaddleFace(best[1], best[2], best[0], float(np.angle(c0)), m0)

@@ -206,37 +206,41 @@ def evanescent_wavenumbers(period: float, depth: float, count: int = 60, g: floa
     return out
 
 
-def paddle_surface_transfer(x: float, period: float, depth: float, paddle: str = "piston",
-                            hinge_below_bed: float = 0.0, modes: int = 60, g: float = G) -> complex:
+def paddle_surface_transfer(x, period: float, depth: float, paddle: str = "piston",
+                            hinge_below_bed: float = 0.0, modes: int = 60, g: float = G):
     """Complex ratio of the surface elevation at distance x in front of a paddle to the
     paddle's velocity at the still-water level, for motion at the wave period, from
     linear wavemaker theory with the local (evanescent) modes: with velocity
     U(t) = Re(U e^{iwt}), eta(x, t) = Re(T U e^{iwt}). Modes Z_m(z) (cosh k(h+z) and
     cos k_n(h+z)) are fitted to the paddle's velocity profile by orthogonality;
-    eta = -(1/g) d(phi)/dt at z = 0. Far from the paddle |T| w = H/S."""
+    eta = -(1/g) d(phi)/dt at z = 0. Far from the paddle |T| w = H/S. x >= 0, a number
+    (gives a complex) or an array (gives an array)."""
     import numpy as np
+    xs = np.asarray(x, dtype=float)
+    if np.any(xs < 0):
+        raise ValueError(f"x: the theory holds in front of the paddle, x >= 0 (got {xs.min():g})")
     w = 2.0 * math.pi / period
     k = wavenumber(period, depth, g)
     zq, wq = np.polynomial.legendre.leggauss(400)
     z = 0.5 * depth * (zq - 1.0)          # -h..0
     wz = 0.5 * depth * wq
     f = _paddle_profile(paddle, depth, hinge_below_bed, z)
-    total = 0j
     Z0 = np.cosh(k * (depth + z))
-    total += (1j * w / g) * np.sum(wz * f * Z0) * math.cosh(k * depth) / (1j * k * np.sum(wz * Z0 * Z0)) \
-        * np.exp(-1j * k * x)
+    total = (1j * w / g) * np.sum(wz * f * Z0) * math.cosh(k * depth) / (1j * k * np.sum(wz * Z0 * Z0)) \
+        * np.exp(-1j * k * xs)
     for kn in evanescent_wavenumbers(period, depth, modes, g):
         Zn = np.cos(kn * (depth + z))
-        total += (1j * w / g) * np.sum(wz * f * Zn) * math.cos(kn * depth) / (kn * np.sum(wz * Zn * Zn)) \
-            * math.exp(-kn * x)
-    return complex(total)
+        total = total + (1j * w / g) * np.sum(wz * f * Zn) * math.cos(kn * depth) / (kn * np.sum(wz * Zn * Zn)) \
+            * np.exp(-kn * xs)
+    return complex(total) if xs.ndim == 0 else total
 
 
 def absorption_coefficients(period: float, depth: float, paddle: str, gap: float, hinge_below_bed: float = 0.0,
                             g: float = G) -> dict[str, float]:
     """Coefficients of first-order active absorption at the design frequency
     (docs/equations.md, "Absorbing paddle"): the surface measured `gap` in front of
-    the paddle, eta_m, minus what the paddle's own motion makes there,
+    the face the theory assumes (the caller subtracts wavemaker.absorbing_face), eta_m,
+    minus what the paddle's own motion makes there,
     eta_self = c_u U + c_x X (the transfer above, near field included), is the incoming
     wave plus its reflection off a fixed paddle, 2 a cos(k gap); the paddle cancels
     the reflection by moving -G a more, G = w S/H. The stepper solves for the
