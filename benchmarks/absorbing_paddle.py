@@ -32,6 +32,17 @@ reflection comes back, with and without `wavemaker.absorbing`.
         wave at its gauge from this theory, so a face the water sees elsewhere than
         the absorber assumes is a residual the absorber acts on
 
+    python -m benchmarks.absorbing_paddle model [--rho 0.8] [--delay 5.9] [--tau 10]
+        no SPH: the absorber's loop (fortran/stepper.f90 absorb_update: its lock-in of the
+        correction's displacement and its centring pull, tau = 10 T) in complex envelopes
+        at the design frequency, for the breakwater's flap at dx = 0.02, with a perfect
+        steady transfer (the paddle's own wave exactly what the absorber assumes) and a
+        reflector that sends back rho of the outgoing wave after a round trip `delay`
+        at a phase phi; the outgoing wave's height over two-period windows for eight
+        phases: what the absorber's transient alone does to the incident wave. A
+        narrowband model to zeroth order in the envelopes' rate of change (the paddle's
+        own wave responds to its velocity envelope through the transfer at w)
+
 Each of wall and box prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
 from __future__ import annotations
@@ -166,6 +177,45 @@ def face_offset(paddle: str, dx: float | None, boundary: str) -> None:
               f"{fit.misfit_unshifted:.3f} |")
 
 
+def envelope_model(rho: float, delay: float, tau_periods: float, t_end: float = 22 * 0.87, dt: float = 0.002):
+    """The absorber's loop in complex envelopes (X_c = Re(Xi e^{iwt}); see `model` above).
+    From absorb_update: U_c = -(X_c - X_w)/T_c - G (eta - c_u U_t - c_x (X_t + X_w)) / (2cos - G c_u),
+    X_w from the lock-in of U_c (time constant tau/5), T_c = tau/10; the surface at the
+    gauge eta = T(w) (U_t + U_c) + 2cos R, T = c_u + c_x/(iw). In envelopes, with
+    U_c = iw Xi + Xi', the target's terms cancel and
+        Xi' (2cos + G c_x/(iw)) = -iw 2cos Xi - ((2cos - G c_u)/T_c + G c_x)(Xi - Xi_w) - 2cos G R.
+    Outgoing wave O = (U_t + U_c)/G + R, returning R(t) = rho e^{-i phi} O(t - delay)."""
+    from sphflume.case import load_case
+    from sphflume.waves import absorption_coefficients
+    case = load_case(ROOT / "cases" / "floating_breakwater.toml", ["wavemaker.absorbing=true"])
+    T, S, H = case.wavemaker.period, case.paddle_stroke, case.wave_height
+    w = 2 * np.pi / T
+    co = absorption_coefficients(T, case.still_water_level, "flap", 2 * case.h)
+    G, cu, cx, c2 = co["gain"], co["c_u"], co["c_x"], co["two_cos_kd"]
+    tau_l, tau_c, ramp = tau_periods * T / 5, tau_periods * T / 10, case.wavemaker.ramp_periods * T
+    n, lag = int(t_end / dt), int(round(delay / dt))
+    t = np.arange(n + 1) * dt
+    print(f"breakwater flap, dx = 0.02 (G = {G:.3f} 1/s, c_u = {cu:.4f}, c_x = {cx:.4f} 1/s, 2 cos kd = {c2:.3f}); "
+          f"reflector rho = {rho:g} after {delay:g} s; tau = {tau_periods:g} T")
+    print("| phase phi [deg] | outgoing H / target, two-period windows from 5.1 s, every T | range |")
+    print("|---|---|---|")
+    for phi in np.radians(np.arange(0, 360, 45)):
+        out = np.zeros(n + 1, complex)
+        xi, a = 0j, 0j
+        for i in range(n + 1):
+            ramp_factor = 0.5 * (1 - np.cos(np.pi * t[i] / ramp)) if t[i] < ramp else 1.0
+            u_t = ramp_factor * 0.5 * S * w
+            back = rho * np.exp(-1j * phi) * out[i - lag] if i >= lag else 0j
+            err = xi - a / (1j * w)
+            xi_dot = (-1j * w * c2 * xi - ((c2 - G * cu) / tau_c + G * cx) * err - c2 * G * back) / (c2 + G * cx / (1j * w))
+            u_c = 1j * w * xi + xi_dot
+            out[i] = (u_t + u_c) / G + back
+            a += (u_c - a) * dt / tau_l
+            xi += xi_dot * dt
+        heights = [2 * np.abs(out[(t >= lo) & (t < lo + 2 * T)]).mean() / H for lo in np.arange(5.1, t[-1] - 2 * T, T)]
+        print(f"| {np.degrees(phi):.0f} | {' '.join(f'{x:.3f}' for x in heights)} | {min(heights):.3f}-{max(heights):.3f} |")
+
+
 def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
     """Step the absorbing case in T/20 chunks and record the paddle state (layout.PS_*)."""
     from sphflume import layout as L
@@ -200,10 +250,13 @@ def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("which", choices=("wall", "box", "trace", "face"))
+    ap.add_argument("which", choices=("wall", "box", "trace", "face", "model"))
     ap.add_argument("trace_of", nargs="?", choices=("wall", "box", "flap", "piston"),
                     help="trace: which absorbing run (wall, box); face: which paddle (flap, piston)")
     ap.add_argument("--boundary", choices=("dbc", "repulsive"), default="dbc", help="face: the wall model")
+    ap.add_argument("--rho", type=float, default=0.8, help="model: the reflector's reflection coefficient")
+    ap.add_argument("--delay", type=float, default=5.9, help="model: the round trip paddle-reflector-paddle, s")
+    ap.add_argument("--tau", type=float, default=10.0, help="model: the absorber's tau in periods (10 in the solver)")
     ap.add_argument("--dx", type=float)
     ap.add_argument("--periods", type=float, default=20.0)
     ap.add_argument("--length", type=float, default=1.5, help="wall: flume length, m")
@@ -215,6 +268,9 @@ def main() -> None:
                     help="the absorbing paddle without its correction's near-field term "
                          "(wavemaker.absorbing_near_field = false, the absorber before session 15)")
     args = ap.parse_args()
+    if args.which == "model":
+        envelope_model(args.rho, args.delay, args.tau)
+        return
     if args.which == "face":
         if args.trace_of not in ("flap", "piston"):
             ap.error("face: say which paddle, flap or piston")
