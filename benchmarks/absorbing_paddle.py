@@ -23,9 +23,9 @@ reflection comes back, with and without `wavemaker.absorbing`.
     python -m benchmarks.absorbing_paddle face flap|piston [--dx D] [--boundary dbc|repulsive]
         where the plain paddle's wave comes from: the paddle alone in a flume without
         reflection (flap: the breakwater flume without its box, 6 s; piston: the test
-        flume, 4.7 s), gauges every 0.05 m (flap; 0.025 m piston) from 2h beyond the paddle's
-        reach to about one
-        wavelength, each gauge's first harmonic over two-period windows fitted by linear
+        flume, 4.7 s), gauges every 0.05 m (flap; 0.025 m piston) from 2h beyond the
+        paddle's reach to about one wavelength, each gauge's first harmonic over two-period
+        windows fitted by linear
         wavemaker theory (near field included) of a paddle whose face is delta ahead of
         the nominal one, A(x) = beta A_theory(x - delta); prints delta (also in units of
         h) and beta, and the fit with delta = 0. The absorbing paddle predicts its own
@@ -129,7 +129,7 @@ def face_offset(paddle: str, dx: float | None, boundary: str) -> None:
     linear theory of a paddle face shifted by delta (docs/equations.md, "Absorbing paddle")."""
     from sphflume.case import Gauge, load_case
     from sphflume.run import run_case
-    from sphflume.wave_analysis import harmonics
+    from sphflume.wave_analysis import harmonics, paddle_face_fit
     from sphflume.waves import wavelength
     if paddle == "flap":
         dx = dx or 0.02
@@ -159,7 +159,6 @@ def face_offset(paddle: str, dx: float | None, boundary: str) -> None:
         x = np.array([f["gauges"][n].attrs["x"] for n in names])
         t = f["gauges"][names[0]]["time"][:]
         eta = np.array([f["gauges"][n]["eta"][:] for n in names])
-    from sphflume.wave_analysis import paddle_face_fit
     offsets = np.arange(-1.0, 3.0, 0.02) * case.h
     offsets = offsets[offsets < x[0]]   # the theory holds in front of the face
     print(f"{paddle} paddle, {boundary}, dx = {dx:g} m, h = {case.h:.4f} m, T = {T:g} s, kh = {2 * np.pi / L * h_depth:.2f}; "
@@ -277,9 +276,7 @@ def main() -> None:
         face_offset(args.trace_of, args.dx, args.boundary)
         return
     if args.which == "trace":
-        if args.trace_of not in (None, "wall", "box"):
-            ap.error("trace: say which run, box or wall")
-        if args.trace_of is None:
+        if args.trace_of not in ("wall", "box"):
             ap.error("trace: say which run, box or wall")
         if args.trace_of == "wall":
             trace([f"resolution.dx={args.dx or 0.01}", 'absorber.type="none"', f"time.t_end={args.t_end}",

@@ -119,7 +119,7 @@ def test_paddle_face_fit_finds_a_shifted_face(paddle, period, depth):
     from sphflume.wave_analysis import paddle_face_fit
     from sphflume.waves import paddle_surface_transfer
     rng = np.random.default_rng(7)
-    w, u = 2 * np.pi / period, 0.1
+    u = 0.1   # m/s, the paddle's velocity amplitude
     x = np.arange(0.04, 1.2, 0.05)
     a = 0.97 * u * paddle_surface_transfer(x - 0.03, period, depth, paddle)
     a = a + 0.01 * np.abs(a).mean() * (rng.standard_normal(x.size) + 1j * rng.standard_normal(x.size))
