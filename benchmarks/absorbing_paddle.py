@@ -11,6 +11,7 @@ reflection comes back, with and without `wavemaker.absorbing`.
         wavelength from the two-gauge split (1.18 and 1.43 m)
     --paddle plain|absorbing|both|none  run one half (e.g. two processes side by side),
         both, or only tabulate the runs already in benchmarks/out
+    --face F  the absorbing run with wavemaker.absorbing_face = F h (the measured face, below)
     --no-near-field  the absorbing run without the correction's near-field term
         (wavemaker.absorbing_near_field = false; its own file, *_on_no_near_field_*)
     python -m benchmarks.absorbing_paddle trace box|wall [--dx D] [--periods N] [--no-near-field]
@@ -76,7 +77,8 @@ def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, 
 
 
 def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, float]], tag: str, start: float,
-             paddles: tuple[bool, ...] = (False, True), step_periods: float = 1.0, near_field: bool = True):
+             paddles: tuple[bool, ...] = (False, True), step_periods: float = 1.0, near_field: bool = True,
+             face: float = 0.0):
     """Run the plain and/or absorbing paddle (each may run in its own process; the
     wall time is stored in the run file), then tabulate whichever files exist."""
     from sphflume.case import Gauge, load_case
@@ -84,10 +86,14 @@ def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, flo
     results = {}
     for absorbing in (False, True):
         extra = ["wavemaker.absorbing_near_field=false"] if absorbing and not near_field else []
+        if absorbing and face:
+            extra.append(f"wavemaker.absorbing_face={face * load_case(case_file, base).h!r}")   # face in h
         case = load_case(case_file, base + [f"wavemaker.absorbing={'true' if absorbing else 'false'}",
                                              "output.progress=false", *extra])
         case = dataclasses.replace(case, gauges=tuple(Gauge(name=n, x=x) for n, x in extra_gauges))
         kind = ("on" if near_field else "on_no_near_field") if absorbing else "off"
+        if absorbing and face:
+            kind += f"_face{face:g}h"
         out = OUT / f"absorbing_{tag}_{kind}_dx{case.resolution.dx:g}.h5"
         out.parent.mkdir(parents=True, exist_ok=True)
         if absorbing in paddles:
@@ -253,6 +259,9 @@ def main() -> None:
     ap.add_argument("trace_of", nargs="?", choices=("wall", "box", "flap", "piston"),
                     help="trace: which absorbing run (wall, box); face: which paddle (flap, piston)")
     ap.add_argument("--boundary", choices=("dbc", "repulsive"), default="dbc", help="face: the wall model")
+    ap.add_argument("--face", type=float, default=0.0,
+                    help="wall, box: the absorbing run with wavemaker.absorbing_face = FACE smoothing lengths "
+                         "(its own file, *_on_face*h_*)")
     ap.add_argument("--rho", type=float, default=0.8, help="model: the reflector's reflection coefficient")
     ap.add_argument("--delay", type=float, default=5.9, help="model: the round trip paddle-reflector-paddle, s")
     ap.add_argument("--tau", type=float, default=10.0, help="model: the absorber's tau in periods (10 in the solver)")
@@ -293,13 +302,13 @@ def main() -> None:
         run_pair([f"resolution.dx={dx}", 'absorber.type="none"', f"time.t_end={args.t_end}",
                   f"tank.length={args.length}", f"water[0].width={args.length}"],
                  ROOT / "cases" / "test_flume.toml", [("g1", 0.5), ("g2", 0.65)], f"wall_{args.length:g}", 2.4, paddles,
-                 step_periods=0.5, near_field=not args.no_near_field)
+                 step_periods=0.5, near_field=not args.no_near_field, face=args.face)
     else:
         dx = args.dx or 0.02
         t_end = 2 * 0.87 + args.periods * 0.87
         run_pair([f"resolution.dx={dx}", 'body[0].dof="none"', f"time.t_end={t_end}", "output.snapshot_every=0.5"],
                  ROOT / "cases" / "floating_breakwater.toml", [("one_wavelength", 1.18), ("pair", 1.43)], "box", 2.5, paddles,
-                 near_field=not args.no_near_field)
+                 near_field=not args.no_near_field, face=args.face)
 
 
 if __name__ == "__main__":
