@@ -33,9 +33,11 @@ reflection comes back, with and without `wavemaker.absorbing`.
         wave at its gauge from this theory, so a face the water sees elsewhere than
         the absorber assumes is a residual the absorber acts on
 
-    python -m benchmarks.absorbing_paddle model [--rho 0.8] [--delay 5.9] [--tau 10]
-        no SPH: the absorber's loop (fortran/stepper.f90 absorb_update: its lock-in of the
-        correction's displacement and its centring pull, tau = 10 T) in complex envelopes
+    python -m benchmarks.absorbing_paddle model [--rho 0.8] [--delay 5.9] [--tau 10] [--estimate highpass|lockin]
+        no SPH: the absorber's loop (fortran/stepper.f90 absorb_update: its estimate of the
+        correction's displacement at the design frequency, from a high-pass at 2 w since
+        session 32 or, with --estimate lockin, from the lock-in it had until then, and its
+        centring pull, tau = 10 T) in complex envelopes
         at the design frequency, for the breakwater's flap at dx = 0.02, with a perfect
         steady transfer (the paddle's own wave exactly what the absorber assumes) and a
         reflector that sends back rho of the outgoing wave after a round trip `delay`
@@ -182,43 +184,61 @@ def face_offset(paddle: str, dx: float | None, boundary: str) -> None:
               f"{fit.misfit_unshifted:.3f} |")
 
 
-def envelope_model(rho: float, delay: float, tau_periods: float, t_end: float = 22 * 0.87, dt: float = 0.002):
+def envelope_model(rho: float, delay: float, tau_periods: float, estimate: str = "highpass",
+                   t_end: float = 22 * 0.87, dt: float = 0.002) -> list[tuple[float, float]]:
     """The absorber's loop in complex envelopes (X_c = Re(Xi e^{iwt}); see `model` above).
     From absorb_update: U_c = -(X_c - X_w)/T_c - G (eta - c_u U_t - c_x (X_t + X_w)) / (2cos - G c_u),
-    X_w from the lock-in of U_c (time constant tau/5), T_c = tau/10; the surface at the
-    gauge eta = T(w) (U_t + U_c) + 2cos R, T = c_u + c_x/(iw). In envelopes, with
-    U_c = iw Xi + Xi', the target's terms cancel and
-        Xi' (2cos + G c_x/(iw)) = -iw 2cos Xi - ((2cos - G c_u)/T_c + G c_x)(Xi - Xi_w) - 2cos G R.
-    Outgoing wave O = (U_t + U_c)/G + R, returning R(t) = rho e^{-i phi} O(t - delay)."""
+    T_c = tau/10, and the correction's displacement at w, X_w, estimated
+      highpass (the solver since session 32): X_w = (1 + r^2) X_hp - (r/w) U_c, X_hp the
+        displacement high-passed at r w (r = waves.ABSORB_HIGH_PASS), U_c solved for;
+      lockin (until session 31): X_w from a lock-in of U_c with time constant tau/5.
+    The surface at the gauge eta = T(w) (U_t + U_c) + 2cos R, T = c_u + c_x/(iw): the
+    paddle's own wave exactly what the absorber assumes. Outgoing wave O = (U_t + U_c)/G + R,
+    returning R(t) = rho e^{-i phi} O(t - delay). Returns (min, max) outgoing H / target
+    per phase."""
     from sphflume.case import load_case
-    from sphflume.waves import absorption_coefficients
+    from sphflume.waves import ABSORB_HIGH_PASS, absorption_coefficients
     case = load_case(ROOT / "cases" / "floating_breakwater.toml", ["wavemaker.absorbing=true"])
     T, S, H = case.wavemaker.period, case.paddle_stroke, case.wave_height
     w = 2 * np.pi / T
     co = absorption_coefficients(T, case.still_water_level, "flap", 2 * case.h)
     G, cu, cx, c2 = co["gain"], co["c_u"], co["c_x"], co["two_cos_kd"]
     tau_l, tau_c, ramp = tau_periods * T / 5, tau_periods * T / 10, case.wavemaker.ramp_periods * T
+    r, den = ABSORB_HIGH_PASS, c2 - G * cu
+    transfer = cu + cx / (1j * w)
     n, lag = int(t_end / dt), int(round(delay / dt))
     t = np.arange(n + 1) * dt
     print(f"breakwater flap, dx = 0.02 (G = {G:.3f} 1/s, c_u = {cu:.4f}, c_x = {cx:.4f} 1/s, 2 cos kd = {c2:.3f}); "
-          f"reflector rho = {rho:g} after {delay:g} s; tau = {tau_periods:g} T")
+          f"reflector rho = {rho:g} after {delay:g} s; tau = {tau_periods:g} T; X_w by "
+          + (f"high-pass at {r:g} w" if estimate == "highpass" else f"lock-in over {tau_l / T:g} T"))
     print("| phase phi [deg] | outgoing H / target, two-period windows from 5.1 s, every T | range |")
     print("|---|---|---|")
+    ranges = []
     for phi in np.radians(np.arange(0, 360, 45)):
         out = np.zeros(n + 1, complex)
-        xi, a = 0j, 0j
+        xi, state = 0j, 0j   # X_c's envelope; the lock-in amplitude A or X_hp's envelope
         for i in range(n + 1):
             ramp_factor = 0.5 * (1 - np.cos(np.pi * t[i] / ramp)) if t[i] < ramp else 1.0
             u_t = ramp_factor * 0.5 * S * w
             back = rho * np.exp(-1j * phi) * out[i - lag] if i >= lag else 0j
-            err = xi - a / (1j * w)
-            xi_dot = (-1j * w * c2 * xi - ((c2 - G * cu) / tau_c + G * cx) * err - c2 * G * back) / (c2 + G * cx / (1j * w))
-            u_c = 1j * w * xi + xi_dot
+            if estimate == "highpass":
+                # X_w = p - (r/w) u_c, p = (1 + r^2) X_hp: the terms in u_c moved to the left
+                p = (1 + r * r) * state
+                lhs = 1 + (G / den) * (transfer + cx * r / w) + r / (w * tau_c)
+                u_c = (-(xi - p) / tau_c - (G / den) * (c2 * back - cx * p)) / lhs
+                state += (u_c - (1j * w + r * w) * state) * dt
+            else:
+                x_w = state / (1j * w)
+                u_c = (-(xi - x_w) / tau_c - (G / den) * (c2 * back - cx * x_w)) / (1 + (G / den) * transfer)
+                state += (u_c - state) * dt / tau_l
             out[i] = (u_t + u_c) / G + back
-            a += (u_c - a) * dt / tau_l
-            xi += xi_dot * dt
+            xi += (u_c - 1j * w * xi) * dt
         heights = [2 * np.abs(out[(t >= lo) & (t < lo + 2 * T)]).mean() / H for lo in np.arange(5.1, t[-1] - 2 * T, T)]
+        ranges.append((min(heights), max(heights)))
         print(f"| {np.degrees(phi):.0f} | {' '.join(f'{x:.3f}' for x in heights)} | {min(heights):.3f}-{max(heights):.3f} |")
+    lo, hi = min(a for a, _ in ranges), max(b for _, b in ranges)
+    print(f"over all phases: {lo:.3f}-{hi:.3f} H")
+    return ranges
 
 
 def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
@@ -238,11 +258,11 @@ def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
         if report.failed:
             raise SystemExit(sim.failure_message(report))
         ps = sim.paddle
-        rows.append((sim.t, ps[L.PS_XC], ps[L.PS_UC], ps[L.PS_ETA], ps[L.PS_ETA_MEAN], ps[L.PS_UC_RE], ps[L.PS_UC_IM],
+        rows.append((sim.t, ps[L.PS_XC], ps[L.PS_UC], ps[L.PS_ETA], ps[L.PS_ETA_MEAN], ps[L.PS_XC_HP], ps[L.PS_XC_W],
                      ps[L.PS_ETA_RE], ps[L.PS_ETA_IM], ps[L.PS_ETA_MEAN2]))
     out = OUT / f"absorbing_trace_{tag}{'' if near_field else '_no_near_field'}_dx{case.resolution.dx:g}.csv"
     a = np.array(rows)
-    np.savetxt(out, a, delimiter=",", header="t_s,x_correction_m,u_correction_m_s,eta_m,eta_mean_m,uc_re,uc_im,eta_re_m,eta_im_m,eta_mean2_m",
+    np.savetxt(out, a, delimiter=",", header="t_s,x_correction_m,u_correction_m_s,eta_m,eta_mean_m,x_correction_highpass_m,x_correction_w_m,eta_re_m,eta_im_m,eta_mean2_m",
                comments="")
     print(f"wrote {out} ({time.perf_counter() - t0:.0f} s wall); stroke S = {S * 1e3:.1f} mm, H = {H * 1e3:.1f} mm")
     print("| period | t [s] | mean X_c / S | min X_c / S | max X_c / S | mean eta_m / H | mean eta_m - mean estimate / H |")
@@ -265,6 +285,9 @@ def main() -> None:
     ap.add_argument("--rho", type=float, default=0.8, help="model: the reflector's reflection coefficient")
     ap.add_argument("--delay", type=float, default=5.9, help="model: the round trip paddle-reflector-paddle, s")
     ap.add_argument("--tau", type=float, default=10.0, help="model: the absorber's tau in periods (10 in the solver)")
+    ap.add_argument("--estimate", choices=("highpass", "lockin"), default="highpass",
+                    help="model: how the absorber estimates its correction's displacement at the design "
+                         "frequency (highpass: the solver since session 32; lockin: until session 31)")
     ap.add_argument("--dx", type=float)
     ap.add_argument("--periods", type=float, default=20.0)
     ap.add_argument("--length", type=float, default=1.5, help="wall: flume length, m")
@@ -277,7 +300,7 @@ def main() -> None:
                          "(wavemaker.absorbing_near_field = false, the absorber before session 15)")
     args = ap.parse_args()
     if args.which == "model":
-        envelope_model(args.rho, args.delay, args.tau)
+        envelope_model(args.rho, args.delay, args.tau, args.estimate)
         return
     if args.which == "face":
         if args.trace_of not in ("flap", "piston"):

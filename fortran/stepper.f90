@@ -42,6 +42,10 @@ module stepper
   private
   public :: advance, sort_boundary, evaluate_rates, filtered_density, place_paddle
 
+  ! cut-off of the absorbing paddle's high-pass of its correction displacement, in units of
+  ! the design frequency (absorb_update; python/sphflume/waves.py ABSORB_HIGH_PASS)
+  real(dp), parameter :: absorb_high_pass = 2.0_dp
+
 contains
 
   !> Reorder boundary particles by cell (boundary particles do not move here).
@@ -98,7 +102,7 @@ contains
     type(neighbours) :: nv
     type(rates_view) :: r
     integer :: a, k, nact, nout, nbl
-    real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, e
+    real(dp) :: half, dt_step, vmax, dt_f, dt_cv, dt_skin, decay, e
     logical :: dbc, clipped, moving, paddles, floating, absorbing, wall_update
     ! Verlet: the previous step's velocities and densities, the span they are advanced over
     logical :: verlet, euler, filtered
@@ -363,7 +367,13 @@ contains
         if (verlet) call damp_velocities(prm, nact, fs(:, FX), uprev, wprev, dt_step)
       end if
 
-      if (absorbing) ps(PS_XC) = ps(PS_XC) + dt_step * ps(PS_UC)
+      if (absorbing) then
+        ! the correction's displacement and its high-pass (cut-off absorb_high_pass w,
+        ! integrated exactly over the step: stable at any dt)
+        decay = exp(-absorb_high_pass * prm%paddle_omega * dt_step)
+        ps(PS_XC_HP) = ps(PS_XC_HP) * decay + ps(PS_UC) * (1.0_dp - decay) / (absorb_high_pass * prm%paddle_omega)
+        ps(PS_XC) = ps(PS_XC) + dt_step * ps(PS_UC)
+      end if
       t = merge(t_end, t + dt_step, clipped)
       if (floating) call follow_paths(t)
       step = step + 1
@@ -452,13 +462,20 @@ contains
     !> less its design-frequency part (a running lock-in estimate), extrapolated as
     !> 2 m1 - m2 so that a rising mean level (the wave train's set-up, a reflection's
     !> standing pattern) is followed without lag: the lag of a one-stage mean walked
-    !> the correction half a stroke behind (RESULTS session 16). A pull (absorb_tau/10,
-    !> one period) on the correction less its design-frequency part keeps it centred,
-    !> and the correction stays within one stroke (the floor reaches that far behind
-    !> the target's own half stroke).
+    !> the correction half a stroke behind (RESULTS session 16). The correction's own
+    !> near field needs its displacement at the design frequency, X_c,w: from the
+    !> high-passed displacement X_hp (cut-off r w, r = absorb_high_pass) corrected to be
+    !> exact at w, X_c,w = (1 + r^2) X_hp - (r / w) U_c, which follows a change of the
+    !> correction with a group delay of 0.13 T (the lock-in it replaced in session 32: a
+    !> lag of 2 T, which let the outgoing wave swing 0.81-1.20 H while a reflection built up) and
+    !> whose zero-frequency part, U_c / (r w), feeds back less than the correction itself
+    !> whenever r > G c_x / (w (2 cos kd - G c_u)) (0.78 for the breakwater's flap).
+    !> U_c enters X_c,w, so U_c is solved for. A pull (absorb_tau/10, one period) on the
+    !> correction less its design-frequency part keeps it centred, and the correction
+    !> stays within one stroke (the floor reaches that far behind the target's own half stroke).
     subroutine absorb_update(t_now)
       real(dp), intent(in) :: t_now
-      real(dp) :: xt, ut, xm, eta_m, eta_hp, eta_w, xc_w, reach, rate, w
+      real(dp) :: xt, ut, xm, eta_m, eta_hp, eta_w, xc_hp_w, lag_w, reach, rate, w, pull, den, lhs, rhs
       complex(dp) :: rot, amp
       integer, allocatable :: near(:)
       integer :: aa
@@ -468,24 +485,21 @@ contains
                   .and. fs(:, FX) <= prm%xmax .and. fs(:, FZ) >= prm%zmin .and. fs(:, FZ) <= prm%zmax)
       eta_m = line_surface(size(near), fs(near, FX), fs(near, FZ), prm%mass / fs(near, FRHO), xm, prm%h, &
                            prm%kernel, prm%swl_z, prm%dx / 5.0_dp)
-      ! the correction's own near field at the gauge is c_x X_c at the design frequency w:
-      ! X_c's component at w is taken from a running lock-in estimate of U_c's complex
-      ! amplitude (time constant absorb_tau/5), X_c,w = Im(A e^{iwt}) / w, so that the
-      ! correction's drift (zero frequency) does not feed back on itself
       w = prm%paddle_omega
-      rot = exp(cmplx(0.0_dp, w * t_now, dp))
-      rate = min(1.0_dp, 5.0_dp * dt / prm%absorb_tau)
-      amp = cmplx(ps(PS_UC_RE), ps(PS_UC_IM), dp)
-      amp = amp + (2.0_dp * ps(PS_UC) * conjg(rot) - amp) * rate
-      ps(PS_UC_RE) = real(amp, dp)
-      ps(PS_UC_IM) = aimag(amp)
-      xc_w = aimag(amp * rot) / w
+      ! X_c,w = xc_hp_w - lag_w U_c (U_c the velocity being solved for)
+      xc_hp_w = (1.0_dp + absorb_high_pass**2) * ps(PS_XC_HP)
+      lag_w = absorb_high_pass / w
+      pull = 10.0_dp / prm%absorb_tau
+      den = prm%absorb_two_cos - prm%absorb_gain * prm%absorb_cu
       ! the pull towards the centre acts on the correction less its design-frequency part
       ! (one period, absorb_tau/10): the drift is held tight, the absorbing motion is not damped
-      ps(PS_UC) = -(ps(PS_XC) - xc_w) * 10.0_dp / prm%absorb_tau
+      lhs = 1.0_dp + pull * lag_w
+      rhs = -pull * (ps(PS_XC) - xc_hp_w)
       if (eta_m == eta_m) then
         ps(PS_ETA) = eta_m
         ! the surface's design-frequency part, so that the mean below does not hold the wave
+        rot = exp(cmplx(0.0_dp, w * t_now, dp))
+        rate = min(1.0_dp, 5.0_dp * dt / prm%absorb_tau)
         amp = cmplx(ps(PS_ETA_RE), ps(PS_ETA_IM), dp)
         amp = amp + (2.0_dp * eta_m * conjg(rot) - amp) * rate
         ps(PS_ETA_RE) = real(amp, dp)
@@ -494,9 +508,12 @@ contains
         ps(PS_ETA_MEAN) = ps(PS_ETA_MEAN) + (eta_m - eta_w - ps(PS_ETA_MEAN)) * rate
         ps(PS_ETA_MEAN2) = ps(PS_ETA_MEAN2) + (ps(PS_ETA_MEAN) - ps(PS_ETA_MEAN2)) * rate
         eta_hp = eta_m - (2.0_dp * ps(PS_ETA_MEAN) - ps(PS_ETA_MEAN2))
-        ps(PS_UC) = ps(PS_UC) - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * (xt + prm%absorb_near * xc_w)) &
-                    / (prm%absorb_two_cos - prm%absorb_gain * prm%absorb_cu)
+        lhs = lhs + prm%absorb_gain * prm%absorb_cx * prm%absorb_near * lag_w / den
+        rhs = rhs - prm%absorb_gain * (eta_hp - prm%absorb_cu * ut - prm%absorb_cx * (xt + prm%absorb_near * xc_hp_w)) &
+              / den
       end if
+      ps(PS_UC) = rhs / lhs
+      ps(PS_XC_W) = xc_hp_w - lag_w * ps(PS_UC)   ! recorded for traces; not read back
       reach = prm%paddle_stroke
       if ((ps(PS_XC) >= reach .and. ps(PS_UC) > 0.0_dp) .or. (ps(PS_XC) <= -reach .and. ps(PS_UC) < 0.0_dp)) &
         ps(PS_UC) = 0

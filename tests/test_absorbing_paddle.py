@@ -134,8 +134,9 @@ def test_absorbing_paddle_keeps_the_incident_wave(tmp_path):
     absorbing paddle keeps the incident wave within 10% of "before"; a plain paddle
     re-reflects the wall's wave and the incident height swings away from it
     (`python -m benchmarks.absorbing_paddle wall` runs both; measured at the wave cases'
-    numerics, session 16, before / after: absorbing 1.037-1.045 / 1.085-1.120 H, i.e.
-    after / before 1.04-1.08; plain (session 15) 1.022-1.041 / 0.668-0.730 H). 10% is the split's
+    numerics, session 32, before / after: absorbing 1.028-1.037 / 1.013-1.037 H, i.e.
+    after / before 0.98-1.00 (1.04-1.07 with the lock-in estimate before it); plain
+    (session 15) 1.022-1.041 / 0.668-0.730 H). 10% is the split's
     noise on two periods plus what a first-order absorber tuned to one frequency leaves
     of a wave that is not linear (H/h = 0.2 here) and of the SPH paddle's own wave
     where it differs from theory; until session 15 the correction's own near field was
@@ -159,9 +160,9 @@ BOX_SETTLED = 5.1   # s: the first window whose wave at 1 L has the paddle's ful
 # a long validation run (~10 min on one core at dx = 0.02): python -m benchmarks.validation
 @pytest.mark.validation
 @pytest.mark.xfail(strict=True, reason="issue 11, not met: with a fixed box 2 m from the absorbing flap the "
-                   "incident wave at 1 L swings over 0.81-1.02 H at dx = 0.02 (this test at fb53b8f, RESULTS session 29; "
-                   "0.89-1.05 H at dx = 0.01, session 16) against 0.95-1.05; with wavemaker.absorbing_face = h, "
-                   "the face the water sees, 0.85-1.05 H (session 31)")
+                   "incident wave at 1 L stays within 0.85-0.98 H at dx = 0.02 (this test, session 32's high-passed "
+                   "estimate of the correction's displacement; 0.81-1.02 H with the lock-in before it) against "
+                   "0.95-1.05; with wavemaker.absorbing_face = h, the face the water sees, 0.91-1.05 H (session 32)")
 def test_absorbing_flap_holds_the_wave_against_a_fixed_box(tmp_path):
     """Issue 11's check: the breakwater flume (dx = 0.02, the quick-start numerics) with
     the box held (dof = "none"), reflecting for 20 periods. The incident height at one

@@ -103,8 +103,10 @@ class Simulation:
         else:
             bodies = old.reshape(bodies.shape)
         self.bodies = np.asfortranarray(bodies)
-        # older checkpoints hold fewer slots (before session 15 no UC_RE, UC_IM; before
-        # session 16 no ETA_RE, ETA_IM, ETA_MEAN2: those start again from zero)
+        # older checkpoints hold fewer slots (before session 15 no slots 4 and 5; before
+        # session 16 no ETA_RE, ETA_IM, ETA_MEAN2: those start again from zero). Slots 4 and
+        # 5 (XC_HP, XC_W) held the lock-in amplitude of U_c until session 32: a checkpoint
+        # of that code resumes with a wrong high-passed displacement, forgotten within T/2
         self.paddle = np.zeros(L.N_PADDLE_STATE)
         old = np.asarray(state.get("paddle", []), dtype=np.float64)[:L.N_PADDLE_STATE]
         self.paddle[:old.size] = old

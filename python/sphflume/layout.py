@@ -51,12 +51,14 @@ INDEX_GROUPS: dict[str, tuple[str, str, tuple[str, ...]]] = {
     # the end points' velocities (the paddle's face moves; the tank's and obstacles' do not)
     "contact segment columns": ("SEG_", "N_SEGMENT_COLS", ("X1", "Z1", "X2", "Z2", "CORNER", "U1", "W1", "U2", "W2")),
     # paddle state (advance() argument ps): correction displacement and velocity of an
-    # absorbing paddle at the still-water level, the surface it last measured, the two
-    # stages of that surface's running mean (less its design-frequency part), the complex
-    # amplitude of the correction velocity at the design frequency (its running lock-in
-    # estimate, real and imaginary parts) and that of the surface (fortran/stepper.f90
-    # absorb_update)
-    "paddle state": ("PS_", "N_PADDLE_STATE", ("XC", "UC", "ETA", "ETA_MEAN", "UC_RE", "UC_IM",
+    # absorbing paddle at the still-water level, the surface it last measured, the first
+    # stage of that surface's running mean (less its design-frequency part), the
+    # correction's high-passed displacement and its design-frequency estimate at the last
+    # update (recorded, not read back; until session 32 these two slots held a lock-in
+    # estimate of the correction velocity's complex amplitude), the complex amplitude of
+    # the surface at the design frequency (a running lock-in estimate, real and imaginary
+    # parts) and the mean's second stage (fortran/stepper.f90 absorb_update)
+    "paddle state": ("PS_", "N_PADDLE_STATE", ("XC", "UC", "ETA", "ETA_MEAN", "XC_HP", "XC_W",
                                               "ETA_RE", "ETA_IM", "ETA_MEAN2")),
     # info(:) returned by advance()
     "advance info": ("INFO_", "N_INFO", (

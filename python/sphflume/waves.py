@@ -14,6 +14,9 @@ from dataclasses import dataclass
 
 G = 9.81
 PADDLES = ("piston", "flap", "flap_offset")
+# the absorbing paddle's high-pass of its correction displacement cuts off at this many
+# times the design frequency (fortran/stepper.f90 absorb_high_pass; docs/equations.md)
+ABSORB_HIGH_PASS = 2.0
 
 
 def _check(name: str, value: float, *, allow_zero: bool = False) -> float:
@@ -246,7 +249,7 @@ def absorption_coefficients(period: float, depth: float, paddle: str, gap: float
     the reflection by moving -G a more, G = w S/H. The stepper solves for the
     correction velocity (fortran/stepper.f90 absorb_update), with eta_hp the surface less
     its slow mean and X_c,w the design-frequency part of the correction's displacement
-    (running lock-in estimates):
+    (from its high-pass at ABSORB_HIGH_PASS w, exact at w):
         U_c = -G (eta_hp - c_u U_target - c_x (X_target + X_c,w)) / (2 cos(k gap) - G c_u)
               - (X_c - X_c,w) / T."""
     w = 2.0 * math.pi / period
