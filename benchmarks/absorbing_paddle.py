@@ -12,6 +12,8 @@ reflection comes back, with and without `wavemaker.absorbing`.
     --paddle plain|absorbing|both|none  run one half (e.g. two processes side by side),
         both, or only tabulate the runs already in benchmarks/out
     --face F  the absorbing run with wavemaker.absorbing_face = F h (the measured face, below)
+    --array  (box) also gauges every 0.05 m over 0.6-1.8 m, into their own files, and the
+        incident height fitted over sub-arrays of them: does the two-gauge split read a local field?
     --no-near-field  the absorbing run without the correction's near-field term
         (wavemaker.absorbing_near_field = false; its own file, *_on_no_near_field_*)
     python -m benchmarks.absorbing_paddle trace box|wall [--dx D] [--periods N] [--no-near-field]
@@ -76,6 +78,40 @@ def split_table(path: Path, g1: str, g2: str, H: float, T: float, depth: float, 
         a_i, a_r, _ = reflection_two_gauges(t[s], e1[s], e2[s], x2 - x1, wavenumber(T, depth), T)
         rows.append((float(lo), 2 * a_i / H, 2 * a_r / H))
     return rows
+
+
+ARRAY_X = np.round(np.arange(0.60, 1.80 + 1e-9, 0.05), 2)   # box --array: gauges 0.6-1.8 m every 0.05 m
+
+
+def array_table(path: Path, H: float, T: float, depth: float, start: float) -> None:
+    """box --array: the incident height in each two-period window from least squares over
+    sub-arrays of gauges (incident + reflected progressive waves only, Mansard & Funke),
+    against the test's pair: if the flume held only those two waves every sub-array would
+    read the same and fit with a small residual; a local (evanescent) field of the paddle
+    or of the box shows as a reading that depends on where the gauges are."""
+    from sphflume.wave_analysis import harmonics, spatial_components
+    from sphflume.waves import wavenumber
+    k = wavenumber(T, depth)
+    with h5py.File(path) as f:
+        names = [n for n in f["gauges"] if n.startswith("array_")]
+        x = np.array([float(f["gauges"][n].attrs["x"]) for n in names])
+        t = f["gauges"][names[0]]["time"][:]
+        eta = np.array([f["gauges"][n]["eta"][:] for n in names])
+    subsets = {"0.60-1.20": (x >= 0.6) & (x <= 1.2), "0.90-1.50": (x >= 0.9) & (x <= 1.5),
+               "1.20-1.80": (x >= 1.2) & (x <= 1.8), "0.60-1.80": np.ones_like(x, bool),
+               "pair 1.18, 1.43": np.isin(x, (1.20, 1.45))}
+    print(f"incident H / target by sub-array of gauges (m from the paddle; the box's face at 1.88 m), "
+          f"[rms residual / rms]; the pair row uses the array's 1.20 and 1.45 m")
+    print("| window [s] | " + " | ".join(subsets) + " |")
+    print("|---|" + "---|" * len(subsets))
+    for lo in np.arange(start, t[-1] - 2 * T + 1e-9, T):
+        s = (t >= lo) & (t < lo + 2 * T)
+        amps = np.array([harmonics(t[s], e[s], T, 1)[0] for e in eta])
+        cells = []
+        for sel in subsets.values():
+            c, resid = spatial_components(x[sel], amps[sel], [k, -k])
+            cells.append(f"{2 * abs(c[0]) / H:.3f} [{resid:.3f}]")
+        print(f"| {lo:.2f}-{lo + 2 * T:.2f} | " + " | ".join(cells) + " |")
 
 
 def run_pair(base: list[str], case_file: Path, extra_gauges: list[tuple[str, float]], tag: str, start: float,
@@ -295,6 +331,10 @@ def main() -> None:
     ap.add_argument("--paddle", choices=("plain", "absorbing", "both", "none"), default="both",
                     help="which paddle to run now (two processes with OMP_NUM_THREADS=1 use both cores "
                          "better than one after the other); 'none' only tabulates existing runs")
+    ap.add_argument("--array", action="store_true",
+                    help="box: also gauges every 0.05 m from 0.6 to 1.8 m (own file, absorbing_box_array_*), and "
+                         "the incident height from least squares over sub-arrays of them: whether the split reads "
+                         "a local field of the paddle or the box")
     ap.add_argument("--no-near-field", action="store_true",
                     help="the absorbing paddle without its correction's near-field term "
                          "(wavemaker.absorbing_near_field = false, the absorber before session 15)")
@@ -329,9 +369,22 @@ def main() -> None:
     else:
         dx = args.dx or 0.02
         t_end = 2 * 0.87 + args.periods * 0.87
+        gauges = [("one_wavelength", 1.18), ("pair", 1.43)]
+        if args.array:
+            gauges += [(f"array_{x:.2f}", float(x)) for x in ARRAY_X]
+        tag = "box_array" if args.array else "box"
         run_pair([f"resolution.dx={dx}", 'body[0].dof="none"', f"time.t_end={t_end}", "output.snapshot_every=0.5"],
-                 ROOT / "cases" / "floating_breakwater.toml", [("one_wavelength", 1.18), ("pair", 1.43)], "box", 2.5, paddles,
+                 ROOT / "cases" / "floating_breakwater.toml", gauges, tag, 2.5, paddles,
                  near_field=not args.no_near_field, face=args.face)
+        if args.array:
+            from sphflume.case import load_case
+            case = load_case(ROOT / "cases" / "floating_breakwater.toml", [f"resolution.dx={dx}"])
+            kinds = ["off", f"on_face{args.face:g}h" if args.face else "on"]
+            for kind in kinds:
+                path = OUT / f"absorbing_{tag}_{kind}_dx{dx:g}.h5"
+                if path.exists():
+                    print(f"\n{path.name}:")
+                    array_table(path, case.wave_height, case.wavemaker.period, case.still_water_level, 5.1)
 
 
 if __name__ == "__main__":

@@ -102,6 +102,44 @@ def test_dbc_flap_wave_comes_from_a_face_about_one_smoothing_length_ahead(tmp_pa
     assert fit.misfit < 0.02, fit
 
 
+@pytest.mark.slow
+def test_absorber_estimates_its_correction_displacement_at_the_wave_frequency():
+    """The absorber's estimate X_w of its correction's displacement at the design frequency
+    (high-pass at 2 w made exact at w; fortran/stepper.f90 absorb_update), recorded in
+    the paddle state, against the first harmonic of the correction's displacement itself
+    (least squares over the last two periods: the independent reference), in the
+    reflecting-wall flume at dx = 0.02 once the wall's wave has been back for 3 s. For
+    a steady sinusoid the estimate is exact at w; what is left is the correction's
+    build-up (about 3% per period here, against the estimate's group delay of 0.13 T),
+    hence 5% in amplitude and 5 degrees in phase. Measured (session 32): 1.020 and +0.1
+    degrees over this test's 6.7-8.4 s (1.011, -0.6 over 6.3-8.0 s; 1.034, -2.3 over
+    5.5-7.2 s, while the correction grew from 0.65 to 0.8 of the target's half stroke)."""
+    from sphflume import layout as L
+    from sphflume.core import Simulation
+    from sphflume.scene import build_scene
+    from sphflume.wave_analysis import harmonics
+    case = load_case(ROOT / "cases" / "test_flume.toml", [
+        "output.progress=false", "resolution.dx=0.02", 'absorber.type="none"', f"time.t_end={T_END}",
+        f"tank.length={FLUME}", f"water[0].width={FLUME}", "wavemaker.absorbing=true"])
+    T = case.wavemaker.period
+    sim = Simulation(build_scene(case))
+    t, xc, xw = [], [], []
+    while sim.t < case.time.t_end - 1e-9:
+        report = sim.advance(min(sim.t + T / 40, case.time.t_end))
+        assert not report.failed, sim.failure_message(report)
+        t.append(sim.t)
+        xc.append(sim.paddle[L.PS_XC])
+        xw.append(sim.paddle[L.PS_XC_W])
+    t, xc, xw = map(np.asarray, (t, xc, xw))
+    last = t >= t[-1] - 2 * T
+    a_c = harmonics(t[last], xc[last], T, 2)[0]
+    a_w = harmonics(t[last], xw[last], T, 2)[0]
+    assert abs(a_c) > 0.3 * case.paddle_stroke / 2, f"correction {abs(a_c):.2e} m: too little came back to test"
+    ratio, phase = abs(a_w) / abs(a_c), math.degrees(np.angle(a_w / a_c))
+    assert abs(ratio - 1) <= 0.05 and abs(phase) <= 5.0, (
+        f"X_w's first harmonic against X_c's: {ratio:.3f}, {phase:+.1f} deg (bound 5%, 5 deg)")
+
+
 def incident_heights(absorbing: bool, tmp_path):
     """Test flume (h = 0.15 m, T = 0.8 s, H = 0.03 m) at dx = 0.01, shortened to 1.5 m
     with a reflecting far wall instead of the damping zone; incident height from the
