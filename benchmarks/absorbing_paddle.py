@@ -36,6 +36,7 @@ reflection comes back, with and without `wavemaker.absorbing`.
         the absorber assumes is a residual the absorber acts on
 
     python -m benchmarks.absorbing_paddle model [--rho 0.8] [--delay 5.9] [--tau 10] [--estimate highpass|lockin]
+                                                [--beta 1] [--lead 0]
         no SPH: the absorber's loop (fortran/stepper.f90 absorb_update: its estimate of the
         correction's displacement at the design frequency, from a high-pass at 2 w since
         session 32 or, with --estimate lockin, from the lock-in it had until then, and its
@@ -46,7 +47,8 @@ reflection comes back, with and without `wavemaker.absorbing`.
         at a phase phi; the outgoing wave's height over two-period windows for eight
         phases: what the absorber's transient alone does to the incident wave. A
         narrowband model to zeroth order in the envelopes' rate of change (the paddle's
-        own wave responds to its velocity envelope through the transfer at w)
+        own wave responds to its velocity envelope through the transfer at w); --beta and
+        --lead make the paddle's real wave beta e^{i lead} times the one the absorber assumes
 
 Each of wall and box prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
@@ -221,6 +223,7 @@ def face_offset(paddle: str, dx: float | None, boundary: str) -> None:
 
 
 def envelope_model(rho: float, delay: float, tau_periods: float, estimate: str = "highpass",
+                   beta: float = 1.0, lead_deg: float = 0.0,
                    t_end: float = 22 * 0.87, dt: float = 0.002) -> list[tuple[float, float]]:
     """The absorber's loop in complex envelopes (X_c = Re(Xi e^{iwt}); see `model` above).
     From absorb_update: U_c = -(X_c - X_w)/T_c - G (eta - c_u U_t - c_x (X_t + X_w)) / (2cos - G c_u),
@@ -228,10 +231,11 @@ def envelope_model(rho: float, delay: float, tau_periods: float, estimate: str =
       highpass (the solver since session 32): X_w = (1 + r^2) X_hp - (r/w) U_c, X_hp the
         displacement high-passed at r w (r = waves.ABSORB_HIGH_PASS), U_c solved for;
       lockin (until session 31): X_w from a lock-in of U_c with time constant tau/5.
-    The surface at the gauge eta = T(w) (U_t + U_c) + 2cos R, T = c_u + c_x/(iw): the
-    paddle's own wave exactly what the absorber assumes. Outgoing wave O = (U_t + U_c)/G + R,
-    returning R(t) = rho e^{-i phi} O(t - delay). Returns (min, max) outgoing H / target
-    per phase."""
+    The surface at the gauge eta = b T(w) (U_t + U_c) + 2cos R, T = c_u + c_x/(iw), with
+    b = beta e^{i lead}: the paddle's own wave, everywhere, beta times what the absorber
+    assumes and leading it by `lead` (1 and 0: exactly what it assumes). Outgoing wave
+    O = b (U_t + U_c)/G + R, returning R(t) = rho e^{-i phi} O(t - delay). Returns (min, max)
+    outgoing H / target per phase."""
     from sphflume.case import load_case
     from sphflume.waves import ABSORB_HIGH_PASS, absorption_coefficients
     case = load_case(ROOT / "cases" / "floating_breakwater.toml", ["wavemaker.absorbing=true"])
@@ -242,10 +246,12 @@ def envelope_model(rho: float, delay: float, tau_periods: float, estimate: str =
     tau_l, tau_c, ramp = tau_periods * T / 5, tau_periods * T / 10, case.wavemaker.ramp_periods * T
     r, den = ABSORB_HIGH_PASS, c2 - G * cu
     transfer = cu + cx / (1j * w)
+    b = beta * np.exp(1j * np.radians(lead_deg))   # the paddle's real wave against the assumed one
     n, lag = int(t_end / dt), int(round(delay / dt))
     t = np.arange(n + 1) * dt
     print(f"breakwater flap, dx = 0.02 (G = {G:.3f} 1/s, c_u = {cu:.4f}, c_x = {cx:.4f} 1/s, 2 cos kd = {c2:.3f}); "
-          f"reflector rho = {rho:g} after {delay:g} s; tau = {tau_periods:g} T; X_w by "
+          f"reflector rho = {rho:g} after {delay:g} s; tau = {tau_periods:g} T; the paddle's wave {beta:g} "
+          f"times the assumed, leading by {lead_deg:g} deg; X_w by "
           + (f"high-pass at {r:g} w" if estimate == "highpass" else f"lock-in over {tau_l / T:g} T"))
     print("| phase phi [deg] | outgoing H / target, two-period windows from 5.1 s, every T | range |")
     print("|---|---|---|")
@@ -259,15 +265,17 @@ def envelope_model(rho: float, delay: float, tau_periods: float, estimate: str =
             back = rho * np.exp(-1j * phi) * out[i - lag] if i >= lag else 0j
             if estimate == "highpass":
                 # X_w = p - (r/w) u_c, p = (1 + r^2) X_hp: the terms in u_c moved to the left
+                # (the target's own wave is subtracted as assumed: (b - 1) T u_t is left)
                 p = (1 + r * r) * state
-                lhs = 1 + (G / den) * (transfer + cx * r / w) + r / (w * tau_c)
-                u_c = (-(xi - p) / tau_c - (G / den) * (c2 * back - cx * p)) / lhs
+                lhs = 1 + (G / den) * (b * transfer + cx * r / w) + r / (w * tau_c)
+                u_c = (-(xi - p) / tau_c - (G / den) * ((b - 1) * transfer * u_t + c2 * back - cx * p)) / lhs
                 state += (u_c - (1j * w + r * w) * state) * dt
             else:
                 x_w = state / (1j * w)
-                u_c = (-(xi - x_w) / tau_c - (G / den) * (c2 * back - cx * x_w)) / (1 + (G / den) * transfer)
+                u_c = ((-(xi - x_w) / tau_c - (G / den) * ((b - 1) * transfer * u_t + c2 * back - cx * x_w))
+                       / (1 + (G / den) * b * transfer))
                 state += (u_c - state) * dt / tau_l
-            out[i] = (u_t + u_c) / G + back
+            out[i] = b * (u_t + u_c) / G + back
             xi += (u_c - 1j * w * xi) * dt
         heights = [2 * np.abs(out[(t >= lo) & (t < lo + 2 * T)]).mean() / H for lo in np.arange(5.1, t[-1] - 2 * T, T)]
         ranges.append((min(heights), max(heights)))
@@ -324,6 +332,11 @@ def main() -> None:
     ap.add_argument("--estimate", choices=("highpass", "lockin"), default="highpass",
                     help="model: how the absorber estimates its correction's displacement at the design "
                          "frequency (highpass: the solver since session 32; lockin: until session 31)")
+    ap.add_argument("--beta", type=float, default=1.0,
+                    help="model: the paddle's real wave, beta times the one the absorber assumes")
+    ap.add_argument("--lead", type=float, default=0.0,
+                    help="model: ... and leading it by this many degrees (session 31 measured 9-11 at dx = 0.02 "
+                         "for the nominal face)")
     ap.add_argument("--dx", type=float)
     ap.add_argument("--periods", type=float, default=20.0)
     ap.add_argument("--length", type=float, default=1.5, help="wall: flume length, m")
@@ -340,7 +353,7 @@ def main() -> None:
                          "(wavemaker.absorbing_near_field = false, the absorber before session 15)")
     args = ap.parse_args()
     if args.which == "model":
-        envelope_model(args.rho, args.delay, args.tau, args.estimate)
+        envelope_model(args.rho, args.delay, args.tau, args.estimate, args.beta, args.lead)
         return
     if args.which == "face":
         if args.trace_of not in ("flap", "piston"):
