@@ -50,6 +50,12 @@ reflection comes back, with and without `wavemaker.absorbing`.
         own wave responds to its velocity envelope through the transfer at w); --beta and
         --lead make the paddle's real wave beta e^{i lead} times the one the absorber assumes
 
+    python -m benchmarks.absorbing_paddle own-wave [--dx 0.02] [--face F]
+        the absorbing flap alone in the breakwater flume without its box, 6 s: nothing comes
+        back, so its correction is its own wave at its gauge misread; from the correction's
+        first harmonic against the target's, the real wave against the one the absorber
+        assumes (beta and lead, linear theory of the loop), the error `model --lead` weighs
+
 Each of wall and box prints the incident and reflected heights over successive two-period windows,
 for both paddles, and the wall time. Tables go to benchmarks/RESULTS.md."""
 from __future__ import annotations
@@ -285,6 +291,50 @@ def envelope_model(rho: float, delay: float, tau_periods: float, estimate: str =
     return ranges
 
 
+def own_wave(dx: float, face: float) -> None:
+    """The absorbing flap alone in the breakwater flume without its box (nothing comes
+    back): whatever correction it makes is its own wave at its gauge read wrongly. In
+    steady state, with the real wave b = beta e^{i lead} times the assumed one, the
+    correction's velocity against the target's is kappa = -G (b - 1) T_g / (2 cos kd + G (b - 1) T_g)
+    (T_g = c_u + c_x/(iw), the assumed transfer to the gauge; docs/equations.md), so the
+    measured kappa gives b: the error the model above says the box tolerates to ~3 degrees."""
+    from sphflume import layout as L
+    from sphflume.case import load_case
+    from sphflume.core import Simulation
+    from sphflume.scene import build_scene
+    from sphflume.wave_analysis import harmonics
+    from sphflume.waves import absorption_coefficients
+    base = load_case(ROOT / "cases" / "floating_breakwater.toml", [f"resolution.dx={dx}"])
+    case = load_case(ROOT / "cases" / "floating_breakwater.toml", [
+        f"resolution.dx={dx}", "time.t_end=6", "wavemaker.absorbing=true", "output.progress=false",
+        f"wavemaker.absorbing_face={face * base.h!r}"]).companion()
+    T, S = case.wavemaker.period, case.paddle_stroke
+    w = 2 * np.pi / T
+    co = absorption_coefficients(T, case.still_water_level, "flap", 2 * case.h - case.wavemaker.absorbing_face)
+    G, c2 = co["gain"], co["two_cos_kd"]
+    t_g = co["c_u"] + co["c_x"] / (1j * w)
+    sim = Simulation(build_scene(case))
+    t, xc = [], []
+    t0 = time.perf_counter()
+    while sim.t < case.time.t_end - 1e-9:
+        report = sim.advance(min(sim.t + T / 40, case.time.t_end))
+        if report.failed:
+            raise SystemExit(sim.failure_message(report))
+        t.append(sim.t)
+        xc.append(sim.paddle[L.PS_XC])
+    t, xc = np.asarray(t), np.asarray(xc)
+    print(f"absorbing flap alone, dx = {dx:g}, absorbing_face = {face:g} h ({time.perf_counter() - t0:.0f} s wall); "
+          f"target X_t = (S/2) sin(wt), S = {S * 1e3:.1f} mm")
+    print("| window [s] | correction / target (kappa) | phase [deg] | the real wave against the assumed: beta | lead [deg] |")
+    print("|---|---|---|---|---|")
+    for lo in np.arange(case.wavemaker.ramp_periods * T + T, t[-1] - 2 * T + 1e-9, T / 2):
+        sel = (t >= lo) & (t < lo + 2 * T)
+        kappa = harmonics(t[sel], xc[sel], T, 1)[0] / (-0.5j * S)
+        b = 1 - c2 * kappa / ((1 + kappa) * G * t_g)
+        print(f"| {lo:.2f}-{lo + 2 * T:.2f} | {abs(kappa):.3f} | {np.degrees(np.angle(kappa)):+.0f} | "
+              f"{abs(b):.3f} | {np.degrees(np.angle(b)):+.1f} |")
+
+
 def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
     """Step the absorbing case in T/20 chunks and record the paddle state (layout.PS_*)."""
     from sphflume import layout as L
@@ -319,7 +369,7 @@ def trace(base: list[str], case_file: Path, tag: str, near_field: bool) -> None:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("which", choices=("wall", "box", "trace", "face", "model"))
+    ap.add_argument("which", choices=("wall", "box", "trace", "face", "model", "own-wave"))
     ap.add_argument("trace_of", nargs="?", choices=("wall", "box", "flap", "piston"),
                     help="trace: which absorbing run (wall, box); face: which paddle (flap, piston)")
     ap.add_argument("--boundary", choices=("dbc", "repulsive"), default="dbc", help="face: the wall model")
@@ -354,6 +404,9 @@ def main() -> None:
     args = ap.parse_args()
     if args.which == "model":
         envelope_model(args.rho, args.delay, args.tau, args.estimate, args.beta, args.lead)
+        return
+    if args.which == "own-wave":
+        own_wave(args.dx or 0.02, args.face)
         return
     if args.which == "face":
         if args.trace_of not in ("flap", "piston"):
