@@ -513,10 +513,10 @@ contains
               / den
       end if
       ps(PS_UC) = rhs / lhs
-      ps(PS_XC_W) = xc_hp_w - lag_w * ps(PS_UC)   ! recorded for traces; not read back
       reach = prm%paddle_stroke
       if ((ps(PS_XC) >= reach .and. ps(PS_UC) > 0.0_dp) .or. (ps(PS_XC) <= -reach .and. ps(PS_UC) < 0.0_dp)) &
         ps(PS_UC) = 0
+      ps(PS_XC_W) = xc_hp_w - lag_w * ps(PS_UC)   ! with the U_c the step uses; recorded for traces, not read back
     end subroutine absorb_update
 
     !> The body particles (in the current boundary order) and their bodies.
