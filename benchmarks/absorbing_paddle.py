@@ -107,9 +107,9 @@ def array_table(path: Path, H: float, T: float, depth: float, start: float) -> N
         eta = np.array([f["gauges"][n]["eta"][:] for n in names])
     subsets = {"0.60-1.20": (x >= 0.6) & (x <= 1.2), "0.90-1.50": (x >= 0.9) & (x <= 1.5),
                "1.20-1.80": (x >= 1.2) & (x <= 1.8), "0.60-1.80": np.ones_like(x, bool),
-               "pair 1.18, 1.43": np.isin(x, (1.20, 1.45))}
+               "pair 1.20, 1.45": np.isin(x, (1.20, 1.45))}
     print(f"incident H / target by sub-array of gauges (m from the paddle; the box's face at 1.88 m), "
-          f"[rms residual / rms]; the pair row uses the array's 1.20 and 1.45 m")
+          f"[rms residual / rms]; the pair is the array's 1.20 and 1.45 m (the test's: 1.18 and 1.43, above)")
     print("| window [s] | " + " | ".join(subsets) + " |")
     print("|---|" + "---|" * len(subsets))
     for lo in np.arange(start, t[-1] - 2 * T + 1e-9, T):
@@ -286,8 +286,7 @@ def envelope_model(rho: float, delay: float, tau_periods: float, estimate: str =
         heights = [2 * np.abs(out[(t >= lo) & (t < lo + 2 * T)]).mean() / H for lo in np.arange(5.1, t[-1] - 2 * T, T)]
         ranges.append((min(heights), max(heights)))
         print(f"| {np.degrees(phi):.0f} | {' '.join(f'{x:.3f}' for x in heights)} | {min(heights):.3f}-{max(heights):.3f} |")
-    lo, hi = min(a for a, _ in ranges), max(b for _, b in ranges)
-    print(f"over all phases: {lo:.3f}-{hi:.3f} H")
+    print(f"over all phases: {min(r[0] for r in ranges):.3f}-{max(r[1] for r in ranges):.3f} H")
     return ranges
 
 
